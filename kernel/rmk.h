@@ -1,0 +1,20 @@
+/*
+ * rmk.h - everything a firmware needs from rmk, in one include.
+ * Build: compile every .c file of kernel/ and arena/ with -Ikernel -Iarena -Iport
+ * (and -Iconfig or your own RMK_CONFIG_HEADER); provide the two hooks of
+ * port/rmk_port.h or link one of port/<platform>/.
+ */
+#ifndef RMK_H
+#define RMK_H
+
+#include "rmk_config.h"
+#include "rmk_status.h"
+#include "rmk_arena.h"
+#include "rmk_math.h"
+#include "rmk_mesh2.h"
+
+#define RMK_VERSION_MAJOR 0
+#define RMK_VERSION_MINOR 1
+#define RMK_VERSION_PATCH 0
+
+#endif /* RMK_H */

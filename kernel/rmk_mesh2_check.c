@@ -1,0 +1,220 @@
+/*
+ * rmk_mesh2_check.c - verifies every invariant of a mesh; reads only.
+ *
+ * Work: one pass over vertices and triangles, then one fan walk per vertex.
+ * The rotation e -> adj[prev(e)] is injective once adj is symmetric, so a
+ * walk either comes back to its start or reaches the boundary, and the walks
+ * of all vertices together visit each half-edge at most once: O(nv + nt).
+ * Only when the fans miss a half-edge does a second, O(nt * max degree),
+ * pass locate the vertex whose fan is split.
+ */
+#include "rmk_mesh2.h"
+#include "rmk_math.h"
+
+static int report(rmk_mesh2_check_report *r, rmk_mesh2_fault fault, size_t where)
+{
+    if (r != NULL) {
+        r->fault = fault;
+        r->where = where;
+    }
+    return fault == RMK_MF_NONE ? RMK_OK : RMK_E_INVALID;
+}
+
+static bool edge_live(const rmk_mesh2 *m, rmk_index e)
+{
+    return (size_t)e < 3u * (size_t)m->nt && rmk_mesh2_triangle_live(m, rmk_edge_tri(e));
+}
+
+/* Walks the fan of v from vtri[v]. Returns the number of half-edges seen and
+ * whether the walk ended at the boundary; stops after `cap` steps. When
+ * `target` is met, *found is set. */
+static size_t fan_walk(const rmk_mesh2 *m, rmk_index v, size_t cap, bool *at_boundary,
+                       rmk_index target, bool *found)
+{
+    rmk_index start = m->vtri[v];
+    rmk_index e = start;
+    size_t steps = 0u;
+    *at_boundary = false;
+    do {
+        if (e == target) {
+            *found = true;
+        }
+        steps++;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            *at_boundary = true;
+            break;
+        }
+        if (!edge_live(m, e) || m->tri[e] != v) {
+            break; /* cannot happen once the adjacency checks passed */
+        }
+    } while (e != start && steps < cap);
+    return steps;
+}
+
+int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
+{
+    size_t v;
+    size_t t;
+    size_t k;
+    size_t live_edges = 0u;
+    size_t fan_edges = 0u;
+    size_t dead_v = 0u;
+    size_t dead_t = 0u;
+    size_t ne;
+
+    if (m == NULL || m->xy == NULL || m->h == NULL || m->tri == NULL || m->adj == NULL ||
+        m->vtri == NULL || m->vflag == NULL) {
+        return RMK_E_ARG;
+    }
+    if (m->nv > m->max_vertices || m->nt > m->max_triangles ||
+        (size_t)m->max_triangles > RMK_MESH2_MAX_TRIANGLES) {
+        return report(r, RMK_MF_COUNTS, 0u);
+    }
+    ne = 3u * (size_t)m->nt;
+
+    for (v = 0u; v < (size_t)m->nv; v++) {
+        if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
+            dead_v++;
+            continue;
+        }
+        if (!rmk_isfinite(m->xy[2u * v]) || !rmk_isfinite(m->xy[2u * v + 1u]) ||
+            !rmk_isfinite(m->h[v])) {
+            return report(r, RMK_MF_NONFINITE, v);
+        }
+    }
+
+    for (t = 0u; t < (size_t)m->nt; t++) {
+        const rmk_index *c = &m->tri[3u * t];
+        if (c[0] == RMK_NONE) {
+            dead_t++;
+            continue;
+        }
+        for (k = 0u; k < 3u; k++) {
+            if ((size_t)c[k] >= (size_t)m->nv || !rmk_mesh2_vertex_live(m, c[k])) {
+                return report(r, RMK_MF_VERTEX_INDEX, t);
+            }
+        }
+        if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) {
+            return report(r, RMK_MF_REPEATED, t);
+        }
+        if (!(rmk_tri_area2(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                            &m->xy[2u * (size_t)c[2]]) > RMK_R(0.0))) {
+            return report(r, RMK_MF_ORIENTATION, t);
+        }
+        live_edges += 3u;
+    }
+
+    for (t = 0u; t < (size_t)m->nt; t++) {
+        if (!rmk_mesh2_triangle_live(m, (rmk_index)t)) {
+            continue;
+        }
+        for (k = 0u; k < 3u; k++) {
+            rmk_index e = (rmk_index)(3u * t + k);
+            rmk_index o = m->adj[e];
+            if (o == RMK_NONE) {
+                continue;
+            }
+            if (!edge_live(m, o) || rmk_edge_tri(o) == (rmk_index)t) {
+                return report(r, RMK_MF_ADJ_RANGE, e);
+            }
+            if (m->adj[o] != e) {
+                return report(r, RMK_MF_ADJ_SYMMETRY, e);
+            }
+            if (rmk_edge_org(m, o) != rmk_edge_dest(m, e) || rmk_edge_dest(m, o) != rmk_edge_org(m, e)) {
+                return report(r, RMK_MF_ADJ_VERTICES, e);
+            }
+        }
+    }
+
+    for (v = 0u; v < (size_t)m->nv; v++) {
+        rmk_index e;
+        bool at_boundary;
+        bool unused = false;
+        bool flagged;
+        if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
+            continue;
+        }
+        e = m->vtri[v];
+        if (e == RMK_NONE || !edge_live(m, e) || m->tri[e] != (rmk_index)v) {
+            return report(r, RMK_MF_VTRI, v);
+        }
+        fan_edges += fan_walk(m, (rmk_index)v, ne, &at_boundary, RMK_NONE, &unused);
+        flagged = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+        if (at_boundary && m->adj[e] != RMK_NONE) {
+            return report(r, RMK_MF_VTRI_BOUNDARY, v);
+        }
+        if (at_boundary != flagged) {
+            return report(r, RMK_MF_BOUNDARY_FLAG, v);
+        }
+    }
+    if (fan_edges != live_edges) {
+        /* Some half-edge lies in no walked fan: find the first one. */
+        for (k = 0u; k < ne; k++) {
+            bool found = false;
+            bool at_boundary;
+            rmk_index e = (rmk_index)k;
+            if (!edge_live(m, e)) {
+                continue;
+            }
+            (void)fan_walk(m, m->tri[e], ne, &at_boundary, e, &found);
+            if (!found) {
+                return report(r, RMK_MF_FAN, m->tri[e]);
+            }
+        }
+        return report(r, RMK_MF_FAN, 0u);
+    }
+
+    /* Free lists: every listed slot is dead, and every dead slot is listed.
+     * A dead vertex links the next through vtri, a dead triangle through adj[3t]. */
+    {
+        size_t n = 0u;
+        rmk_index x = m->free_vertex;
+        while (x != RMK_NONE) { /* at most dead_v + 1 steps */
+            if ((size_t)x >= (size_t)m->nv || rmk_mesh2_vertex_live(m, x) || n > dead_v) {
+                return report(r, RMK_MF_FREE_LIST, x);
+            }
+            n++;
+            x = m->vtri[x];
+        }
+        if (n != dead_v) {
+            return report(r, RMK_MF_FREE_LIST, n);
+        }
+    }
+    if (m->free_triangle != RMK_NONE || dead_t != 0u) {
+        size_t n = 0u;
+        rmk_index x = m->free_triangle;
+        while (x != RMK_NONE) { /* at most dead_t + 1 steps */
+            if ((size_t)x >= (size_t)m->nt || rmk_mesh2_triangle_live(m, x) || n > dead_t) {
+                return report(r, RMK_MF_FREE_LIST, x);
+            }
+            n++;
+            x = m->adj[3u * (size_t)x];
+        }
+        if (n != dead_t) {
+            return report(r, RMK_MF_FREE_LIST, n);
+        }
+    }
+    return report(r, RMK_MF_NONE, 0u);
+}
+
+const char *rmk_mesh2_fault_str(rmk_mesh2_fault fault)
+{
+    switch (fault) {
+    case RMK_MF_NONE: return "none";
+    case RMK_MF_COUNTS: return "counts above capacity";
+    case RMK_MF_VERTEX_INDEX: return "triangle names a bad vertex";
+    case RMK_MF_REPEATED: return "triangle repeats a vertex";
+    case RMK_MF_ORIENTATION: return "triangle not counter-clockwise";
+    case RMK_MF_ADJ_RANGE: return "neighbour out of range";
+    case RMK_MF_ADJ_SYMMETRY: return "adjacency not symmetric";
+    case RMK_MF_ADJ_VERTICES: return "neighbours do not share the edge";
+    case RMK_MF_VTRI: return "vertex link does not leave the vertex";
+    case RMK_MF_VTRI_BOUNDARY: return "boundary vertex link not on the boundary";
+    case RMK_MF_FAN: return "triangles at a vertex not one fan";
+    case RMK_MF_BOUNDARY_FLAG: return "boundary flag disagrees with adjacency";
+    case RMK_MF_NONFINITE: return "coordinate or size not finite";
+    case RMK_MF_FREE_LIST: return "free list broken";
+    default: return "unknown fault";
+    }
+}

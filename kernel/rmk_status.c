@@ -1,0 +1,25 @@
+/* rmk_status.c - names of the status codes. */
+#include "rmk_status.h"
+
+const char *rmk_status_str(int status)
+{
+    switch (status) {
+    case RMK_OK: return "RMK_OK";
+    case RMK_E_ARG: return "RMK_E_ARG: NULL pointer or argument out of range";
+    case RMK_E_NOMEM: return "RMK_E_NOMEM: arena too small";
+    case RMK_E_ALIGN: return "RMK_E_ALIGN: buffer misaligned";
+    case RMK_E_CAPACITY: return "RMK_E_CAPACITY: mesh capacity too small or too large";
+    case RMK_E_NONFINITE: return "RMK_E_NONFINITE: NaN or infinite value";
+    case RMK_E_INDEX: return "RMK_E_INDEX: vertex index out of range";
+    case RMK_E_REPEATED: return "RMK_E_REPEATED: triangle repeats a vertex";
+    case RMK_E_DEGENERATE: return "RMK_E_DEGENERATE: zero-area triangle";
+    case RMK_E_NONMANIFOLD: return "RMK_E_NONMANIFOLD: edge shared by more than two triangles";
+    case RMK_E_FOLDED: return "RMK_E_FOLDED: triangles overlap across an edge";
+    case RMK_E_NONMANIFOLD_VERTEX: return "RMK_E_NONMANIFOLD_VERTEX: triangles at a vertex are not one fan";
+    case RMK_E_ISOLATED: return "RMK_E_ISOLATED: vertex in no triangle";
+    case RMK_E_INVALID: return "RMK_E_INVALID: mesh invariant broken";
+    case RMK_E_RANGE: return "RMK_E_RANGE: coordinate too large";
+    case RMK_E_BUDGET: return "RMK_E_BUDGET: work budget spent";
+    default: return "unknown rmk status";
+    }
+}

@@ -1,0 +1,38 @@
+/*
+ * test_main.c - the list of suites; the same on the host and every target.
+ */
+#include "rmk_test.h"
+#include "rmk_config.h"
+
+void suite_arena(rmk_test *t);
+void suite_sqrt(rmk_test *t);
+void suite_mesh2_import(rmk_test *t);
+void suite_mesh2_check(rmk_test *t);
+void suite_quality(rmk_test *t);
+
+int rmk_tests_run(int quick)
+{
+    rmk_test t;
+    t.passed = 0u;
+    t.failed = 0u;
+    t.checks = 0u;
+    t.test_failures = 0u;
+    t.test_name = NULL;
+    t.quick = quick;
+    rmk_test_write("rmk tests: real=" RMK_REAL_NAME ", index=");
+    rmk_test_putu((uint64_t)RMK_INDEX_BITS);
+    rmk_test_write(" bits\n");
+    suite_arena(&t);
+    suite_sqrt(&t);
+    suite_mesh2_import(&t);
+    suite_mesh2_check(&t);
+    suite_quality(&t);
+    rmk_test_write("checks: ");
+    rmk_test_putu(t.checks);
+    rmk_test_write("\n");
+    rmk_test_putu(t.passed);
+    rmk_test_write(" passed, ");
+    rmk_test_putu(t.failed);
+    rmk_test_write(" failed\n");
+    return (int)t.failed;
+}
