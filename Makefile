@@ -37,7 +37,7 @@ cfg_flags_d32 := -DRMK_REAL_DOUBLE=1 -DRMK_INDEX_BITS=32
 cfg_flags_f32 := -DRMK_REAL_DOUBLE=0 -DRMK_INDEX_BITS=32
 cfg_flags_d16 := -DRMK_REAL_DOUBLE=1 -DRMK_INDEX_BITS=16
 
-.PHONY: all host-tests demo check check-host check-asan check-tools size stack \
+.PHONY: all bench host-tests demo check check-host check-asan check-tools size stack \
         freestanding targets check-targets clean help
 
 all: $(BUILD)/host/rmk host-tests
@@ -87,6 +87,18 @@ $(BUILD)/host/test_tools: $(TOOL_OBJS) $(TOOL_LIB_OBJS) \
 	$(CC) $^ -lm -o $@
 
 -include $(patsubst %.c,$(BUILD)/host/tool/obj/%.d,$(KERNEL_SRCS) $(TOOL_SRCS) $(TOOL_TEST_SRCS))
+
+# ---------------------------------------------------------------- benchmarks
+BENCH_SRCS := $(sort $(wildcard bench/*.c))
+BENCH_BINS := $(patsubst bench/%.c,$(BUILD)/host/bench/%,$(BENCH_SRCS))
+
+$(BUILD)/host/bench/%: bench/%.c $(TOOL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) -O2 -g $(COMMON_FLAGS) $(cfg_flags_$(TOOL_CFG)) $(INCLUDES) $(TEST_WARN) $< $(TOOL_OBJS) -lm -o $@
+
+# Each benchmark prints JSON lines on stdout.
+bench: $(BENCH_BINS)
+	@for b in $^; do ./$$b; done
 
 # ---------------------------------------------------------------- checks
 check-host: $(HOST_TEST_BINS)
