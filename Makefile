@@ -17,7 +17,7 @@ CC := gcc
 endif
 
 KERNEL_SRCS := $(sort $(wildcard kernel/*.c)) arena/rmk_arena.c
-TEST_SRCS := tests/harness/rmk_test.c tests/test_main.c tests/fixtures.c \
+TEST_SRCS := tests/harness/rmk_test.c tests/fixtures.c \
              $(sort $(wildcard tests/test_*.c))
 TOOL_SRCS := $(sort $(wildcard tools/*.c))
 TOOL_TEST_SRCS := $(sort $(wildcard tests/tools/*.c))
