@@ -146,7 +146,7 @@ check-targets: $(foreach t,$(TGT_NAMES),$(BUILD)/$(t)/tests.elf) | tgt-tools
 # The kernel compiled alone for cortex-m4f, cortex-m3 and rv32imac must need
 # no symbol from outside itself but the port hooks (and, on soft float,
 # libgcc's arithmetic helpers). See scripts/check-freestanding.sh.
-TGT_FREESTANDING := cortex-m4f cortex-m3 rv32imac
+TGT_FREESTANDING := cortex-m4f cortex-m3 cortex-m7 rv32imac
 freestanding: $(foreach t,$(TGT_FREESTANDING),$(TGT_OSOBJS_$(t))) | tgt-tools
 	@$(if $(strip $(TGT_KSRCS)),,echo "freestanding: KERNEL_SRCS is empty"; exit 1;) \
 	failed=""; \

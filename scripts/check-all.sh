@@ -60,6 +60,7 @@ for c in f16 d32; do
 done
 part tools "$MAKE" -j2 check-tools
 part freestanding "$MAKE" freestanding
+part stack-bound "$MAKE" stack
 part cmake bash scripts/check-cmake.sh
 
 # The four QEMU targets, two at a time (two cores).
