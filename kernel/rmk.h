@@ -12,6 +12,8 @@
 #include "rmk_arena.h"
 #include "rmk_math.h"
 #include "rmk_mesh2.h"
+#include "rmk_predicates.h"
+#include "rmk_sdf.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

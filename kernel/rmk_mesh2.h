@@ -38,13 +38,13 @@
 
 /* Largest triangle capacity: 3*max_t - 1 must stay below RMK_NONE. */
 #define RMK_MESH2_MAX_TRIANGLES ((size_t)(RMK_INDEX_MAX / 3u) - 1u)
-/* Largest |coordinate| import accepts (RMK_E_RANGE beyond): squares of
- * coordinate differences, as the quality and area formulas form them, must
- * not overflow rmk_real: 8 * RMK_MESH2_COORD_MAX^2 < RMK_REAL_MAX. */
+/* Largest |coordinate| import accepts (RMK_E_RANGE beyond): the in-circle
+ * predicate forms fourth powers of coordinate differences, which must not
+ * overflow rmk_real: 2^6 * RMK_MESH2_COORD_MAX^4 < RMK_REAL_MAX. */
 #if RMK_REAL_DOUBLE
-#define RMK_MESH2_COORD_MAX 1e150
+#define RMK_MESH2_COORD_MAX 1e75
 #else
-#define RMK_MESH2_COORD_MAX 1e18f
+#define RMK_MESH2_COORD_MAX 1e9f
 #endif
 /* Largest vertex capacity (RMK_NONE is reserved). */
 #define RMK_MESH2_MAX_VERTICES ((size_t)RMK_INDEX_MAX - 1u)

@@ -10,6 +10,7 @@
  */
 #include "rmk_mesh2.h"
 #include "rmk_math.h"
+#include "rmk_predicates.h"
 
 static int report(rmk_mesh2_check_report *r, rmk_mesh2_fault fault, size_t where)
 {
@@ -98,8 +99,8 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) {
             return report(r, RMK_MF_REPEATED, t);
         }
-        if (!(rmk_tri_area2(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
-                            &m->xy[2u * (size_t)c[2]]) > RMK_R(0.0))) {
+        if (rmk_orient2d(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                         &m->xy[2u * (size_t)c[2]]) <= 0) { /* exact */
             return report(r, RMK_MF_ORIENTATION, t);
         }
         live_edges += 3u;

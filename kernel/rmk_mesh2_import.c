@@ -18,6 +18,7 @@
  */
 #include "rmk_mesh2.h"
 #include "rmk_math.h"
+#include "rmk_predicates.h"
 
 /* Scratch vertex bits. */
 #define SV_USED 0x01u
@@ -147,18 +148,18 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
         rmk_index a = tri[3u * i];
         rmk_index b = tri[3u * i + 1u];
         rmk_index c = tri[3u * i + 2u];
-        rmk_real area2;
+        int turn;
         if ((size_t)a >= nv || (size_t)b >= nv || (size_t)c >= nv) {
             return fail(arena, mark, info, RMK_E_INDEX, i);
         }
         if (a == b || b == c || c == a) {
             return fail(arena, mark, info, RMK_E_REPEATED, i);
         }
-        area2 = rmk_tri_area2(&xy[2u * (size_t)a], &xy[2u * (size_t)b], &xy[2u * (size_t)c]);
-        if (area2 == RMK_R(0.0)) {
+        turn = rmk_orient2d(&xy[2u * (size_t)a], &xy[2u * (size_t)b], &xy[2u * (size_t)c]);
+        if (turn == 0) { /* exactly collinear */
             return fail(arena, mark, info, RMK_E_DEGENERATE, i);
         }
-        if (area2 < RMK_R(0.0)) {
+        if (turn < 0) {
             rmk_index t = b;
             b = c;
             c = t;

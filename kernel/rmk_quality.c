@@ -3,6 +3,7 @@
  */
 #include "rmk_mesh2.h"
 #include "rmk_math.h"
+#include "rmk_predicates.h"
 
 rmk_real rmk_tri_area2(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2)
 {
@@ -68,7 +69,7 @@ int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)
         const rmk_real *p1;
         const rmk_real *p2;
         rmk_real q;
-        rmk_real area2;
+        int turn;
         size_t bin;
         if (c[0] == RMK_NONE) {
             continue;
@@ -76,10 +77,10 @@ int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)
         p0 = &mesh->xy[2u * (size_t)c[0]];
         p1 = &mesh->xy[2u * (size_t)c[1]];
         p2 = &mesh->xy[2u * (size_t)c[2]];
-        area2 = rmk_tri_area2(p0, p1, p2);
-        if (area2 < RMK_R(0.0)) {
+        turn = rmk_orient2d(p0, p1, p2); /* exact sign */
+        if (turn < 0) {
             stats->inverted++;
-        } else if (area2 == RMK_R(0.0)) {
+        } else if (turn == 0) {
             stats->degenerate++;
         }
         for (k = 0u; k < 3u; k++) {

@@ -9,6 +9,7 @@ void suite_sqrt(rmk_test *t);
 void suite_mesh2_import(rmk_test *t);
 void suite_mesh2_check(rmk_test *t);
 void suite_quality(rmk_test *t);
+void suite_predicates(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -27,6 +28,7 @@ int rmk_tests_run(int quick)
     suite_mesh2_import(&t);
     suite_mesh2_check(&t);
     suite_quality(&t);
+    suite_predicates(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

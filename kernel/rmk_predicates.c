@@ -1,0 +1,153 @@
+/*
+ * rmk_predicates.c - exact orientation, certain-or-silent in-circle.
+ *
+ * Error-free transformations (valid for round-to-nearest, no overflow):
+ *   two_sum(a, b)     = x + y exactly, x = fl(a + b)          (Knuth)
+ *   two_product(a, b) = x + y exactly, x = fl(a * b)          (Dekker, with
+ *                       Veltkamp's split by 2^ceil(p/2) + 1)
+ * An expansion is a sum of non-overlapping components in increasing
+ * magnitude; its sign is the sign of its largest non-zero component.
+ * -ffp-contract=off keeps the compiler from fusing the products, which
+ * these identities rely on.
+ */
+#include "rmk_predicates.h"
+#include "rmk_math.h"
+
+#if RMK_REAL_DOUBLE
+#define EPS RMK_R(1.1102230246251565e-16)  /* 2^-53, half an ulp of 1 */
+#define SPLITTER RMK_R(134217729.0)        /* 2^27 + 1 */
+#else
+#define EPS RMK_R(5.9604644775390625e-08)  /* 2^-24 */
+#define SPLITTER RMK_R(4097.0)             /* 2^12 + 1 */
+#endif
+/* Shewchuk's first-stage error bounds. */
+#define CCW_ERRBOUND ((RMK_R(3.0) + RMK_R(16.0) * EPS) * EPS)
+#define ICC_ERRBOUND ((RMK_R(10.0) + RMK_R(96.0) * EPS) * EPS)
+
+static void two_sum(rmk_real a, rmk_real b, rmk_real *x, rmk_real *y)
+{
+    rmk_real s = a + b;
+    rmk_real bv = s - a;
+    rmk_real av = s - bv;
+    *x = s;
+    *y = (a - av) + (b - bv);
+}
+
+static void two_diff(rmk_real a, rmk_real b, rmk_real *x, rmk_real *y)
+{
+    rmk_real d = a - b;
+    rmk_real bv = a - d;
+    rmk_real av = d + bv;
+    *x = d;
+    *y = (a - av) + (bv - b);
+}
+
+static void split(rmk_real a, rmk_real *hi, rmk_real *lo)
+{
+    rmk_real c = SPLITTER * a;
+    rmk_real big = c - a;
+    *hi = c - big;
+    *lo = a - *hi;
+}
+
+static void two_product(rmk_real a, rmk_real b, rmk_real *x, rmk_real *y)
+{
+    rmk_real p = a * b;
+    rmk_real ah, al, bh, bl;
+    split(a, &ah, &al);
+    split(b, &bh, &bl);
+    *x = p;
+    *y = al * bl - (((p - ah * bh) - al * bh) - ah * bl);
+}
+
+/* Adds b to the expansion e[0..n) in place (grow-expansion with zero
+ * elimination); returns the new length, at most n + 1. */
+static unsigned grow(rmk_real *e, unsigned n, rmk_real b)
+{
+    rmk_real q = b;
+    unsigned i;
+    unsigned k = 0u;
+    for (i = 0u; i < n; i++) { /* n iterations */
+        rmk_real hi, lo;
+        two_sum(q, e[i], &hi, &lo);
+        q = hi;
+        if (lo != RMK_R(0.0)) {
+            e[k++] = lo;
+        }
+    }
+    if (q != RMK_R(0.0)) {
+        e[k++] = q;
+    }
+    return k;
+}
+
+/* Sign of the exact value of (a0 + a1)(b0 + b1) - (c0 + c1)(d0 + d1). */
+static int exact_det2(const rmk_real a[2], const rmk_real b[2], const rmk_real c[2],
+                      const rmk_real d[2])
+{
+    rmk_real e[17]; /* 16 product terms, the expansion never exceeds 16 + 1 */
+    unsigned n = 0u;
+    unsigned i;
+    unsigned j;
+    for (i = 0u; i < 2u; i++) {     /* 2 x 2 x 2 products, 2 terms each */
+        for (j = 0u; j < 2u; j++) {
+            rmk_real x, y;
+            two_product(a[i], b[j], &x, &y);
+            n = grow(e, n, y);
+            n = grow(e, n, x);
+            two_product(c[i], d[j], &x, &y);
+            n = grow(e, n, -y);
+            n = grow(e, n, -x);
+        }
+    }
+    if (n == 0u) {
+        return 0;
+    }
+    return e[n - 1u] > RMK_R(0.0) ? 1 : -1;
+}
+
+int rmk_orient2d(const rmk_real *a, const rmk_real *b, const rmk_real *c)
+{
+    rmk_real left = (a[0] - c[0]) * (b[1] - c[1]);
+    rmk_real right = (a[1] - c[1]) * (b[0] - c[0]);
+    rmk_real det = left - right;
+    rmk_real bound = CCW_ERRBOUND * (rmk_abs(left) + rmk_abs(right));
+    rmk_real acx[2], bcy[2], acy[2], bcx[2];
+    if (det > bound) {
+        return 1;
+    }
+    if (-det > bound) {
+        return -1;
+    }
+    /* Exact: (a - c) and (b - c) as two-term expansions. */
+    two_diff(a[0], c[0], &acx[1], &acx[0]);
+    two_diff(b[1], c[1], &bcy[1], &bcy[0]);
+    two_diff(a[1], c[1], &acy[1], &acy[0]);
+    two_diff(b[0], c[0], &bcx[1], &bcx[0]);
+    return exact_det2(acx, bcy, acy, bcx);
+}
+
+int rmk_incircle_certain(const rmk_real *a, const rmk_real *b, const rmk_real *c, const rmk_real *d)
+{
+    rmk_real adx = a[0] - d[0], ady = a[1] - d[1];
+    rmk_real bdx = b[0] - d[0], bdy = b[1] - d[1];
+    rmk_real cdx = c[0] - d[0], cdy = c[1] - d[1];
+    rmk_real bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+    rmk_real cdxady = cdx * ady, adxcdy = adx * cdy;
+    rmk_real adxbdy = adx * bdy, bdxady = bdx * ady;
+    rmk_real alift = adx * adx + ady * ady;
+    rmk_real blift = bdx * bdx + bdy * bdy;
+    rmk_real clift = cdx * cdx + cdy * cdy;
+    rmk_real det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    rmk_real permanent = (rmk_abs(bdxcdy) + rmk_abs(cdxbdy)) * alift +
+                         (rmk_abs(cdxady) + rmk_abs(adxcdy)) * blift +
+                         (rmk_abs(adxbdy) + rmk_abs(bdxady)) * clift;
+    rmk_real bound = ICC_ERRBOUND * permanent;
+    if (det > bound) {
+        return 1;
+    }
+    if (-det > bound) {
+        return -1;
+    }
+    return 0;
+}
