@@ -136,10 +136,76 @@ static int is_vertex_status(int st)
     return st == RMK_E_NONFINITE || st == RMK_E_NONMANIFOLD_VERTEX || st == RMK_E_ISOLATED;
 }
 
+/* Statistics straight from the file's arrays, for a mesh the kernel
+ * refuses (degenerate, folded, non-manifold ...): quality per triangle,
+ * and boundary edges as the undirected edges used exactly once. */
+typedef struct raw_edge { uint32_t lo, hi; } raw_edge;
+
+static int raw_edge_cmp(const void *a, const void *b)
+{
+    const raw_edge *x = (const raw_edge *)a, *y = (const raw_edge *)b;
+    if (x->lo != y->lo) return x->lo < y->lo ? -1 : 1;
+    if (x->hi != y->hi) return x->hi < y->hi ? -1 : 1;
+    return 0;
+}
+
+static int raw_stats(const meshio_mesh *m, rmk_mesh2_stats *st)
+{
+    size_t t, k, i;
+    raw_edge *edges = malloc(3 * m->nt * sizeof *edges);
+    double sum = 0.0;
+    if (edges == NULL) return -1;
+    memset(st, 0, sizeof *st);
+    st->vertices = m->nv;
+    st->triangles = m->nt;
+    for (t = 0; t < m->nt; t++) {
+        const uint32_t *c = &m->tri[3 * t];
+        double q = meshio_tri_quality(&m->xy[2 * c[0]], &m->xy[2 * c[1]], &m->xy[2 * c[2]]);
+        size_t bin = (size_t)(q * 10.0);
+        if (bin >= RMK_QUALITY_BINS) bin = RMK_QUALITY_BINS - 1;
+        st->histogram[bin]++;
+        if (t == 0 || q < (double)st->min_q) st->min_q = (rmk_real)q;
+        sum += q;
+        for (k = 0; k < 3; k++) {
+            uint32_t a = c[k], b = c[(k + 1) % 3];
+            edges[3 * t + k].lo = a < b ? a : b;
+            edges[3 * t + k].hi = a < b ? b : a;
+        }
+    }
+    if (m->nt > 0) st->mean_q = (rmk_real)(sum / (double)m->nt);
+    qsort(edges, 3 * m->nt, sizeof *edges, raw_edge_cmp);
+    for (i = 0; i < 3 * m->nt;) {
+        size_t run = 1;
+        while (i + run < 3 * m->nt && raw_edge_cmp(&edges[i], &edges[i + run]) == 0) run++;
+        if (run == 1) st->boundary_edges++;
+        i += run;
+    }
+    free(edges);
+    return 0;
+}
+
+static void print_quality_json(FILE *out, const char *file, const rmk_mesh2_stats *stats, size_t inverted,
+                               size_t degenerate, size_t reoriented, const char *error)
+{
+    int k;
+    fputs("{\"file\":", out);
+    json_string(out, file);
+    fprintf(out, ",\"valid\":%s", error == NULL ? "true" : "false");
+    if (error != NULL) {
+        fputs(",\"error\":", out);
+        json_string(out, error);
+    }
+    fprintf(out, ",\"vertices\":%zu,\"triangles\":%zu,\"min_q\":%.6f,\"mean_q\":%.6f,\"histogram\":[",
+            stats->vertices, stats->triangles, (double)stats->min_q, (double)stats->mean_q);
+    for (k = 0; k < RMK_QUALITY_BINS; k++) fprintf(out, "%s%zu", k ? "," : "", stats->histogram[k]);
+    fprintf(out, "],\"boundary_edges\":%zu,\"inverted\":%zu,\"degenerate\":%zu,\"reoriented\":%zu}\n",
+            stats->boundary_edges, inverted, degenerate, reoriented);
+}
+
 static int cmd_quality(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     char *pos[1];
-    int npos, rc, st, k, ret = 1;
+    int npos, rc, st, ret = 1;
     meshio_mesh m;
     meshio_error e;
     size_t t, removed, inverted = 0, degenerate = 0, bytes;
@@ -217,6 +283,15 @@ static int cmd_quality(int argc, char **argv, const char *prog, FILE *out, FILE 
             fprintf(err, "rmk: %s: kernel import failed: %s at triangle element %llu (triangle %zu, 0-based)\n",
                     pos[0], rmk_status_str(st), tag, info.index);
         }
+        /* The mesh is invalid, but its quality can still be measured: print
+         * the figures from the raw arrays, flagged invalid, and exit 1. */
+        if (st != RMK_E_NOMEM && st != RMK_E_ARG && st != RMK_E_CAPACITY && raw_stats(&m, &stats) == 0) {
+            char what[160];
+            const char *name = rmk_status_str(st);
+            size_t n = strcspn(name, ":");
+            snprintf(what, sizeof what, "%.*s", (int)n, name);
+            print_quality_json(out, pos[0], &stats, inverted, degenerate, 0u, what);
+        }
         goto done;
     }
     st = rmk_mesh2_stats_compute(&mesh, &stats);
@@ -224,13 +299,7 @@ static int cmd_quality(int argc, char **argv, const char *prog, FILE *out, FILE 
         fprintf(err, "rmk: %s: kernel statistics failed: %s\n", pos[0], rmk_status_str(st));
         goto done;
     }
-    fputs("{\"file\":", out);
-    json_string(out, pos[0]);
-    fprintf(out, ",\"vertices\":%zu,\"triangles\":%zu,\"min_q\":%.6f,\"mean_q\":%.6f,\"histogram\":[",
-            stats.vertices, stats.triangles, (double)stats.min_q, (double)stats.mean_q);
-    for (k = 0; k < RMK_QUALITY_BINS; k++) fprintf(out, "%s%zu", k ? "," : "", stats.histogram[k]);
-    fprintf(out, "],\"boundary_edges\":%zu,\"inverted\":%zu,\"degenerate\":%zu,\"reoriented\":%zu}\n",
-            stats.boundary_edges, inverted, degenerate, info.reoriented);
+    print_quality_json(out, pos[0], &stats, inverted, degenerate, info.reoriented, NULL);
     ret = 0;
 done:
     free(buf);

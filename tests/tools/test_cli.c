@@ -109,7 +109,13 @@ static void test_cli_io_errors(rmk_test *t)
     RMK_CHECK_INT(t, r->rc, 1);
     RMK_CHECK(t, strstr(r->err, "RMK_E_DEGENERATE") != NULL);
     RMK_CHECK(t, strstr(r->err, "triangle 1") != NULL);
-    RMK_CHECK(t, r->out[0] == '\0');
+    /* ... and still measures it from the file's arrays, flagged invalid:
+     * one of the two triangles is flat (q = 0), the other a right
+     * isosceles one (q = 2 sqrt 2 - 2, bin 8), four boundary edges. */
+    RMK_CHECK(t, strstr(r->out, "\"valid\":false,\"error\":\"RMK_E_DEGENERATE\"") != NULL);
+    RMK_CHECK(t, strstr(r->out, "\"degenerate\":1") != NULL);
+    RMK_CHECK(t, strstr(r->out, "\"histogram\":[1,0,0,0,0,0,0,0,1,0]") != NULL);
+    RMK_CHECK(t, strstr(r->out, "\"boundary_edges\":4") != NULL);
 }
 
 /* Minimal JSON field extraction: the number after "key": */
