@@ -122,3 +122,4 @@ clean:
 	rm -rf $(BUILD)
 
 include mk/targets.mk
+include mk/bench.mk
