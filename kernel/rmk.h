@@ -14,6 +14,8 @@
 #include "rmk_mesh2.h"
 #include "rmk_predicates.h"
 #include "rmk_sdf.h"
+#include "rmk_size_geom.h"
+#include "rmk_gradlimit.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

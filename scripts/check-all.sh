@@ -85,6 +85,11 @@ for t in "${targets[@]}"; do
     record "target-$t" "$rc" "$LOGS/target-$t.log" "$secs"
 done
 
+# The same real type gives the same bits everywhere (rmk_test_bits lines).
+part bits-float bash scripts/compare-bits.sh "$LOGS/host-f16.log" "$LOGS/target-cortex-m3.log" \
+    "$LOGS/target-cortex-m4f.log" "$LOGS/target-rv32imac.log"
+part bits-double bash scripts/compare-bits.sh "$LOGS/host-d32.log" "$LOGS/target-cortex-m7.log"
+
 echo
 if [ ${#failed_parts[@]} -ne 0 ]; then
     echo "failed parts: ${failed_parts[*]}"

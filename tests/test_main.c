@@ -10,6 +10,8 @@ void suite_mesh2_import(rmk_test *t);
 void suite_mesh2_check(rmk_test *t);
 void suite_quality(rmk_test *t);
 void suite_predicates(rmk_test *t);
+void suite_size_geom(rmk_test *t);
+void suite_gradlimit(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -29,6 +31,8 @@ int rmk_tests_run(int quick)
     suite_mesh2_check(&t);
     suite_quality(&t);
     suite_predicates(&t);
+    suite_size_geom(&t);
+    suite_gradlimit(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

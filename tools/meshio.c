@@ -26,6 +26,8 @@ void meshio_free(meshio_mesh *m)
     free(m->ttag);
     for (i = 0; i < m->nfields; i++) free(m->fields[i].values);
     free(m->fields);
+    for (i = 0; i < m->nefields; i++) free(m->efields[i].values);
+    free(m->efields);
     meshio_init(m);
 }
 
@@ -101,35 +103,59 @@ int meshio_sol_path(const char *mesh_path, char *out, size_t outsz)
     return 0;
 }
 
-meshio_field *meshio_add_field(meshio_mesh *m, const char *name, int ncomp, const double *values)
+/* Appends a field of n * ncomp values to the list *list of *count fields. */
+static meshio_field *add_field_to(meshio_field **list, size_t *count, size_t n, const char *name, int ncomp,
+                                  const double *values)
 {
     meshio_field *nf, *f;
-    size_t count;
-    if (ncomp <= 0 || (m->nv > 0 && (size_t)ncomp > SIZE_MAX / sizeof(double) / m->nv)) return NULL;
-    count = m->nv * (size_t)ncomp;
-    nf = realloc(m->fields, (m->nfields + 1) * sizeof *nf);
+    size_t nval;
+    if (ncomp <= 0 || (n > 0 && (size_t)ncomp > SIZE_MAX / sizeof(double) / n)) return NULL;
+    nval = n * (size_t)ncomp;
+    nf = realloc(*list, (*count + 1) * sizeof *nf);
     if (nf == NULL) return NULL;
-    m->fields = nf;
-    f = &nf[m->nfields];
+    *list = nf;
+    f = &nf[*count];
     memset(f, 0, sizeof *f);
-    f->values = calloc(count ? count : 1, sizeof(double));
+    f->values = calloc(nval ? nval : 1, sizeof(double));
     if (f->values == NULL) return NULL;
-    if (values != NULL && count > 0) memcpy(f->values, values, count * sizeof(double));
+    if (values != NULL && nval > 0) memcpy(f->values, values, nval * sizeof(double));
     strncpy(f->name, name, MESHIO_NAME_MAX - 1);
     f->name[MESHIO_NAME_MAX - 1] = '\0';
     f->ncomp = ncomp;
-    m->nfields++;
+    (*count)++;
     return f;
+}
+
+static meshio_field *find_field_in(meshio_field *list, size_t count, const char *name)
+{
+    size_t i;
+    for (i = 0; i < count; i++)
+        if (strcmp(list[i].name, name) == 0) return &list[i];
+    return NULL;
+}
+
+meshio_field *meshio_add_field(meshio_mesh *m, const char *name, int ncomp, const double *values)
+{
+    return add_field_to(&m->fields, &m->nfields, m->nv, name, ncomp, values);
 }
 
 meshio_field *meshio_find_field(const meshio_mesh *m, const char *name)
 {
-    size_t i;
-    for (i = 0; i < m->nfields; i++)
-        if (strcmp(m->fields[i].name, name) == 0) return &m->fields[i];
-    return NULL;
+    return find_field_in(m->fields, m->nfields, name);
 }
 
+meshio_field *meshio_add_efield(meshio_mesh *m, const char *name, int ncomp, const double *values)
+{
+    return add_field_to(&m->efields, &m->nefields, m->nt, name, ncomp, values);
+}
+
+meshio_field *meshio_find_efield(const meshio_mesh *m, const char *name)
+{
+    return find_field_in(m->efields, m->nefields, name);
+}
+
+/* Only nodes move: the triangles keep their order and count, so the
+ * per-triangle data (tref, ttag, efields) needs no change. */
 size_t meshio_compact(meshio_mesh *m)
 {
     uint32_t *map;

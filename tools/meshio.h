@@ -40,6 +40,12 @@ typedef struct meshio_mesh {
     /* What the reader skipped (for notes). */
     size_t skipped_points_lines; /* MSH element types 15 and 1 */
     size_t skipped_other;        /* other MSH element types */
+    /* Per-triangle fields: efields[k].values[ncomp * t + c] for triangle t
+     * (MSH $ElementData). Triangles keep their order, so nothing to remap. */
+    size_t nefields;
+    meshio_field *efields;
+    /* $ElementData values given for skipped (non-triangle) elements. */
+    size_t skipped_element_values;
 } meshio_mesh;
 
 typedef struct meshio_error {
@@ -75,6 +81,10 @@ int meshio_write_medit(const char *path, const meshio_mesh *m, meshio_error *err
 int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err);
 int meshio_write_svg(const char *path, const meshio_mesh *m, meshio_error *err);
 
+/* Reads a Medit .sol (SolAtVertices, one value set per mesh vertex) into
+ * new fields of m: the first scalar one named first_name, others "sol2"... */
+int meshio_read_sol(const char *path, meshio_mesh *m, const char *first_name, meshio_error *err);
+
 /* The .sol path beside a .mesh path (same basename). Returns 0, or -1 if
  * out is too small. */
 int meshio_sol_path(const char *mesh_path, char *out, size_t outsz);
@@ -83,6 +93,11 @@ int meshio_sol_path(const char *mesh_path, char *out, size_t outsz);
  * Returns the field or NULL when out of memory. */
 meshio_field *meshio_add_field(meshio_mesh *m, const char *name, int ncomp, const double *values);
 meshio_field *meshio_find_field(const meshio_mesh *m, const char *name);
+
+/* Per-triangle fields: like meshio_add_field / meshio_find_field, with
+ * nt*ncomp values (values[ncomp * t + c]), in their own name space. */
+meshio_field *meshio_add_efield(meshio_mesh *m, const char *name, int ncomp, const double *values);
+meshio_field *meshio_find_efield(const meshio_mesh *m, const char *name);
 
 /* Removes the vertices no triangle uses (and their field values, refs and
  * tags), renumbering the triangles. Returns how many were removed, or

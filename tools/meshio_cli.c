@@ -2,6 +2,7 @@
  * meshio_cli.c - the commands of the host tool `rmk` (see rmk_cli.h).
  */
 #include "rmk_cli.h"
+#include "cli_size.h"
 #include "meshio.h"
 #include "rmk_mesh2.h"
 
@@ -21,6 +22,8 @@ static const char usage_main[] =
     "                   .vtk  (write legacy VTK ASCII)\n"
     "                   .svg  (write a picture coloured by quality)\n"
     "  quality FILE     print the quality statistics of a mesh as one JSON object\n"
+    "  gradlimit IN -g G -o OUT\n"
+    "                   limit the gradient of a node size field to G\n"
     "  help [COMMAND]   show this help, or the help of one command\n"
     "\n"
     "exit status: 0 success, 1 I/O, format or mesh error, 2 usage error\n";
@@ -318,6 +321,7 @@ static const struct {
 } commands[] = {
     {"convert", cmd_convert, usage_convert},
     {"quality", cmd_quality, usage_quality},
+    {"gradlimit", rmk_cmd_gradlimit, rmk_usage_gradlimit},
     {"help", cmd_help, usage_help},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

@@ -7,7 +7,7 @@
  * with its numbers. '#' starts a comment. The .sol beside the .mesh, if
  * present, gives the field "h" (SolAtVertices; scalar type 1; other types
  * become fields "sol2", ...).
- * Write: Dimension 2 .mesh, and a .sol with the first scalar field if any
+ * Write: Dimension 2 .mesh, and a .sol with the field "h" or else the first scalar field if any
  * (without one, a .sol of the same basename is removed).
  */
 #include "meshio.h"
@@ -141,7 +141,7 @@ static int read_mesh_body(meshio_lex *lx, meshio_mesh *m)
     return 0;
 }
 
-static int read_sol(const char *path, meshio_mesh *m, meshio_error *err)
+int meshio_read_sol(const char *path, meshio_mesh *m, const char *first_name, meshio_error *err)
 {
     meshio_lex lx;
     int version = 0, dim = 0, have = 0, got = 0, rc = 0;
@@ -180,7 +180,7 @@ static int read_sol(const char *path, meshio_mesh *m, meshio_error *err)
             if (meshio_lex_check_room(&lx, n, 2u * (size_t)total, "solution count") != 0) { rc = -1; break; }
             for (k = 0; k < ntypes; k++) {
                 char name[MESHIO_NAME_MAX];
-                if (k == 0 && ncomp[0] == 1) snprintf(name, sizeof name, "h");
+                if (k == 0 && ncomp[0] == 1) snprintf(name, sizeof name, "%s", first_name);
                 else snprintf(name, sizeof name, "sol%llu", (unsigned long long)(k + 1));
                 if (meshio_add_field(m, name, ncomp[k], NULL) == NULL) { rc = meshio_lex_fail(&lx, "out of memory"); break; }
             }
@@ -217,7 +217,7 @@ int meshio_read_medit(const char *path, meshio_mesh *m, meshio_error *err)
     meshio_lex_close(&lx);
     if (rc == 0 && meshio_sol_path(path, sol, sizeof sol) == 0 && (f = fopen(sol, "rb")) != NULL) {
         fclose(f);
-        rc = read_sol(sol, m, err);
+        rc = meshio_read_sol(sol, m, "h", err);
     }
     if (rc != 0) meshio_free(m);
     return rc;
@@ -243,8 +243,12 @@ int meshio_write_medit(const char *path, const meshio_mesh *m, meshio_error *err
     bad = ferror(f);
     if (fclose(f) != 0) bad = 1;
     if (bad) return meshio_fail(err, path, 0, "write error");
-    for (k = 0; k < m->nfields; k++)
-        if (m->fields[k].ncomp == 1) { fd = &m->fields[k]; break; }
+    /* The size field: the one named "h" (what gradlimit and sizefield
+     * write), else the first scalar field. */
+    fd = meshio_find_field(m, "h");
+    if (fd != NULL && fd->ncomp != 1) fd = NULL;
+    for (k = 0; k < m->nfields && fd == NULL; k++)
+        if (m->fields[k].ncomp == 1) fd = &m->fields[k];
     if (meshio_sol_path(path, sol, sizeof sol) != 0) return meshio_fail(err, path, 0, "path too long");
     if (fd == NULL) {
         /* No sizes: drop a stale .sol so that the pair stays consistent. */

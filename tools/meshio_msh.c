@@ -1,9 +1,10 @@
 /*
  * meshio_msh.c - Gmsh MSH files: read 2.2 and 4.1 ASCII, write 2.2 ASCII.
  *
- * Kept: nodes (x, y; z ignored), 3-node triangles (element type 2), and
- * $NodeData fields. Points (15) and lines (1) are skipped silently, other
- * element types are skipped and counted. Unknown sections are skipped up to
+ * Kept: nodes (x, y; z ignored), 3-node triangles (element type 2),
+ * $NodeData fields (per node) and $ElementData fields (per triangle; values
+ * of skipped elements are counted and dropped). Points (15) and lines (1)
+ * are skipped silently, other element types are skipped and counted. Unknown sections are skipped up to
  * their $End line. Triangle references: the physical tag (2.2, first tag)
  * or the entity tag of the block (4.1).
  */
@@ -27,6 +28,10 @@ typedef struct msh_reader {
     size_t tri_cap;
     long elements_line;   /* line of the first $Elements, 0 if none */
     int have_nodes;
+    uint64_t nelements;   /* elements announced by $Elements (all types) */
+    uint64_t *skip_tags;  /* tags of the skipped elements (sorted once an $ElementData needs them) */
+    size_t nskip, skip_cap;
+    tagpair *etags;       /* sorted triangle tags, built by the first $ElementData */
 } msh_reader;
 
 #define MAX_TAG ((uint64_t)INT64_MAX)
@@ -244,10 +249,21 @@ static int read_tri_nodes(msh_reader *r, uint64_t etag, int32_t ref)
     return 0;
 }
 
-static void count_skipped(msh_reader *r, long long type)
+/* Counts a skipped element and keeps its tag, so that $ElementData can
+ * tell a skipped element from an undefined one. */
+static int count_skipped(msh_reader *r, long long type, uint64_t tag)
 {
     if (type == 15 || type == 1) r->m->skipped_points_lines++;
     else r->m->skipped_other++;
+    if (r->nskip == r->skip_cap) {
+        size_t cap = r->skip_cap ? 2 * r->skip_cap : 64u;
+        uint64_t *t = realloc(r->skip_tags, cap * sizeof *t);
+        if (t == NULL) return meshio_lex_fail(&r->lx, "out of memory for element tags");
+        r->skip_tags = t;
+        r->skip_cap = cap;
+    }
+    r->skip_tags[r->nskip++] = tag;
+    return 0;
 }
 
 static int read_elements22(msh_reader *r, long start)
@@ -257,6 +273,7 @@ static int read_elements22(msh_reader *r, long start)
     if (meshio_lex_count(lx, "element count", MAX_TAG, &n) != 0) return -1;
     if (meshio_lex_check_room(lx, n, 8, "element count") != 0) return -1;
     if (reserve_tris(r, n) != 0) return -1;
+    r->nelements = n;
     for (i = 0; i < n; i++) {
         uint64_t etag, ntags, k;
         long long type, tg, ref = 0;
@@ -264,7 +281,7 @@ static int read_elements22(msh_reader *r, long start)
         if (meshio_lex_int(lx, "element type", 1, 1000000, &type) != 0) return -1;
         if (meshio_lex_count(lx, "number of element tags", 1000, &ntags) != 0) return -1;
         if (type != 2) {
-            count_skipped(r, type);
+            if (count_skipped(r, type, etag) != 0) return -1;
             meshio_lex_skip_line(lx);
             continue;
         }
@@ -285,6 +302,7 @@ static int read_elements41(msh_reader *r, long start)
     if (meshio_lex_check_room(lx, nblocks, 8, "number of entity blocks") != 0) return -1;
     if (meshio_lex_count(lx, "element count", MAX_TAG, &n) != 0) return -1;
     if (meshio_lex_check_room(lx, n, 4, "element count") != 0) return -1;
+    r->nelements = n;
     if (meshio_lex_count(lx, "minimum element tag", MAX_TAG, &mintag) != 0) return -1;
     if (meshio_lex_count(lx, "maximum element tag", MAX_TAG, &maxtag) != 0) return -1;
     for (b = 0; b < nblocks; b++) {
@@ -302,7 +320,7 @@ static int read_elements41(msh_reader *r, long start)
             uint64_t tag;
             if (meshio_lex_count(lx, "element tag", MAX_TAG, &tag) != 0) return -1;
             if (type != 2) {
-                count_skipped(r, type);
+                if (count_skipped(r, type, tag) != 0) return -1;
                 meshio_lex_skip_line(lx);
                 continue;
             }
@@ -318,10 +336,66 @@ static int read_elements41(msh_reader *r, long start)
     return expect_end(r, "$EndElements", start);
 }
 
-static int read_nodedata(msh_reader *r, long start)
+static int cmp_u64(const void *a, const void *b)
+{
+    const uint64_t *x = a, *y = b;
+    return (*x > *y) - (*x < *y);
+}
+
+/* Sorts the triangle tags and the skipped element tags for the lookups of
+ * $ElementData; every element tag must be unique. */
+static int build_element_index(msh_reader *r)
+{
+    meshio_mesh *m = r->m;
+    size_t i, j;
+    if (r->etags != NULL) return 0;
+    r->etags = malloc((m->nt ? m->nt : 1) * sizeof *r->etags);
+    if (r->etags == NULL) return meshio_lex_fail(&r->lx, "out of memory for element tags");
+    for (i = 0; i < m->nt; i++) {
+        r->etags[i].tag = m->ttag[i];
+        r->etags[i].idx = (uint32_t)i;
+    }
+    qsort(r->etags, m->nt, sizeof *r->etags, cmp_tag);
+    if (r->nskip > 0) qsort(r->skip_tags, r->nskip, sizeof *r->skip_tags, cmp_u64);
+    /* Merge the two sorted lists: a repeated tag anywhere is an error. */
+    for (i = 0, j = 0; i < m->nt || j < r->nskip;) {
+        uint64_t a = i < m->nt ? r->etags[i].tag : UINT64_MAX;
+        uint64_t b = j < r->nskip ? r->skip_tags[j] : UINT64_MAX;
+        uint64_t next;
+        if (i < m->nt && (j >= r->nskip || a <= b)) { next = a; i++; }
+        else { next = b; j++; }
+        if ((i < m->nt && r->etags[i].tag == next) || (j < r->nskip && r->skip_tags[j] == next))
+            return meshio_fail(r->lx.err, r->lx.path, r->elements_line, "duplicate element tag %llu in $Elements",
+                               (unsigned long long)next);
+    }
+    return 0;
+}
+
+static int lookup_element(const msh_reader *r, uint64_t tag, uint32_t *idx)
+{
+    size_t lo = 0, hi = r->m->nt;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (r->etags[mid].tag < tag) lo = mid + 1;
+        else hi = mid;
+    }
+    if (lo < r->m->nt && r->etags[lo].tag == tag) { *idx = r->etags[lo].idx; return 0; }
+    return -1;
+}
+
+static int is_skipped_element(const msh_reader *r, uint64_t tag)
+{
+    return r->nskip > 0 && bsearch(&tag, r->skip_tags, r->nskip, sizeof *r->skip_tags, cmp_u64) != NULL;
+}
+
+/* $NodeData (elem = 0) or $ElementData (elem = 1): string tags (the first is
+ * the name), real tags, integer tags (time step, components, count), then
+ * count lines "tag value...". */
+static int read_data(msh_reader *r, long start, int elem)
 {
     meshio_lex *lx = &r->lx;
     meshio_mesh *m = r->m;
+    const char *sect = elem ? "$ElementData" : "$NodeData";
     uint64_t ns, nr, ni, k, count;
     char name[MESHIO_NAME_MAX] = "";
     char skip[256];
@@ -330,55 +404,74 @@ static int read_nodedata(msh_reader *r, long start)
     meshio_field *f;
     int ncomp;
     long name_line = start;
-    if (!r->have_nodes) return meshio_lex_fail(lx, "$NodeData before $Nodes");
+    if (!elem && !r->have_nodes) return meshio_lex_fail(lx, "$NodeData before $Nodes");
+    if (elem && r->elements_line == 0) return meshio_lex_fail(lx, "$ElementData before $Elements");
     if (meshio_lex_count(lx, "number of string tags", 1000, &ns) != 0) return -1;
     for (k = 0; k < ns; k++) {
         if (meshio_lex_string(lx, "string tag", k == 0 ? name : skip, k == 0 ? sizeof name : sizeof skip) != 0)
             return -1;
         if (k == 0) name_line = lx->tok_line;
     }
-    if (ns == 0) snprintf(name, sizeof name, "field%zu", m->nfields);
+    if (ns == 0) snprintf(name, sizeof name, elem ? "efield%zu" : "field%zu", elem ? m->nefields : m->nfields);
     if (meshio_lex_count(lx, "number of real tags", 1000, &nr) != 0) return -1;
     for (k = 0; k < nr; k++) {
         double d;
         if (meshio_lex_real(lx, "real tag", &d) != 0) return -1;
     }
     if (meshio_lex_count(lx, "number of integer tags", 1000, &ni) != 0) return -1;
-    if (ni < 3) return meshio_lex_fail(lx, "$NodeData needs 3 integer tags (time step, components, count), found %llu",
-                                       (unsigned long long)ni);
+    if (ni < 3) return meshio_lex_fail(lx, "%s needs 3 integer tags (time step, components, count), found %llu",
+                                       sect, (unsigned long long)ni);
     for (k = 0; k < ni; k++) {
         long long v;
         if (meshio_lex_int(lx, "integer tag", -(long long)INT64_MAX, INT64_MAX, &v) != 0) return -1;
         if (k < 3) ints[k] = v;
         if (k == 1 && (v < 1 || v > 64))
-            return meshio_lex_fail(lx, "$NodeData component count %lld out of range [1, 64]", v);
-        if (k == 2 && v < 0) return meshio_lex_fail(lx, "negative $NodeData count %lld", v);
-        if (k == 2 && (uint64_t)v > m->nv)
+            return meshio_lex_fail(lx, "%s component count %lld out of range [1, 64]", sect, v);
+        if (k == 2 && v < 0) return meshio_lex_fail(lx, "negative %s count %lld", sect, v);
+        if (k == 2 && !elem && (uint64_t)v > m->nv)
             return meshio_lex_fail(lx, "$NodeData count %lld exceeds the %zu nodes", v, m->nv);
+        if (k == 2 && elem && (uint64_t)v > r->nelements)
+            return meshio_lex_fail(lx, "$ElementData count %lld exceeds the %llu elements of $Elements", v,
+                                   (unsigned long long)r->nelements);
     }
     ncomp = (int)ints[1];
     count = (uint64_t)ints[2];
-    if (meshio_lex_check_room(lx, count, 2u * (size_t)(ncomp + 1), "$NodeData count") != 0) return -1;
-    f = meshio_find_field(m, name);
+    if (meshio_lex_check_room(lx, count, 2u * (size_t)(ncomp + 1), elem ? "$ElementData count" : "$NodeData count") != 0)
+        return -1;
+    if (elem && build_element_index(r) != 0) return -1;
+    f = elem ? meshio_find_efield(m, name) : meshio_find_field(m, name);
     if (f != NULL && f->ncomp != ncomp)
-        return meshio_fail(lx->err, lx->path, name_line,
-                           "$NodeData '%s' has %d components, an earlier one had %d", name, ncomp, f->ncomp);
+        return meshio_fail(lx->err, lx->path, name_line, "%s '%s' has %d components, an earlier one had %d", sect,
+                           name, ncomp, f->ncomp);
     if (f == NULL) {
-        f = meshio_add_field(m, name, ncomp, NULL);
-        if (f == NULL) return meshio_lex_fail(lx, "out of memory for $NodeData");
+        f = elem ? meshio_add_efield(m, name, ncomp, NULL) : meshio_add_field(m, name, ncomp, NULL);
+        if (f == NULL) return meshio_lex_fail(lx, "out of memory for %s", sect);
     }
     vals = f->values;
     for (k = 0; k < count; k++) {
         uint64_t tag;
         uint32_t idx;
         int c;
-        if (meshio_lex_count(lx, "node tag", MAX_TAG, &tag) != 0) return -1;
-        if (lookup(r, tag, &idx) != 0)
+        if (meshio_lex_count(lx, elem ? "element tag" : "node tag", MAX_TAG, &tag) != 0) return -1;
+        if (elem) {
+            if (lookup_element(r, tag, &idx) != 0) {
+                double d;
+                if (!is_skipped_element(r, tag))
+                    return meshio_lex_fail(lx, "$ElementData references undefined element tag %llu",
+                                           (unsigned long long)tag);
+                for (c = 0; c < ncomp; c++)
+                    if (meshio_lex_real(lx, "element value", &d) != 0) return -1;
+                m->skipped_element_values++;
+                continue;
+            }
+        } else if (lookup(r, tag, &idx) != 0) {
             return meshio_lex_fail(lx, "$NodeData references undefined node tag %llu", (unsigned long long)tag);
+        }
         for (c = 0; c < ncomp; c++)
-            if (meshio_lex_real(lx, "node value", &vals[(size_t)ncomp * idx + (size_t)c]) != 0) return -1;
+            if (meshio_lex_real(lx, elem ? "element value" : "node value", &vals[(size_t)ncomp * idx + (size_t)c]) != 0)
+                return -1;
     }
-    return expect_end(r, "$EndNodeData", start);
+    return expect_end(r, elem ? "$EndElementData" : "$EndNodeData", start);
 }
 
 static int read_all(msh_reader *r)
@@ -407,7 +500,9 @@ static int read_all(msh_reader *r)
             r->elements_line = start;
             rc = r->version == 22 ? read_elements22(r, start) : read_elements41(r, start);
         } else if (strcmp(sect, "$NodeData") == 0) {
-            rc = read_nodedata(r, start);
+            rc = read_data(r, start, 0);
+        } else if (strcmp(sect, "$ElementData") == 0) {
+            rc = read_data(r, start, 1);
         } else if (strncmp(sect, "$End", 4) == 0) {
             return meshio_lex_fail(lx, "'%s' without a matching section start", sect);
         } else {
@@ -436,6 +531,8 @@ int meshio_read_msh(const char *path, meshio_mesh *m, meshio_error *err)
     rc = read_all(&r);
     meshio_lex_close(&r.lx);
     free(r.tags);
+    free(r.etags);
+    free(r.skip_tags);
     if (rc != 0) { meshio_free(m); return -1; }
     /* Shrink the triangle arrays to their use. */
     if (r.tri_cap > m->nt) {
@@ -487,6 +584,19 @@ int meshio_write_msh(const char *path, const meshio_mesh *m, meshio_error *err)
             fputc('\n', f);
         }
         fprintf(f, "$EndNodeData\n");
+    }
+    for (k = 0; k < m->nefields; k++) {
+        const meshio_field *fd = &m->efields[k];
+        fprintf(f, "$ElementData\n1\n");
+        put_name(f, fd->name);
+        fprintf(f, "\n1\n0\n3\n0\n%d\n%zu\n", fd->ncomp, m->nt);
+        for (i = 0; i < m->nt; i++) {
+            int c;
+            fprintf(f, "%zu", i + 1);
+            for (c = 0; c < fd->ncomp; c++) fprintf(f, " %.17g", fd->values[(size_t)fd->ncomp * i + (size_t)c]);
+            fputc('\n', f);
+        }
+        fprintf(f, "$EndElementData\n");
     }
     bad = ferror(f);
     if (fclose(f) != 0) bad = 1;

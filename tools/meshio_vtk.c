@@ -1,6 +1,7 @@
 /*
  * meshio_vtk.c - legacy VTK ASCII output: UNSTRUCTURED_GRID of triangles
- * (cell type 5), POINT_DATA with every node field, CELL_DATA "quality".
+ * (cell type 5), POINT_DATA with every node field, CELL_DATA "quality" and
+ * every element field.
  */
 #include "meshio.h"
 
@@ -16,6 +17,25 @@ static void put_name(FILE *f, const char *name)
         char c = *name;
         fputc((c == ' ' || c == '\t' || c == '"') ? '_' : c, f);
     }
+}
+
+/* One array of n tuples of fd->ncomp values: SCALARS for up to 4
+ * components, otherwise a one-array FIELD. */
+static void put_array(FILE *f, const meshio_field *fd, size_t n)
+{
+    size_t i, c, nc = (size_t)fd->ncomp;
+    if (nc <= 4) {
+        fputs("SCALARS ", f);
+        put_name(f, fd->name);
+        fprintf(f, " double %zu\nLOOKUP_TABLE default\n", nc);
+    } else {
+        fputs("FIELD FieldData 1\n", f);
+        put_name(f, fd->name);
+        fprintf(f, " %zu %zu double\n", nc, n);
+    }
+    for (i = 0; i < n; i++)
+        for (c = 0; c < nc; c++)
+            fprintf(f, "%.17g%c", fd->values[nc * i + c], c + 1 == nc ? '\n' : ' ');
 }
 
 int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err)
@@ -35,28 +55,14 @@ int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err)
     for (i = 0; i < m->nt; i++) fputs("5\n", f);
     if (m->nfields > 0) {
         fprintf(f, "POINT_DATA %zu\n", m->nv);
-        for (k = 0; k < m->nfields; k++) {
-            const meshio_field *fd = &m->fields[k];
-            size_t c, nc = (size_t)fd->ncomp;
-            if (nc <= 4) {
-                fputs("SCALARS ", f);
-                put_name(f, fd->name);
-                fprintf(f, " double %zu\nLOOKUP_TABLE default\n", nc);
-            } else {
-                fputs("FIELD FieldData 1\n", f);
-                put_name(f, fd->name);
-                fprintf(f, " %zu %zu double\n", nc, m->nv);
-            }
-            for (i = 0; i < m->nv; i++)
-                for (c = 0; c < nc; c++)
-                    fprintf(f, "%.17g%c", fd->values[nc * i + c], c + 1 == nc ? '\n' : ' ');
-        }
+        for (k = 0; k < m->nfields; k++) put_array(f, &m->fields[k], m->nv);
     }
     fprintf(f, "CELL_DATA %zu\nSCALARS quality double 1\nLOOKUP_TABLE default\n", m->nt);
     for (i = 0; i < m->nt; i++) {
         const uint32_t *t = &m->tri[3 * i];
         fprintf(f, "%.9g\n", meshio_tri_quality(&m->xy[2 * t[0]], &m->xy[2 * t[1]], &m->xy[2 * t[2]]));
     }
+    for (k = 0; k < m->nefields; k++) put_array(f, &m->efields[k], m->nt);
     bad = ferror(f);
     if (fclose(f) != 0) bad = 1;
     if (bad) return meshio_fail(err, path, 0, "write error");

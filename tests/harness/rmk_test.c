@@ -165,6 +165,15 @@ void rmk_test_run(rmk_test *t, void (*fn)(rmk_test *), const char *name)
     t->test_name = NULL;
 }
 
+void rmk_test_bits(const char *name, uint32_t hash)
+{
+    rmk_test_write("bits ");
+    rmk_test_write(name);
+    rmk_test_write(" ");
+    rmk_test_putx((uint64_t)hash);
+    rmk_test_write("\n");
+}
+
 /* xoshiro128** (Blackman and Vigna), seeded through splitmix32-style mixing. */
 static uint32_t rotl(uint32_t x, unsigned k) { return (x << k) | (x >> (32u - k)); }
 

@@ -54,6 +54,12 @@ int rmk_test_check_near(rmk_test *t, double got, double want, double tol, const 
     rmk_test_check_near((t), (double)(got), (double)(want), (double)(tol), #got " ~ " #want, \
                         __FILE__, __LINE__)
 
+/* Prints "bits NAME 0x..." for a hash of computed results. `make check`
+ * compares these lines between the host and the targets that share a real
+ * type (scripts/compare-bits.sh): the same code must give the same bits
+ * everywhere, without a hand-copied expected value in the test. */
+void rmk_test_bits(const char *name, uint32_t hash);
+
 /* Seeded generator (xoshiro128**-like, 32-bit ops only): the same sequence
  * on every target. */
 typedef struct rmk_rng { uint32_t s[4]; } rmk_rng;

@@ -9,6 +9,8 @@
 
 void suite_tools_formats(rmk_test *t);
 void suite_tools_cli(rmk_test *t);
+void suite_tools_elementdata(rmk_test *t);
+void suite_tools_cli_size(rmk_test *t);
 
 void rmk_test_write(const char *text)
 {
@@ -20,6 +22,8 @@ int main(void)
     rmk_test t = {0u, 0u, 0u, 0u, NULL, 0};
     suite_tools_formats(&t);
     suite_tools_cli(&t);
+    suite_tools_elementdata(&t);
+    suite_tools_cli_size(&t);
     rmk_test_putu(t.passed);
     rmk_test_write(" passed, ");
     rmk_test_putu(t.failed);

@@ -1,0 +1,28 @@
+/*
+ * kmesh.h - a host mesh (meshio) inside an rmk kernel mesh, for the
+ * commands that run kernel algorithms. Host only: the arena buffer is
+ * malloc'ed here, sized by the kernel's own formulas.
+ */
+#ifndef RMK_TOOL_KMESH_H
+#define RMK_TOOL_KMESH_H
+
+#include <stdio.h>
+#include "meshio.h"
+#include "rmk.h"
+
+typedef struct tool_kmesh {
+    void *buffer;     /* the arena's memory (malloc) */
+    rmk_arena arena;  /* the mesh arrays, then `scratch_bytes` for algorithms */
+    rmk_mesh2 mesh;
+    rmk_mesh2_import_info info;
+} tool_kmesh;
+
+/* Imports m (compacted by the caller: no unused nodes) into k with room for
+ * scratch_bytes more in k->arena. On failure prints "rmk: PATH: ..." to err
+ * (with the kernel status and where) and returns the rmk status (< 0), or
+ * RMK_E_NOMEM when malloc fails; k owns nothing then. */
+int tool_kmesh_load(tool_kmesh *k, const meshio_mesh *m, size_t scratch_bytes, const char *path,
+                    FILE *err);
+void tool_kmesh_free(tool_kmesh *k);
+
+#endif
