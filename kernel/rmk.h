@@ -16,6 +16,8 @@
 #include "rmk_sdf.h"
 #include "rmk_size_geom.h"
 #include "rmk_gradlimit.h"
+#include "rmk_elem.h"
+#include "rmk_size_error.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

@@ -20,6 +20,15 @@ const char *rmk_status_str(int status)
     case RMK_E_INVALID: return "RMK_E_INVALID: mesh invariant broken";
     case RMK_E_RANGE: return "RMK_E_RANGE: coordinate too large";
     case RMK_E_BUDGET: return "RMK_E_BUDGET: work budget spent";
+    case RMK_E_REFUSED: return "RMK_E_REFUSED: local operation refused by a rule";
+    case RMK_E_ERROR_ZERO: return "RMK_E_ERROR_ZERO: error indicator is 0";
+    case RMK_E_ERROR_NEGATIVE: return "RMK_E_ERROR_NEGATIVE: error indicator is negative";
+    case RMK_E_ORDER: return "RMK_E_ORDER: convergence order out of range";
+    case RMK_E_HRANGE: return "RMK_E_HRANGE: size range invalid (hmin, hmax or an old size)";
+    case RMK_E_GEOM_PARAM: return "RMK_E_GEOM_PARAM: shape parameter out of range";
+    case RMK_E_GEOM_VERTICES: return "RMK_E_GEOM_VERTICES: too few polygon or polyline vertices";
+    case RMK_E_GEOM_TREE: return "RMK_E_GEOM_TREE: CSG structure invalid or geometry not finished";
+    case RMK_E_GRADIENT: return "RMK_E_GRADIENT: gradient of phi vanishes or is not finite";
     default: return "unknown rmk status";
     }
 }

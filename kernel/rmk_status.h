@@ -24,7 +24,16 @@ typedef enum rmk_status {
     RMK_E_ISOLATED = -12,    /* a vertex belongs to no triangle */
     RMK_E_INVALID = -13,     /* a mesh invariant is broken (see rmk_mesh2_check) */
     RMK_E_RANGE = -14,       /* a coordinate too large for the predicates */
-    RMK_E_BUDGET = -15       /* the work budget ran out (the mesh is valid) */
+    RMK_E_BUDGET = -15,      /* the work budget ran out (the mesh is valid) */
+    RMK_E_REFUSED = -16,     /* a local operation would break a rule (invert, non-manifold, corner, boundary); mesh unchanged */
+    RMK_E_ERROR_ZERO = -17,  /* an error indicator is 0 (floor it, or set eta_floor) */
+    RMK_E_ERROR_NEGATIVE = -18, /* an error indicator is negative */
+    RMK_E_ORDER = -19,       /* convergence order p <= 0 or not finite (or p q <= 2 for a target) */
+    RMK_E_HRANGE = -20,      /* size range: hmin < 0, hmax <= 0, hmin > hmax, or an old size <= 0 */
+    RMK_E_GEOM_PARAM = -21,  /* a shape parameter out of range (size <= 0, empty box, rotation not unit) */
+    RMK_E_GEOM_VERTICES = -22, /* a polygon with < 3 or a polyline with < 2 vertices */
+    RMK_E_GEOM_TREE = -23,   /* CSG structure: an operator lacks operands, not one result, too deep, or not finished */
+    RMK_E_GRADIENT = -24     /* the gradient of phi vanishes or is not finite where a projection needs it */
 } rmk_status;
 
 /* A short English name of a status, for logs ("RMK_E_INDEX: ..."). Never NULL. */

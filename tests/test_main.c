@@ -12,6 +12,8 @@ void suite_quality(rmk_test *t);
 void suite_predicates(rmk_test *t);
 void suite_size_geom(rmk_test *t);
 void suite_gradlimit(rmk_test *t);
+void suite_elem(rmk_test *t);
+void suite_size_error(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -33,6 +35,8 @@ int rmk_tests_run(int quick)
     suite_predicates(&t);
     suite_size_geom(&t);
     suite_gradlimit(&t);
+    suite_elem(&t);
+    suite_size_error(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");
