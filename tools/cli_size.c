@@ -6,6 +6,7 @@
 #include "kmesh.h"
 #include "meshio.h"
 #include "rmk_gradlimit.h"
+#include "rmk_size_error.h"
 
 #include <errno.h>
 #include <math.h>
@@ -182,6 +183,182 @@ done_k:
 done:
     free(h0);
     free(h);
+    meshio_free(&m);
+    return ret;
+}
+
+const char rmk_usage_sizefield[] =
+    "usage: rmk sizefield IN --error FIELD -p P --hmin A --hmax B (--tol T | --target E)\n"
+    "                     [-g G | --hgrad R | --no-limit] [--norm Q] [--grow X] [--shrink Y]\n"
+    "                     [--eta-floor F] [--vertex min|area] -o OUT\n"
+    "\n"
+    "A new size field from an error indicator (rmk_size_from_error,\n"
+    "docs/size_from_error.md): per triangle h_new = h_old (tol / eta)^(1/P), h_old\n"
+    "the side of the equilateral triangle of the same area, the change limited to\n"
+    "x4 larger and /8 smaller per cycle, clamped to [A, B], carried to the nodes\n"
+    "(minimum over the incident triangles, or area-weighted mean), then\n"
+    "gradient-limited (default G = 0.3).\n"
+    "FIELD is an $ElementData field (one value per triangle) or, if there is none\n"
+    "of that name, a $NodeData field (a triangle takes the mean of its nodes).\n"
+    "--tol T gives the error wanted per new element; --target E instead picks tol so\n"
+    "that the predicted total error (root-sum-square, or --norm Q) is E.\n"
+    "OUT gets IN's fields plus \"h0\" (the sizes from the error) and \"h\" (limited);\n"
+    "for a .mesh OUT, h goes to its .sol. Prints one JSON line.\n";
+
+int rmk_cmd_sizefield(int argc, char **argv, const char *prog, FILE *out, FILE *err)
+{
+    const char *in = NULL, *outp = NULL, *field = NULL;
+    double p = -1.0, hmin = -1.0, hmax = -1.0, tol = 0.0, target = 0.0, g = 0.3, hgrad = -1.0;
+    double norm = 2.0, grow = 4.0, shrink = 8.0, floor_ = 0.0;
+    int have_g = 0, no_limit = 0, area_rule = 0;
+    int i, st, ret = 1;
+    meshio_mesh m;
+    meshio_error e;
+    const meshio_field *fe = NULL, *fn = NULL;
+    tool_kmesh k;
+    rmk_real *eta = NULL, *hv = NULL, *hl = NULL;
+    rmk_size_error_params sp;
+    rmk_size_error_report srep;
+    rmk_gradlimit_report grep_;
+    size_t v, n, removed;
+    double t0, t1;
+    (void)prog;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        int has_next = i + 1 < argc;
+        double *num = NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) { fputs(rmk_usage_sizefield, out); return 0; }
+        else if (strcmp(a, "--error") == 0 && has_next) { field = argv[++i]; continue; }
+        else if (strcmp(a, "-o") == 0 && has_next) { outp = argv[++i]; continue; }
+        else if (strcmp(a, "--no-limit") == 0) { no_limit = 1; continue; }
+        else if (strcmp(a, "--vertex") == 0 && has_next) {
+            const char *r = argv[++i];
+            if (strcmp(r, "min") == 0) area_rule = 0;
+            else if (strcmp(r, "area") == 0) area_rule = 1;
+            else return usage(err, rmk_usage_sizefield, "--vertex takes min or area, not", r);
+            continue;
+        }
+        else if (strcmp(a, "-p") == 0) num = &p;
+        else if (strcmp(a, "--hmin") == 0) num = &hmin;
+        else if (strcmp(a, "--hmax") == 0) num = &hmax;
+        else if (strcmp(a, "--tol") == 0) num = &tol;
+        else if (strcmp(a, "--target") == 0) num = &target;
+        else if (strcmp(a, "-g") == 0) { num = &g; have_g = 1; }
+        else if (strcmp(a, "--hgrad") == 0) num = &hgrad;
+        else if (strcmp(a, "--norm") == 0) num = &norm;
+        else if (strcmp(a, "--grow") == 0) num = &grow;
+        else if (strcmp(a, "--shrink") == 0) num = &shrink;
+        else if (strcmp(a, "--eta-floor") == 0) num = &floor_;
+        else if (a[0] == '-') return usage(err, rmk_usage_sizefield, "unknown option", a);
+        else if (in == NULL) { in = a; continue; }
+        else return usage(err, rmk_usage_sizefield, "unexpected argument", a);
+        if (!has_next || !parse_real(argv[i + 1], num))
+            return usage(err, rmk_usage_sizefield, "option needs a number:", a);
+        i++;
+    }
+    if (in == NULL || outp == NULL || field == NULL)
+        return usage(err, rmk_usage_sizefield, "sizefield needs IN, --error FIELD and -o OUT", NULL);
+    if (p <= 0.0) return usage(err, rmk_usage_sizefield, "-p P (the convergence order, > 0) is required", NULL);
+    if (hmin <= 0.0 || hmax < hmin)
+        return usage(err, rmk_usage_sizefield, "--hmin A and --hmax B with 0 < A <= B are required", NULL);
+    if ((tol > 0.0) == (target > 0.0))
+        return usage(err, rmk_usage_sizefield, "give exactly one of --tol T and --target E (> 0)", NULL);
+    if (have_g + (hgrad > 0.0) + no_limit > 1)
+        return usage(err, rmk_usage_sizefield, "give at most one of -g, --hgrad and --no-limit", NULL);
+    if (hgrad > 0.0) {
+        if (hgrad <= 1.0) return usage(err, rmk_usage_sizefield, "--hgrad needs a ratio > 1", NULL);
+        g = log(hgrad);
+    }
+    if (g <= 0.0) return usage(err, rmk_usage_sizefield, "-g needs a number > 0", NULL);
+    if (!meshio_can_read(meshio_format_of(in))) return usage(err, rmk_usage_sizefield, "cannot read", in);
+    if (!meshio_can_write(meshio_format_of(outp))) return usage(err, rmk_usage_sizefield, "cannot write", outp);
+
+    meshio_init(&m);
+    if (meshio_read(in, &m, &e) != 0) {
+        fprintf(err, "rmk: %s\n", e.msg);
+        return 1;
+    }
+    removed = meshio_compact(&m);
+    if (removed == (size_t)-1) { fprintf(err, "rmk: out of memory\n"); goto done; }
+    if (removed > 0) fprintf(err, "rmk: note: %s: removed %zu unused nodes\n", in, removed);
+    fe = meshio_find_efield(&m, field);
+    if (fe == NULL) fn = meshio_find_field(&m, field);
+    if (fe == NULL && fn == NULL) {
+        fprintf(err, "rmk: %s: no element or node field \"%s\"\n", in, field);
+        goto done;
+    }
+    if ((fe != NULL ? fe : fn)->ncomp != 1) {
+        fprintf(err, "rmk: %s: field \"%s\" has %d components, an error indicator needs 1\n", in, field,
+                (fe != NULL ? fe : fn)->ncomp);
+        goto done;
+    }
+    st = tool_kmesh_load(&k, &m, no_limit ? 0u : RMK_GRADLIMIT_SCRATCH_BYTES(m.nv), in, err);
+    if (st != RMK_OK) goto done;
+    n = fe != NULL ? m.nt : m.nv;
+    eta = malloc(n * sizeof *eta);
+    hv = malloc(m.nv * sizeof *hv);
+    hl = malloc(m.nv * sizeof *hl);
+    if (eta == NULL || hv == NULL || hl == NULL) { fprintf(err, "rmk: out of memory\n"); goto done_k; }
+    for (v = 0; v < n; v++) eta[v] = (rmk_real)(fe != NULL ? fe : fn)->values[v];
+    rmk_size_error_params_default(&sp);
+    sp.order = (rmk_real)p;
+    sp.tol = (rmk_real)tol;
+    sp.target = (rmk_real)target;
+    sp.norm = (rmk_real)norm;
+    sp.hmin = (rmk_real)hmin;
+    sp.hmax = (rmk_real)hmax;
+    sp.max_grow = (rmk_real)grow;
+    sp.max_shrink = (rmk_real)shrink;
+    sp.eta_floor = (rmk_real)floor_;
+    sp.vertex_rule = area_rule ? RMK_SIZE_VERTEX_AREA_MEAN : RMK_SIZE_VERTEX_MIN;
+    t0 = seconds();
+    st = fe != NULL ? rmk_size_from_error(&k.mesh, eta, NULL, &sp, NULL, hv, &srep)
+                    : rmk_size_from_vertex_error(&k.mesh, eta, NULL, &sp, NULL, hv, &srep);
+    if (st != RMK_OK) {
+        fprintf(err, "rmk: %s: size from error failed: %s at %s %zu\n", in, rmk_status_str(st),
+                fe != NULL ? "triangle" : "node", srep.index + 1u);
+        goto done_k;
+    }
+    if (no_limit) {
+        for (v = 0; v < m.nv; v++) hl[v] = hv[v];
+        memset(&grep_, 0, sizeof grep_);
+    } else {
+        st = rmk_gradlimit(&k.mesh, &k.arena, (rmk_real)g, hv, hl, &grep_);
+        if (st != RMK_OK) {
+            fprintf(err, "rmk: %s: gradient limiting failed: %s\n", in, rmk_status_str(st));
+            goto done_k;
+        }
+    }
+    t1 = seconds();
+    {
+        static const char *names[2] = { "h0", "h" };
+        int w;
+        for (w = 0; w < 2; w++) {
+            meshio_field *f = meshio_find_field(&m, names[w]);
+            if (f != NULL && f->ncomp != 1) f = NULL;
+            if (f == NULL) f = meshio_add_field(&m, names[w], 1, NULL);
+            if (f == NULL) { fprintf(err, "rmk: out of memory\n"); goto done_k; }
+            for (v = 0; v < m.nv; v++) f->values[v] = (double)(w == 0 ? hv[v] : hl[v]);
+        }
+    }
+    if (meshio_write(outp, &m, &e) != 0) {
+        fprintf(err, "rmk: %s\n", e.msg);
+        goto done_k;
+    }
+    fprintf(out,
+            "{\"command\":\"sizefield\",\"vertices\":%zu,\"triangles\":%zu,\"error_on\":\"%s\","
+            "\"tol\":%.6g,\"predicted\":%.6g,\"target_result\":%d,\"clamped_low\":%zu,"
+            "\"clamped_high\":%zu,\"iterations\":%u,\"g\":%.6g,\"lowered_by_limit\":%zu,\"time_s\":%.6f}\n",
+            m.nv, m.nt, fe != NULL ? "elements" : "nodes", (double)srep.tol, (double)srep.predicted,
+            (int)srep.result, srep.clamped_low, srep.clamped_high, srep.iterations, no_limit ? 0.0 : g,
+            grep_.lowered, t1 - t0);
+    ret = 0;
+done_k:
+    tool_kmesh_free(&k);
+done:
+    free(eta);
+    free(hv);
+    free(hl);
     meshio_free(&m);
     return ret;
 }

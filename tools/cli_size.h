@@ -6,5 +6,7 @@
 
 extern const char rmk_usage_gradlimit[];
 int rmk_cmd_gradlimit(int argc, char **argv, const char *prog, FILE *out, FILE *err);
+extern const char rmk_usage_sizefield[];
+int rmk_cmd_sizefield(int argc, char **argv, const char *prog, FILE *out, FILE *err);
 
 #endif

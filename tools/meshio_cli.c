@@ -24,6 +24,8 @@ static const char usage_main[] =
     "  quality FILE     print the quality statistics of a mesh as one JSON object\n"
     "  gradlimit IN -g G -o OUT\n"
     "                   limit the gradient of a node size field to G\n"
+    "  sizefield IN --error FIELD -p P --hmin A --hmax B --tol T -o OUT\n"
+    "                   a size field from an error indicator, gradient-limited\n"
     "  help [COMMAND]   show this help, or the help of one command\n"
     "\n"
     "exit status: 0 success, 1 I/O, format or mesh error, 2 usage error\n";
@@ -322,6 +324,7 @@ static const struct {
     {"convert", cmd_convert, usage_convert},
     {"quality", cmd_quality, usage_quality},
     {"gradlimit", rmk_cmd_gradlimit, rmk_usage_gradlimit},
+    {"sizefield", rmk_cmd_sizefield, rmk_usage_sizefield},
     {"help", cmd_help, usage_help},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

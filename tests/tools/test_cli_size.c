@@ -20,12 +20,12 @@ typedef struct runv {
 static runv *cliv(const char **args)
 {
     static runv r;
-    char *argv[16];
+    char *argv[32];
     int argc = 0;
     FILE *o = tmpfile(), *e = tmpfile();
     size_t got;
     argv[argc++] = (char *)"rmk";
-    while (args[argc - 1] != NULL && argc < 15) {
+    while (args[argc - 1] != NULL && argc < 31) {
         argv[argc] = (char *)args[argc - 1];
         argc++;
     }
@@ -207,8 +207,116 @@ static void test_gradlimit_reports_bad_input(rmk_test *t)
     RMK_CHECK_INT(t, cliv(badg)->rc, 2);
 }
 
+/* Adds an element field "err" to the point-source mesh file: large near
+ * the middle. Returns 0 on success. */
+static int write_with_error(const char *path, int zero_one)
+{
+    meshio_mesh m;
+    meshio_error e;
+    meshio_field *f;
+    size_t t;
+    int rc;
+    if (write_point_source(path, -1.0) != 0) return -1;
+    meshio_init(&m);
+    if (meshio_read(path, &m, &e) != 0) return -1;
+    f = meshio_add_efield(&m, "err", 1, NULL);
+    if (f == NULL) return -1;
+    for (t = 0; t < m.nt; t++) {
+        const uint32_t *c = &m.tri[3 * t];
+        double cx = (m.xy[2 * c[0]] + m.xy[2 * c[1]] + m.xy[2 * c[2]]) / 3.0 - 0.5;
+        double cy = (m.xy[2 * c[0] + 1] + m.xy[2 * c[1] + 1] + m.xy[2 * c[2] + 1]) / 3.0 - 0.5;
+        f->values[t] = 1e-3 * (1.0 + 50.0 * exp(-40.0 * (cx * cx + cy * cy)));
+    }
+    if (zero_one) f->values[5] = 0.0;
+    rc = meshio_write(path, &m, &e);
+    meshio_free(&m);
+    return rc;
+}
+
+/* h0 at the nodes = min over the incident triangles of
+ * clamp(h_old (tol/eta)^(1/p), h_old/8, 4 h_old, [hmin, hmax]), recomputed
+ * here with libm; with --no-limit h = h0, with the limit h <= h0. */
+static void test_sizefield_equidistributes_then_limits(rmk_test *t)
+{
+    const char *in = tt_tmp("sf_in.msh");
+    const char *o1 = tt_tmp("sf_nolimit.msh");
+    const char *o2 = tt_tmp("sf_limit.msh");
+    const char *a1[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.005", "--hmax", "0.3",
+                         "--tol", "2e-4", "--no-limit", "-o", o1, NULL };
+    const char *a2[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.005", "--hmax", "0.3",
+                         "--tol", "2e-4", "-g", "0.05", "-o", o2, NULL };
+    meshio_mesh m1, m2;
+    meshio_error e;
+    double *want;
+    size_t v, tt, bad = 0, above = 0, lowered = 0;
+    runv *r;
+    if (!RMK_CHECK_INT(t, write_with_error(in, 0), 0)) return;
+    r = cliv(a1);
+    if (!RMK_CHECK_INT(t, r->rc, 0)) fprintf(stdout, "%s", r->err);
+    RMK_CHECK(t, strstr(r->out, "\"error_on\":\"elements\"") != NULL);
+    RMK_CHECK_INT(t, cliv(a2)->rc, 0);
+    meshio_init(&m1);
+    meshio_init(&m2);
+    if (!RMK_CHECK_INT(t, meshio_read(o1, &m1, &e), 0) || !RMK_CHECK_INT(t, meshio_read(o2, &m2, &e), 0)) return;
+    want = malloc(m1.nv * sizeof *want);
+    for (v = 0; v < m1.nv; v++) want[v] = 1e300;
+    for (tt = 0; tt < m1.nt; tt++) {
+        const uint32_t *c = &m1.tri[3 * tt];
+        double area2 = fabs(meshio_tri_area2(&m1.xy[2 * c[0]], &m1.xy[2 * c[1]], &m1.xy[2 * c[2]]));
+        double hold = sqrt(2.0 * area2 / sqrt(3.0)); /* equilateral side of area area2/2 */
+        double eta = meshio_find_efield(&m1, "err")->values[tt];
+        double h = hold * sqrt(2e-4 / eta);
+        int k;
+        if (h > 4.0 * hold) h = 4.0 * hold;
+        if (h < hold / 8.0) h = hold / 8.0;
+        if (h < 0.005) h = 0.005;
+        if (h > 0.3) h = 0.3;
+        for (k = 0; k < 3; k++) if (h < want[c[k]]) want[c[k]] = h;
+    }
+    for (v = 0; v < m1.nv; v++) {
+        double h0 = field_at(&m1, "h0", v);
+        bad += fabs(h0 - want[v]) > 1e-9 * want[v];
+        bad += field_at(&m1, "h", v) != h0;
+        above += field_at(&m2, "h", v) > field_at(&m2, "h0", v);
+        lowered += field_at(&m2, "h", v) < field_at(&m2, "h0", v);
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, above, 0);
+    RMK_CHECK(t, lowered > 0); /* the limit did act on this steep field */
+    free(want);
+    meshio_free(&m1);
+    meshio_free(&m2);
+}
+
+static void test_sizefield_reports_bad_input(rmk_test *t)
+{
+    const char *in = tt_tmp("sf_zero.msh");
+    const char *out = tt_tmp("sf_zero_out.msh");
+    const char *zero[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.01", "--hmax", "0.3",
+                           "--tol", "1e-4", "-o", out, NULL };
+    const char *floor_[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.01", "--hmax", "0.3",
+                             "--tol", "1e-4", "--eta-floor", "1e-9", "-o", out, NULL };
+    const char *notol[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.01", "--hmax", "0.3",
+                            "-o", out, NULL };
+    const char *badh[] = { "sizefield", in, "--error", "err", "-p", "2", "--hmin", "0.5", "--hmax", "0.3",
+                           "--tol", "1e-4", "-o", out, NULL };
+    const char *nop[] = { "sizefield", in, "--error", "err", "--hmin", "0.01", "--hmax", "0.3",
+                          "--tol", "1e-4", "-o", out, NULL };
+    runv *r;
+    if (!RMK_CHECK_INT(t, write_with_error(in, 1), 0)) return;
+    r = cliv(zero);
+    RMK_CHECK_INT(t, r->rc, 1);
+    RMK_CHECK(t, strstr(r->err, "RMK_E_ERROR_ZERO") != NULL && strstr(r->err, "triangle 6") != NULL);
+    RMK_CHECK_INT(t, cliv(floor_)->rc, 0); /* an explicit floor accepts it */
+    RMK_CHECK_INT(t, cliv(notol)->rc, 2);
+    RMK_CHECK_INT(t, cliv(badh)->rc, 2);
+    RMK_CHECK_INT(t, cliv(nop)->rc, 2);
+}
+
 void suite_tools_cli_size(rmk_test *t)
 {
+    RMK_TEST_RUN(t, test_sizefield_equidistributes_then_limits);
+    RMK_TEST_RUN(t, test_sizefield_reports_bad_input);
     RMK_TEST_RUN(t, test_gradlimit_limits_a_point_source_like_brute_force);
     RMK_TEST_RUN(t, test_gradlimit_hgrad_is_mmgs_log_ratio);
     RMK_TEST_RUN(t, test_gradlimit_sol_round_trip_is_idempotent);
