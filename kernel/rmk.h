@@ -18,6 +18,7 @@
 #include "rmk_gradlimit.h"
 #include "rmk_elem.h"
 #include "rmk_size_error.h"
+#include "rmk_ops.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

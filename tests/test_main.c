@@ -14,6 +14,8 @@ void suite_size_geom(rmk_test *t);
 void suite_gradlimit(rmk_test *t);
 void suite_elem(rmk_test *t);
 void suite_size_error(rmk_test *t);
+void suite_ops(rmk_test *t);
+void suite_ops_random(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -37,6 +39,8 @@ int rmk_tests_run(int quick)
     suite_gradlimit(&t);
     suite_elem(&t);
     suite_size_error(&t);
+    suite_ops(&t);
+    suite_ops_random(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

@@ -1,0 +1,102 @@
+/*
+ * rmk_slots.c - free-list slot management shared by the local operators
+ * (see rmk_slots.h), and the names of the operators' reasons.
+ */
+#include "rmk_slots.h"
+
+bool rmk_slots_vertex_available(const rmk_mesh2 *m)
+{
+    return m->free_vertex != RMK_NONE || m->nv < m->max_vertices;
+}
+
+bool rmk_slots_triangles_available(const rmk_mesh2 *m, unsigned k)
+{
+    rmk_index x = m->free_triangle;
+    size_t above = (size_t)m->max_triangles - (size_t)m->nt; /* never-used slots */
+    unsigned listed = 0u;
+    while (x != RMK_NONE && listed < k) { /* at most k <= 2 steps */
+        listed++;
+        x = m->adj[3u * (size_t)x];
+    }
+    return (size_t)listed + above >= (size_t)k;
+}
+
+rmk_index rmk_slots_take_vertex(rmk_mesh2 *m)
+{
+    rmk_index v = m->free_vertex;
+    if (v != RMK_NONE) {
+        m->free_vertex = m->vtri[v];
+    } else {
+        v = m->nv;
+        m->nv = (rmk_index)(m->nv + 1u);
+    }
+    return v;
+}
+
+rmk_index rmk_slots_take_triangle(rmk_mesh2 *m)
+{
+    rmk_index t = m->free_triangle;
+    if (t != RMK_NONE) {
+        m->free_triangle = m->adj[3u * (size_t)t];
+    } else {
+        t = m->nt;
+        m->nt = (rmk_index)(m->nt + 1u);
+    }
+    return t;
+}
+
+void rmk_slots_release_vertex(rmk_mesh2 *m, rmk_index v)
+{
+    m->vflag[v] = (uint8_t)RMK_VF_DELETED;
+    m->vtri[v] = m->free_vertex;
+    m->free_vertex = v;
+}
+
+void rmk_slots_release_triangle(rmk_mesh2 *m, rmk_index t)
+{
+    size_t b = 3u * (size_t)t;
+    m->tri[b] = RMK_NONE;
+    m->tri[b + 1u] = RMK_NONE;
+    m->tri[b + 2u] = RMK_NONE;
+    m->adj[b] = m->free_triangle;
+    m->adj[b + 1u] = RMK_NONE;
+    m->adj[b + 2u] = RMK_NONE;
+    m->free_triangle = t;
+}
+
+bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e)
+{
+    return (size_t)e < 3u * (size_t)m->nt && rmk_mesh2_triangle_live(m, rmk_edge_tri(e));
+}
+
+int rmk_slots_result(rmk_op_why *out, rmk_op_why why, int status)
+{
+    if (out != NULL) {
+        *out = why;
+    }
+    return status;
+}
+
+const char *rmk_op_why_str(rmk_op_why why)
+{
+    switch (why) {
+    case RMK_WHY_NONE: return "done";
+    case RMK_WHY_ARG: return "bad argument";
+    case RMK_WHY_BAD_EDGE: return "half-edge out of range or dead";
+    case RMK_WHY_NO_VERTEX_SLOT: return "no free vertex slot";
+    case RMK_WHY_NO_TRIANGLE_SLOT: return "no free triangle slot";
+    case RMK_WHY_PROJECTION: return "boundary projection failed";
+    case RMK_WHY_INVERTS: return "a triangle would invert or flatten";
+    case RMK_WHY_CORNER: return "would remove a corner";
+    case RMK_WHY_FIXED: return "would remove a fixed vertex";
+    case RMK_WHY_OFF_BOUNDARY: return "boundary vertex would leave the boundary";
+    case RMK_WHY_BOUNDARY_CHORD: return "interior edge joins two boundary vertices";
+    case RMK_WHY_LINK: return "link condition fails";
+    case RMK_WHY_DEGREE: return "vertex degree above RMK_OPS_MAX_DEGREE";
+    case RMK_WHY_BOUNDARY_EDGE: return "boundary edge cannot flip";
+    case RMK_WHY_NOT_CONVEX: return "quad not strictly convex";
+    case RMK_WHY_EDGE_EXISTS: return "flipped edge already exists";
+    case RMK_WHY_NOT_WANTED: return "flip not wanted by the rule";
+    default: return "unknown reason";
+    }
+}

@@ -1,0 +1,40 @@
+/*
+ * rmk_slots.h - internal to the local operators (not part of the API):
+ * taking and releasing vertex and triangle slots through the free lists,
+ * and the checks every operator starts with.
+ *
+ * Free lists (the conventions of rmk_mesh2.h, verified by rmk_mesh2_check):
+ *   - a dead vertex has vflag == RMK_VF_DELETED and links the next free
+ *     vertex through vtri[v]; the list starts at free_vertex;
+ *   - a dead triangle has tri[3t..3t+2] == RMK_NONE and links the next free
+ *     triangle through adj[3t]; the list starts at free_triangle.
+ * Slots are taken from the head of a list (the most recently freed), and
+ * only when the list is empty from nv / nt, which then grow by one.
+ * Every function here is O(1).
+ */
+#ifndef RMK_SLOTS_H
+#define RMK_SLOTS_H
+
+#include <stdbool.h>
+#include "rmk_mesh2.h"
+#include "rmk_ops.h"
+
+/* Is a vertex slot available? */
+bool rmk_slots_vertex_available(const rmk_mesh2 *m);
+/* Are k triangle slots available (k <= 2)? Looks at most k list entries. */
+bool rmk_slots_triangles_available(const rmk_mesh2 *m, unsigned k);
+/* Take a slot; the caller checked availability first and fills the slot
+ * (the vertex's xy, h, vflag, vtri; the triangle's tri and adj). */
+rmk_index rmk_slots_take_vertex(rmk_mesh2 *m);
+rmk_index rmk_slots_take_triangle(rmk_mesh2 *m);
+/* Put a live slot on its free list (marks it dead). */
+void rmk_slots_release_vertex(rmk_mesh2 *m, rmk_index v);
+void rmk_slots_release_triangle(rmk_mesh2 *m, rmk_index t);
+
+/* Is e a half-edge of a live triangle? */
+bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
+
+/* Stores `why` when the pointer is not NULL and returns `status`. */
+int rmk_slots_result(rmk_op_why *out, rmk_op_why why, int status);
+
+#endif /* RMK_SLOTS_H */
