@@ -19,6 +19,9 @@
 #include "rmk_elem.h"
 #include "rmk_size_error.h"
 #include "rmk_ops.h"
+#include "rmk_geom.h"
+#include "rmk_bsdf.h"
+#include "rmk_project.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

@@ -16,6 +16,8 @@ void suite_elem(rmk_test *t);
 void suite_size_error(rmk_test *t);
 void suite_ops(rmk_test *t);
 void suite_ops_random(rmk_test *t);
+void suite_geom(rmk_test *t);
+void suite_bsdf(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -41,6 +43,8 @@ int rmk_tests_run(int quick)
     suite_size_error(&t);
     suite_ops(&t);
     suite_ops_random(&t);
+    suite_geom(&t);
+    suite_bsdf(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

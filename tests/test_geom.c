@@ -1,0 +1,857 @@
+/* test_geom.c - implicit geometry: every primitive against a reference
+ * computed here in double by other means (brute-force segments, crossing
+ * numbers, a densely sampled ellipse), CSG by definition, run-time
+ * parameter changes, distinct builder errors, bounding boxes, sin/cos and
+ * the Newton projection onto phi = 0. */
+#include "fixtures.h"
+#include "rmk_geom.h"
+#include "rmk_project.h"
+
+/* Set to 1 to print the measured errors (docs/geometry.md). */
+#ifndef TG_VERBOSE
+#define TG_VERBOSE 0
+#endif
+
+#define TG_PI 3.14159265358979323846
+
+#if RMK_REAL_DOUBLE
+#define TG_TOL 1e-12 /* per unit of coordinate magnitude */
+#else
+#define TG_TOL 3e-6
+#endif
+
+/* ------------------------------------------------------------ helpers */
+
+static double tg_abs(double x) { return x < 0.0 ? -x : x; }
+
+static double tg_sqrt(double x) /* Newton, for the references only */
+{
+    double r = x > 1.0 ? x : 1.0;
+    int k;
+    if (x <= 0.0) {
+        return 0.0;
+    }
+    for (k = 0; k < 200; k++) {
+        double n = 0.5 * (r + x / r);
+        if (n >= r) {
+            break;
+        }
+        r = n;
+    }
+    return r;
+}
+
+/* sin, cos by their series after reduction to [-pi, pi]. */
+static void tg_sincos(double x, double *s, double *c)
+{
+    double ts;
+    double tc = 1.0;
+    double ss;
+    double cc = 1.0;
+    int k;
+    while (x > TG_PI) {
+        x -= 2.0 * TG_PI;
+    }
+    while (x < -TG_PI) {
+        x += 2.0 * TG_PI;
+    }
+    ts = x;
+    ss = x;
+    for (k = 1; k <= 30; k++) {
+        ts *= -x * x / ((2.0 * k) * (2.0 * k + 1.0));
+        tc *= -x * x / ((2.0 * k - 1.0) * (2.0 * k));
+        ss += ts;
+        cc += tc;
+    }
+    *s = ss;
+    *c = cc;
+}
+
+/* Squared distance from (px, py) to the segment a-b, by projecting onto
+ * the line and clamping. */
+static double tg_seg2(double px, double py, double ax, double ay, double bx, double by)
+{
+    double ex = bx - ax, ey = by - ay;
+    double l2 = ex * ex + ey * ey;
+    double t = l2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / l2 : 0.0;
+    double qx, qy;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    qx = ax + t * ex - px;
+    qy = ay + t * ey - py;
+    return qx * qx + qy * qy;
+}
+
+/* Distance to a closed polygon (closed = 1) or open polyline of n points. */
+static double tg_poly_dist(const double *xy, size_t n, int closed, double px, double py)
+{
+    double best = 1e300;
+    size_t i;
+    size_t m = closed ? n : n - 1u;
+    for (i = 0u; i < m; i++) {
+        size_t j = (i + 1u) % n;
+        double d = tg_seg2(px, py, xy[2 * i], xy[2 * i + 1], xy[2 * j], xy[2 * j + 1]);
+        best = d < best ? d : best;
+    }
+    return tg_sqrt(best);
+}
+
+/* Crossing number with the intersection abscissa by division. */
+static int tg_poly_inside(const double *xy, size_t n, double px, double py)
+{
+    int in = 0;
+    size_t i;
+    for (i = 0u; i < n; i++) {
+        size_t j = (i + 1u) % n;
+        double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j], by = xy[2 * j + 1];
+        if ((ay > py) != (by > py)) {
+            double x = ax + (py - ay) * (bx - ax) / (by - ay);
+            if (px < x) {
+                in = !in;
+            }
+        }
+    }
+    return in;
+}
+
+static double tg_signed_poly(const double *xy, size_t n, double px, double py)
+{
+    double d = tg_poly_dist(xy, n, 1, px, py);
+    return tg_poly_inside(xy, n, px, py) ? -d : d;
+}
+
+/* Signed distance to the ellipse (x/a)^2 + (y/b)^2 = 1: the best of 720
+ * samples, refined by golden-section search over the neighbouring arcs. */
+static double tg_ellipse(double a, double b, double x, double y)
+{
+    const unsigned n = 720u;
+    double dc, ds, c = 1.0, s = 0.0;
+    double best = 1e300;
+    unsigned k, kbest = 0u;
+    double lo, hi, g = 0.5 * (tg_sqrt(5.0) - 1.0);
+    double in = (x / a) * (x / a) + (y / b) * (y / b) - 1.0;
+    tg_sincos(2.0 * TG_PI / n, &ds, &dc);
+    for (k = 0u; k < n; k++) {
+        double ex = a * c - x, ey = b * s - y;
+        double d = ex * ex + ey * ey;
+        double c2 = c * dc - s * ds;
+        if (d < best) {
+            best = d;
+            kbest = k;
+        }
+        s = s * dc + c * ds;
+        c = c2;
+    }
+    lo = 2.0 * TG_PI * ((double)kbest - 1.0) / n;
+    hi = 2.0 * TG_PI * ((double)kbest + 1.0) / n;
+    for (k = 0u; k < 80u; k++) {
+        double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+        double s1, c1, s2, c2, f1, f2;
+        tg_sincos(m1, &s1, &c1);
+        tg_sincos(m2, &s2, &c2);
+        f1 = (a * c1 - x) * (a * c1 - x) + (b * s1 - y) * (b * s1 - y);
+        f2 = (a * c2 - x) * (a * c2 - x) + (b * s2 - y) * (b * s2 - y);
+        if (f1 < f2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+        best = f1 < best ? f1 : best;
+        best = f2 < best ? f2 : best;
+    }
+    best = tg_sqrt(best);
+    return in < 0.0 ? -best : best;
+}
+
+static double tg_uniform(rmk_rng *r, double lo, double hi)
+{
+    return lo + (hi - lo) * rmk_rng_unit(r);
+}
+
+/* A one-node geometry. */
+static rmk_geom_node tg_nodes[2u * RMK_GEOM_MAX_DEPTH + 8u];
+static rmk_geom tg_g;
+
+static rmk_real tg_phi(double x, double y)
+{
+    rmk_real p[2];
+    p[0] = (rmk_real)x;
+    p[1] = (rmk_real)y;
+    return rmk_geom_eval(&tg_g, p);
+}
+
+/* The CASES polygon. */
+static const double tg_cases_poly[20] = {
+    -0.4, -0.5, 0.4, -0.2, 0.4, -0.7, 1.5, -0.4, 0.9, 0.1,
+    1.6, 0.8, 0.5, 0.5, 0.2, 1.0, 0.1, 0.4, -0.7, 0.7 };
+
+static unsigned tg_samples(const rmk_test *t, unsigned full) { return t->quick ? full / 10u : full; }
+
+/* ------------------------------------------------------------ primitives */
+
+static void test_circle_phi_is_distance_to_the_circle(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned i, n = tg_samples(t, 20000u), bad = 0u;
+    double worst = 0.0;
+    rmk_rng_seed(&rng, 1u);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, RMK_R(0.25), RMK_R(-0.5), RMK_R(1.5)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    for (i = 0u; i < n; i++) {
+        double x = (double)(rmk_real)tg_uniform(&rng, -3.0, 3.0);
+        double y = (double)(rmk_real)tg_uniform(&rng, -3.0, 3.0);
+        double dx = x - 0.25, dy = y + 0.5;
+        double want = tg_sqrt(dx * dx + dy * dy) - 1.5;
+        double err = tg_abs((double)tg_phi(x, y) - want);
+        worst = err > worst ? err : worst;
+        bad += err > 4.0 * TG_TOL ? 1u : 0u;
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    if (TG_VERBOSE) { rmk_test_puts("circle max err "); rmk_test_putd(worst * 1e12, 3); rmk_test_puts("e-12\n"); }
+}
+
+/* Axis-aligned and rotated boxes against the distance to their four
+ * edges with a crossing-number sign. */
+static void test_box_phi_matches_distance_to_its_edges(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned pass, i, n = tg_samples(t, 10000u), bad = 0u, inside = 0u;
+    rmk_rng_seed(&rng, 2u);
+    for (pass = 0u; pass < 2u; pass++) {
+        double cx = 0.5, cy = -0.25, hx = 1.0, hy = 0.4;
+        double c = pass ? 0.6 : 1.0, s = pass ? 0.8 : 0.0;
+        double xy[8];
+        const double ux[4] = { -1, 1, 1, -1 }, uy[4] = { -1, -1, 1, 1 };
+        unsigned k;
+        RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+        if (pass == 0u) {
+            RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, RMK_R(-0.5), RMK_R(-0.65), RMK_R(1.5), RMK_R(0.15)), RMK_OK);
+        } else {
+            RMK_CHECK_INT(t, rmk_geom_add_rotated_box(&tg_g, (rmk_real)cx, (rmk_real)cy, (rmk_real)hx,
+                                                      (rmk_real)hy, RMK_R(0.6), RMK_R(0.8)), RMK_OK);
+            c = (double)tg_g.node[0].u.box.c;
+            s = (double)tg_g.node[0].u.box.s;
+        }
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        for (k = 0u; k < 4u; k++) {
+            double lx = ux[k] * hx, ly = uy[k] * hy;
+            xy[2 * k] = cx + c * lx - s * ly;
+            xy[2 * k + 1] = cy + s * lx + c * ly;
+        }
+        for (i = 0u; i < n; i++) {
+            double x = (double)(rmk_real)tg_uniform(&rng, -2.0, 3.0);
+            double y = (double)(rmk_real)tg_uniform(&rng, -2.5, 2.0);
+            double want = tg_signed_poly(xy, 4u, x, y);
+            double got = (double)tg_phi(x, y);
+            bad += tg_abs(got - want) > 8.0 * TG_TOL ? 1u : 0u;
+            inside += got < 0.0 ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK(t, inside > n / 20u);
+}
+
+static void test_polygon_phi_matches_brute_force_distance_and_crossing_sign(rmk_test *t)
+{
+    rmk_real xy[20];
+    double ref[20];
+    rmk_rng rng;
+    unsigned i, n = tg_samples(t, 20000u), bad = 0u, wrong_sign = 0u, inside = 0u, pass;
+    rmk_rng_seed(&rng, 3u);
+    for (pass = 0u; pass < 2u; pass++) { /* both orientations */
+        for (i = 0u; i < 10u; i++) {
+            unsigned k = pass ? 9u - i : i;
+            xy[2 * i] = (rmk_real)tg_cases_poly[2 * k];
+            xy[2 * i + 1] = (rmk_real)tg_cases_poly[2 * k + 1];
+            ref[2 * i] = (double)xy[2 * i];
+            ref[2 * i + 1] = (double)xy[2 * i + 1];
+        }
+        RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, xy, 10u), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        for (i = 0u; i < n; i++) {
+            double x = (double)(rmk_real)tg_uniform(&rng, -1.0, 2.0);
+            double y = (double)(rmk_real)tg_uniform(&rng, -1.0, 1.3);
+            double want = tg_signed_poly(ref, 10u, x, y);
+            double got = (double)tg_phi(x, y);
+            bad += tg_abs(tg_abs(got) - tg_abs(want)) > 4.0 * TG_TOL ? 1u : 0u;
+            if (tg_abs(want) > 16.0 * TG_TOL) {
+                wrong_sign += ((got < 0.0) != (want < 0.0)) ? 1u : 0u;
+            }
+            inside += want < 0.0 ? 1u : 0u;
+        }
+        /* Points exactly on vertices have phi = 0. */
+        for (i = 0u; i < 10u; i++) {
+            bad += tg_phi(ref[2 * i], ref[2 * i + 1]) != RMK_R(0.0) ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, wrong_sign, 0);
+    RMK_CHECK(t, inside > n / 10u && inside < 2u * n - n / 10u);
+}
+
+static void test_capsule_phi_is_polyline_distance_minus_radius(rmk_test *t)
+{
+    static const double pts[8] = { 0.0, 0.0, 1.0, 0.5, 1.5, -0.5, 2.5, -0.4 };
+    rmk_real xy[8];
+    rmk_rng rng;
+    unsigned i, n = tg_samples(t, 10000u), bad = 0u, inside = 0u;
+    rmk_rng_seed(&rng, 4u);
+    for (i = 0u; i < 8u; i++) {
+        xy[i] = (rmk_real)pts[i];
+    }
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_capsule(&tg_g, xy, 4u, RMK_R(0.2)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    for (i = 0u; i < n; i++) {
+        double x = (double)(rmk_real)tg_uniform(&rng, -1.0, 3.5);
+        double y = (double)(rmk_real)tg_uniform(&rng, -1.5, 1.5);
+        double want = tg_poly_dist(pts, 4u, 0, x, y) - 0.2;
+        double got = (double)tg_phi(x, y);
+        bad += tg_abs(got - want) > 4.0 * TG_TOL ? 1u : 0u;
+        inside += got < 0.0 ? 1u : 0u;
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK(t, inside > 0u);
+    /* r = 0: the unsigned distance, zero on the polyline. */
+    tg_g.node[0].u.capsule.r = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_geom_validate(&tg_g, NULL), RMK_OK);
+    RMK_CHECK(t, tg_phi(0.5, 0.25) == RMK_R(0.0) || tg_abs((double)tg_phi(0.5, 0.25)) < 4.0 * TG_TOL);
+    RMK_CHECK(t, tg_phi(0.0, -1.0) > RMK_R(0.99));
+}
+
+static void test_ellipse_phi_matches_a_densely_sampled_ellipse(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned pass, i, n = tg_samples(t, 3000u), bad = 0u, inside = 0u;
+    double worst = 0.0;
+#if RMK_REAL_DOUBLE
+    const double tol = 1e-8;
+#else
+    const double tol = 2e-5;
+#endif
+    rmk_rng_seed(&rng, 5u);
+    for (pass = 0u; pass < 3u; pass++) {
+        /* CASES ellipse x^2/4 + y^2 < 1; a rotated one with a < b; a
+         * nearly circular one. */
+        double cx = pass == 1u ? 0.3 : 0.0, cy = pass == 1u ? -0.2 : 0.0;
+        double a = pass == 0u ? 2.0 : (pass == 1u ? 0.5 : 1.0);
+        double b = pass == 0u ? 1.0 : (pass == 1u ? 1.5 : 0.999);
+        double c, s;
+        RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_ellipse(&tg_g, (rmk_real)cx, (rmk_real)cy, (rmk_real)a,
+                                              (rmk_real)b, pass == 1u ? RMK_R(0.6) : RMK_R(1.0),
+                                              pass == 1u ? RMK_R(0.8) : RMK_R(0.0)), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        a = (double)tg_g.node[0].u.ellipse.a;
+        b = (double)tg_g.node[0].u.ellipse.b;
+        c = (double)tg_g.node[0].u.ellipse.c;
+        s = (double)tg_g.node[0].u.ellipse.s;
+        for (i = 0u; i < n; i++) {
+            double lx, ly, x, y, want, got, err;
+            if (i % 10u == 0u) { /* on an axis: the special cases */
+                lx = (i % 20u == 0u) ? tg_uniform(&rng, -3.0, 3.0) : 0.0;
+                ly = (i % 20u == 0u) ? 0.0 : tg_uniform(&rng, -3.0, 3.0);
+            } else if (i % 3u == 0u) { /* near the boundary */
+                double sn, cs;
+                tg_sincos(tg_uniform(&rng, -TG_PI, TG_PI), &sn, &cs);
+                lx = a * cs * tg_uniform(&rng, 0.95, 1.05);
+                ly = b * sn * tg_uniform(&rng, 0.95, 1.05);
+            } else {
+                lx = tg_uniform(&rng, -3.0, 3.0);
+                ly = tg_uniform(&rng, -3.0, 3.0);
+            }
+            x = (double)(rmk_real)(cx + c * lx - s * ly);
+            y = (double)(rmk_real)(cy + s * lx + c * ly);
+            /* Reference from the rounded point, in the node's frame. */
+            lx = c * (x - (double)(rmk_real)cx) + s * (y - (double)(rmk_real)cy);
+            ly = c * (y - (double)(rmk_real)cy) - s * (x - (double)(rmk_real)cx);
+            want = tg_ellipse(a, b, lx, ly);
+            got = (double)tg_phi(x, y);
+            err = tg_abs(got - want);
+            worst = err > worst ? err : worst;
+            bad += err > tol ? 1u : 0u;
+            inside += got < 0.0 ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK(t, inside > n / 10u);
+    if (TG_VERBOSE) { rmk_test_puts("ellipse max err "); rmk_test_putd(worst * 1e12, 3); rmk_test_puts("e-12\n"); }
+}
+
+/* The airfoil node is DistMesh's function; NACA0012 at chord 1 from the
+ * origin, and a scaled, rotated copy (value scales by the chord). */
+static void test_naca4_is_distmesh_airfoil_function(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned i, n = tg_samples(t, 5000u), bad = 0u;
+    rmk_rng_seed(&rng, 6u);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0), RMK_R(0.12),
+                                        RMK_R(1.0), RMK_R(0.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    for (i = 0u; i < n; i++) {
+        double x = (double)(rmk_real)tg_uniform(&rng, -0.5, 1.5);
+        double y = (double)(rmk_real)tg_uniform(&rng, -0.3, 0.3);
+        double ay = y < 0.0 ? -y : y;
+        double poly = 0.6 * (-0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+        double want = (ay - poly) * (ay - poly) - 0.2969 * 0.2969 * 0.36 * x;
+        bad += tg_abs((double)tg_phi(x, y) - want) > 16.0 * TG_TOL ? 1u : 0u;
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK(t, tg_phi(0.3, 0.0) < RMK_R(0.0));   /* inside the profile */
+    RMK_CHECK(t, tg_phi(0.3, 0.055) < RMK_R(0.0)); /* half thickness 0.06 at 30% */
+    RMK_CHECK(t, tg_phi(0.3, 0.065) > RMK_R(0.0));
+    RMK_CHECK(t, tg_phi(-0.01, 0.0) > RMK_R(0.0)); /* ahead of the leading edge */
+    RMK_CHECK(t, tg_phi(1.01, 0.0) > RMK_R(0.0));  /* behind the trailing edge */
+    /* Chord 2 at 90 degrees from (1, 1): the point 0.6 chords along it. */
+    tg_g.node[0].u.naca4.x0 = RMK_R(1.0);
+    tg_g.node[0].u.naca4.y0 = RMK_R(1.0);
+    tg_g.node[0].u.naca4.chord = RMK_R(2.0);
+    tg_g.node[0].u.naca4.c = RMK_R(0.0);
+    tg_g.node[0].u.naca4.s = RMK_R(1.0);
+    RMK_CHECK_INT(t, rmk_geom_validate(&tg_g, NULL), RMK_OK);
+    {
+        double x = 0.6, ay = 0.02;
+        double poly = 0.6 * (-0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+        double want = 2.0 * ((ay - poly) * (ay - poly) - 0.2969 * 0.2969 * 0.36 * x);
+        RMK_CHECK_NEAR(t, tg_phi(1.04, 2.2), want, 32.0 * TG_TOL);
+    }
+}
+
+/* ------------------------------------------------------------ CSG */
+
+static void test_csg_values_are_min_max_by_definition_and_signs_follow_sets(rmk_test *t)
+{
+    rmk_geom_node box_n[1], disc_n[1];
+    rmk_geom box_g, disc_g;
+    rmk_rng rng;
+    unsigned op, i, n = tg_samples(t, 10000u), bad = 0u, wrong_sign = 0u;
+    rmk_rng_seed(&rng, 7u);
+    /* CASES rect_hole: [-1,1]^2 minus the disc r = 0.5; and union,
+     * intersection of the same two. */
+    RMK_CHECK_INT(t, rmk_geom_init(&box_g, box_n, 1u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&box_g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&box_g, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_init(&disc_g, disc_n, 1u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&disc_g, RMK_R(0.0), RMK_R(0.0), RMK_R(0.5)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&disc_g, NULL), RMK_OK);
+    for (op = 0u; op < 3u; op++) {
+        rmk_geom_kind k = op == 0u ? RMK_GEOM_DIFFERENCE : (op == 1u ? RMK_GEOM_UNION : RMK_GEOM_INTERSECTION);
+        RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 3u), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0)), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(0.5)), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, k), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        for (i = 0u; i < n; i++) {
+            rmk_real p[2];
+            rmk_real a, b, want, got;
+            double x, y, r;
+            int in_box, in_disc, in;
+            p[0] = (rmk_real)tg_uniform(&rng, -1.5, 1.5);
+            p[1] = (rmk_real)tg_uniform(&rng, -1.5, 1.5);
+            a = rmk_geom_eval(&box_g, p);
+            b = rmk_geom_eval(&disc_g, p);
+            want = op == 0u ? rmk_max(a, -b) : (op == 1u ? rmk_min(a, b) : rmk_max(a, b));
+            got = rmk_geom_eval(&tg_g, p);
+            bad += got != want ? 1u : 0u;
+            x = (double)p[0];
+            y = (double)p[1];
+            r = tg_sqrt(x * x + y * y);
+            if (tg_abs(r - 0.5) < 1e-4 || tg_abs(tg_abs(x) - 1.0) < 1e-4 || tg_abs(tg_abs(y) - 1.0) < 1e-4) {
+                continue;
+            }
+            in_box = tg_abs(x) < 1.0 && tg_abs(y) < 1.0;
+            in_disc = r < 0.5;
+            in = op == 0u ? (in_box && !in_disc) : (op == 1u ? (in_box || in_disc) : (in_box && in_disc));
+            wrong_sign += ((got < RMK_R(0.0)) != (in != 0)) ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, wrong_sign, 0);
+    /* Outside the square, the difference is the exact distance to it. */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 3u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(0.5)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_NEAR(t, tg_phi(2.0, 2.0), 1.4142135623730951, 4.0 * TG_TOL);
+    RMK_CHECK_NEAR(t, tg_phi(0.0, 0.0), 0.5, 4.0 * TG_TOL);   /* inside the hole: distance to its rim */
+    RMK_CHECK_NEAR(t, tg_phi(0.75, 0.0), -0.25, 4.0 * TG_TOL); /* in the domain, midway */
+}
+
+/* The NACA case: the disc centre (2, 0) r = 4 minus the airfoil. */
+static void test_csg_naca_domain_has_the_airfoil_as_a_hole(rmk_test *t)
+{
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 3u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, RMK_R(2.0), RMK_R(0.0), RMK_R(4.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0), RMK_R(0.12),
+                                        RMK_R(1.0), RMK_R(0.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK(t, tg_phi(0.3, 0.0) > RMK_R(0.0));  /* in the airfoil: outside the domain */
+    RMK_CHECK(t, tg_phi(0.3, 0.2) < RMK_R(0.0));  /* in the flow */
+    RMK_CHECK(t, tg_phi(-1.0, 0.0) < RMK_R(0.0));
+    RMK_CHECK(t, tg_phi(6.5, 0.0) > RMK_R(0.0));  /* beyond the far-field circle */
+    RMK_CHECK_NEAR(t, tg_phi(6.5, 0.0), 0.5, 4.0 * TG_TOL);
+}
+
+/* ------------------------------------------------------------ run time */
+
+static void test_moving_a_part_changes_phi_without_rebuilding(rmk_test *t)
+{
+    rmk_real poly[6] = { 0, 0, 1, 0, 0, 1 };
+    rmk_real p[2] = { RMK_R(3.0), RMK_R(0.0) };
+    unsigned step;
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 3u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, poly, 3u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_NEAR(t, rmk_geom_eval(&tg_g, p), 2.0, 4.0 * TG_TOL);
+    for (step = 1u; step <= 4u; step++) { /* the circle moves right */
+        tg_g.node[0].u.circle.cx = (rmk_real)(0.5 * step);
+        RMK_CHECK_NEAR(t, rmk_geom_eval(&tg_g, p), 2.0 - 0.5 * step, 4.0 * TG_TOL);
+    }
+    tg_g.node[0].u.circle.r = RMK_R(0.25); /* and shrinks */
+    RMK_CHECK_NEAR(t, rmk_geom_eval(&tg_g, p), 0.75, 4.0 * TG_TOL);
+    /* The polygon's vertex array is the caller's: moving a vertex moves phi. */
+    p[1] = RMK_R(0.1);
+    RMK_CHECK(t, rmk_geom_eval(&tg_g, p) > RMK_R(0.0));
+    poly[2] = RMK_R(4.0);
+    RMK_CHECK_INT(t, rmk_geom_validate(&tg_g, NULL), RMK_OK);
+    RMK_CHECK(t, rmk_geom_eval(&tg_g, p) < RMK_R(0.0)); /* (3, 0.1) is now in the triangle */
+    /* A change that breaks the rules is found by validate. */
+    tg_g.node[0].u.circle.r = RMK_R(-1.0);
+    {
+        size_t bad = 99u;
+        RMK_CHECK_INT(t, rmk_geom_validate(&tg_g, &bad), RMK_E_GEOM_PARAM);
+        RMK_CHECK_INT(t, bad, 0);
+    }
+}
+
+static void test_builder_rejects_each_fault_with_its_own_status(rmk_test *t)
+{
+    static const rmk_real tri3[6] = { 0, 0, 1, 0, 0, 1 };
+    static const rmk_real bowtie[8] = { 0, 0, 1, 1, 1, 0, 0, 1 };
+    static const rmk_real repeated[8] = { 0, 0, 1, 0, 1, 0, 0, 1 };
+    static const rmk_real folded[8] = { 0, 0, 2, 0, 1, 0, 0, 1 }; /* edge runs back on itself */
+    rmk_real nan_pt[6] = { 0, 0, 1, 0, 0, 1 };
+    volatile rmk_real zero = RMK_R(0.0);
+    rmk_real nan = zero / zero;
+    rmk_real inf = RMK_R(1.0) / zero;
+    size_t bad;
+    unsigned k;
+    rmk_sdf sdf;
+    rmk_real box[4];
+    nan_pt[3] = nan;
+    RMK_CHECK_INT(t, rmk_geom_init(NULL, tg_nodes, 4u), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, NULL, 4u), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 0u), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 2u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(NULL, 0, 0, 1), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 0, 0, 0), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 0, 0, -1), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, nan, 0, 1), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 0, 0, inf), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_geom_add_ellipse(&tg_g, 0, 0, 1, 0, 1, 0), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_ellipse(&tg_g, 0, 0, 1, 1, RMK_R(0.7), RMK_R(0.7)), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 1, 0, 0, 1), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 0, 0, 1, nan), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_geom_add_rotated_box(&tg_g, 0, 0, 1, 1, 2, 0), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, NULL, 3u), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, tri3, 2u), RMK_E_GEOM_VERTICES);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, bowtie, 4u), RMK_E_DEGENERATE);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, repeated, 4u), RMK_E_DEGENERATE);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, folded, 4u), RMK_E_DEGENERATE);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, nan_pt, 3u), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_geom_add_capsule(&tg_g, tri3, 1u, 1), RMK_E_GEOM_VERTICES);
+    RMK_CHECK_INT(t, rmk_geom_add_capsule(&tg_g, tri3, 3u, -1), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_capsule(&tg_g, repeated, 3u, 1), RMK_E_DEGENERATE);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tg_g, 0, 0, 1, 0, 1, 0), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tg_g, 0, 0, 0, RMK_R(0.12), 1, 0), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_CIRCLE), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_E_GEOM_TREE); /* no operands */
+    RMK_CHECK_INT(t, (int)tg_g.n, 0); /* every refusal left the geometry as it was */
+    RMK_CHECK_INT(t, rmk_geom_sdf(&tg_g, &sdf), RMK_E_GEOM_TREE);  /* not finished */
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_E_GEOM_TREE);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 0, 0, 1), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_E_GEOM_TREE); /* one operand */
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 1, 0, 1), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 2, 0, 1), RMK_E_CAPACITY);
+    bad = 99u;
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, &bad), RMK_E_GEOM_TREE); /* two values left */
+    RMK_CHECK_INT(t, bad, 2);
+    RMK_CHECK(t, !tg_g.ready);
+    /* Depth: RMK_GEOM_MAX_DEPTH primitives in a row fit, one more not. */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 2u * RMK_GEOM_MAX_DEPTH + 8u), RMK_OK);
+    for (k = 0u; k < RMK_GEOM_MAX_DEPTH; k++) {
+        RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, (rmk_real)k, 0, 1), RMK_OK);
+    }
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 0, 0, 1), RMK_E_GEOM_TREE);
+    for (k = 1u; k < RMK_GEOM_MAX_DEPTH; k++) {
+        RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_OK);
+    }
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    if (!RMK_CHECK_INT(t, rmk_geom_sdf(&tg_g, &sdf), RMK_OK)) {
+        return;
+    }
+    {
+        rmk_real p[2] = { RMK_R(20.0), RMK_R(0.0) };
+        RMK_CHECK(t, sdf.phi(p, sdf.ctx) == rmk_geom_eval(&tg_g, p));
+        RMK_CHECK_NEAR(t, sdf.phi(p, sdf.ctx), 20.0 - 15.0 - 1.0, 4.0 * TG_TOL);
+    }
+    /* A hand-filled array that breaks the stack discipline. */
+    tg_nodes[0].kind = RMK_GEOM_UNION;
+    bad = 99u;
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, &bad), RMK_E_GEOM_TREE);
+    RMK_CHECK_INT(t, bad, 0);
+}
+
+/* ------------------------------------------------------------ boxes */
+
+static void bbox_check(rmk_test *t, rmk_rng *rng, unsigned n, const double *region, int expect_inside)
+{
+    rmk_real box[4];
+    unsigned i, outside_box = 0u, inside = 0u;
+    if (!RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK)) {
+        return;
+    }
+    for (i = 0u; i < n; i++) {
+        rmk_real p[2];
+        p[0] = (rmk_real)tg_uniform(rng, region[0], region[2]);
+        p[1] = (rmk_real)tg_uniform(rng, region[1], region[3]);
+        if (rmk_geom_eval(&tg_g, p) < RMK_R(0.0)) {
+            inside++;
+            outside_box += (p[0] < box[0] || p[0] > box[2] || p[1] < box[1] || p[1] > box[3]) ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, outside_box, 0);
+    RMK_CHECK(t, expect_inside ? inside > 0u : inside == 0u);
+}
+
+static void test_bbox_contains_every_cases_domain(rmk_test *t)
+{
+    static const double region[4] = { -7.0, -7.0, 9.0, 7.0 };
+    rmk_real poly[20];
+    rmk_real seg[4] = { RMK_R(0.3), RMK_R(0.7), RMK_R(0.7), RMK_R(0.5) };
+    rmk_real box[4];
+    rmk_rng rng;
+    unsigned i, n = tg_samples(t, 20000u);
+    rmk_rng_seed(&rng, 8u);
+    for (i = 0u; i < 20u; i++) {
+        poly[i] = (rmk_real)tg_cases_poly[i];
+    }
+    /* circle */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_circle(&tg_g, 0, 0, 1);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+    RMK_CHECK(t, box[0] == RMK_R(-1.0) && box[1] == RMK_R(-1.0) && box[2] == RMK_R(1.0) && box[3] == RMK_R(1.0));
+    /* rect_hole: difference keeps the square's box */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_box(&tg_g, -1, -1, 1, 1);
+    rmk_geom_add_circle(&tg_g, 0, 0, RMK_R(0.5));
+    rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+    RMK_CHECK(t, box[0] == RMK_R(-1.0) && box[3] == RMK_R(1.0));
+    /* polygon */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_polygon(&tg_g, poly, 10u);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+    RMK_CHECK(t, box[0] == poly[18] && box[2] == poly[10] && box[1] == poly[5] && box[3] == poly[15]);
+    /* ellipse, rotated */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_ellipse(&tg_g, RMK_R(0.5), 0, 2, 1, RMK_R(0.6), RMK_R(0.8));
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+    /* half-width sqrt(a^2 c^2 + b^2 s^2) = sqrt(1.44 + 0.64) */
+    RMK_CHECK_NEAR(t, box[2] - 0.5, 1.4422205101855958, 4.0 * TG_TOL);
+    /* unit square with the size source capsule in union */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_box(&tg_g, 0, 0, 1, 1);
+    rmk_geom_add_capsule(&tg_g, seg, 2u, RMK_R(0.05));
+    rmk_geom_add_op(&tg_g, RMK_GEOM_UNION);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    /* naca: disc minus airfoil, and the airfoil alone (rotated 30 deg) */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_circle(&tg_g, 2, 0, 4);
+    rmk_geom_add_naca4(&tg_g, 0, 0, 1, RMK_R(0.12), 1, 0);
+    rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 1);
+    {
+        static const double near_foil[4] = { -0.5, -1.0, 1.5, 1.5 };
+        rmk_real s, c;
+        RMK_CHECK_INT(t, rmk_geom_sincos(RMK_R(0.5235987755982988), &s, &c), RMK_OK);
+        rmk_geom_init(&tg_g, tg_nodes, 8u);
+        rmk_geom_add_naca4(&tg_g, 0, 0, 1, RMK_R(0.12), c, s);
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        bbox_check(t, &rng, 4u * n, near_foil, 1);
+    }
+    /* disjoint intersection: empty box, empty domain */
+    rmk_geom_init(&tg_g, tg_nodes, 8u);
+    rmk_geom_add_circle(&tg_g, 0, 0, 1);
+    rmk_geom_add_circle(&tg_g, 5, 0, 1);
+    rmk_geom_add_op(&tg_g, RMK_GEOM_INTERSECTION);
+    rmk_geom_finish(&tg_g, NULL);
+    bbox_check(t, &rng, n, region, 0);
+    RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+    RMK_CHECK(t, box[0] > box[2]);
+}
+
+/* ------------------------------------------------------------ sin, cos */
+
+static void test_sincos_is_accurate_and_periodic(rmk_test *t)
+{
+    rmk_rng rng;
+    rmk_real s, c;
+    unsigned i, n = tg_samples(t, 20000u), bad = 0u;
+    double worst = 0.0;
+#if RMK_REAL_DOUBLE
+    const double tol = 1e-15;
+#else
+    const double tol = 2.4e-7;
+#endif
+    rmk_rng_seed(&rng, 9u);
+    for (i = 0u; i < n; i++) {
+        double x = (double)(rmk_real)tg_uniform(&rng, -7.0, 7.0);
+        double ws, wc, e;
+        if (!RMK_CHECK_INT(t, rmk_geom_sincos((rmk_real)x, &s, &c), RMK_OK)) {
+            return;
+        }
+        tg_sincos(x, &ws, &wc);
+        e = tg_abs((double)s - ws);
+        e = tg_abs((double)c - wc) > e ? tg_abs((double)c - wc) : e;
+        worst = e > worst ? e : worst;
+        bad += e > tol ? 1u : 0u;
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, rmk_geom_sincos(RMK_R(0.0), &s, &c), RMK_OK);
+    RMK_CHECK(t, s == RMK_R(0.0) && c == RMK_R(1.0));
+    RMK_CHECK_INT(t, rmk_geom_sincos((rmk_real)(TG_PI / 6.0), &s, &c), RMK_OK);
+    RMK_CHECK_NEAR(t, s, 0.5, tol);
+    RMK_CHECK_INT(t, rmk_geom_sincos(RMK_R(1000.0), &s, &c), RMK_OK);
+    RMK_CHECK_NEAR(t, s, 0.82687954053200256, 600.0 * tol); /* sin 1000: reduction error grows with |x| */
+    RMK_CHECK_INT(t, rmk_geom_sincos(RMK_R(2000.0), &s, &c), RMK_E_RANGE);
+    RMK_CHECK_INT(t, rmk_geom_sincos(RMK_R(1.0), NULL, &c), RMK_E_ARG);
+    if (TG_VERBOSE) { rmk_test_puts("sincos max err "); rmk_test_putd(worst * 1e17, 3); rmk_test_puts("e-17\n"); }
+}
+
+/* ------------------------------------------------------------ projection */
+
+static rmk_real tg_flat(const rmk_real p[2], void *ctx) { (void)p; (void)ctx; return RMK_R(1.0); }
+static rmk_real tg_nan(const rmk_real p[2], void *ctx)
+{
+    volatile rmk_real z = RMK_R(0.0);
+    (void)ctx;
+    return p[0] > RMK_R(0.5) ? z / z : p[0] - RMK_R(1.0);
+}
+
+static void test_project_point_lands_on_the_boundary_in_few_steps(rmk_test *t)
+{
+    rmk_rng rng;
+    rmk_sdf sdf;
+    rmk_project_params prm;
+    unsigned pass, i, n = tg_samples(t, 2000u), failed = 0u, max_steps[3] = { 0, 0, 0 };
+#if RMK_REAL_DOUBLE
+    const rmk_real tol = RMK_R(1e-12);
+#else
+    const rmk_real tol = RMK_R(2e-6);
+#endif
+    rmk_rng_seed(&rng, 10u);
+    prm.h = RMK_R(0.1);
+    prm.tol = tol;
+    prm.max_iter = 6u;
+    for (pass = 0u; pass < 3u; pass++) { /* circle, CASES ellipse, NACA0012 */
+        rmk_geom_init(&tg_g, tg_nodes, 2u);
+        if (pass == 0u) {
+            rmk_geom_add_circle(&tg_g, RMK_R(0.5), RMK_R(0.25), RMK_R(1.0));
+        } else if (pass == 1u) {
+            rmk_geom_add_ellipse(&tg_g, 0, 0, 2, 1, 1, 0);
+        } else {
+            rmk_geom_add_naca4(&tg_g, 0, 0, 1, RMK_R(0.12), 1, 0);
+        }
+        rmk_geom_finish(&tg_g, NULL);
+        rmk_geom_sdf(&tg_g, &sdf);
+        for (i = 0u; i < n; i++) {
+            double sn, cs, r = tg_uniform(&rng, 0.8, 1.2);
+            rmk_real p[2], q[2];
+            rmk_project_result res;
+            tg_sincos(tg_uniform(&rng, -TG_PI, TG_PI), &sn, &cs);
+            if (pass == 0u) {
+                p[0] = (rmk_real)(0.5 + r * cs);
+                p[1] = (rmk_real)(0.25 + r * sn);
+            } else if (pass == 1u) {
+                p[0] = (rmk_real)(2.0 * r * cs);
+                p[1] = (rmk_real)(r * sn);
+            } else { /* off the profile by up to 1% of the chord */
+                double x = tg_uniform(&rng, 0.05, 0.95);
+                double yt = 0.6 * (0.2969 * tg_sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+                p[0] = (rmk_real)x;
+                p[1] = (rmk_real)((sn < 0.0 ? -1.0 : 1.0) * (yt + tg_uniform(&rng, -0.01, 0.01)));
+            }
+            if (rmk_project_point(&sdf, p, &prm, q, &res) != RMK_OK || !res.converged) {
+                failed++;
+                continue;
+            }
+            max_steps[pass] = res.steps > max_steps[pass] ? res.steps : max_steps[pass];
+            failed += rmk_abs(rmk_geom_eval(&tg_g, q)) > tol ? 1u : 0u;
+        }
+    }
+    RMK_CHECK_INT(t, failed, 0);
+    RMK_CHECK(t, max_steps[0] <= 2u); /* exact distance: one step up to the difference error */
+    RMK_CHECK(t, max_steps[1] <= 3u);
+    RMK_CHECK(t, max_steps[2] <= 6u);
+    if (TG_VERBOSE) {
+        rmk_test_puts("projection steps circle/ellipse/naca: ");
+        rmk_test_putu(max_steps[0]); rmk_test_puts(" "); rmk_test_putu(max_steps[1]);
+        rmk_test_puts(" "); rmk_test_putu(max_steps[2]); rmk_test_puts("\n");
+    }
+}
+
+static void test_project_point_refuses_bad_input_and_leaves_output(rmk_test *t)
+{
+    rmk_sdf flat = { tg_flat, NULL }, nanf = { tg_nan, NULL }, none = { NULL, NULL };
+    rmk_project_params prm = { RMK_R(0.1), RMK_R(1e-6), 4u };
+    rmk_real p[2] = { RMK_R(0.25), RMK_R(0.0) };
+    rmk_real q[2] = { RMK_R(7.0), RMK_R(7.0) };
+    RMK_CHECK_INT(t, rmk_project_point(&flat, p, &prm, q, NULL), RMK_E_GRADIENT);
+    RMK_CHECK_INT(t, rmk_project_point(&nanf, p, &prm, q, NULL), RMK_E_NONFINITE); /* steps to x = 1 */
+    p[0] = RMK_R(0.75);
+    RMK_CHECK_INT(t, rmk_project_point(&nanf, p, &prm, q, NULL), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_project_point(&none, p, &prm, q, NULL), RMK_E_ARG);
+    prm.max_iter = 0u;
+    RMK_CHECK_INT(t, rmk_project_point(&flat, p, &prm, q, NULL), RMK_E_ARG);
+    prm.max_iter = RMK_PROJECT_MAX_ITER + 1u;
+    RMK_CHECK_INT(t, rmk_project_point(&flat, p, &prm, q, NULL), RMK_E_ARG);
+    prm.max_iter = 4u;
+    prm.h = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_project_point(&flat, p, &prm, q, NULL), RMK_E_ARG);
+    RMK_CHECK(t, q[0] == RMK_R(7.0) && q[1] == RMK_R(7.0));
+}
+
+void suite_geom(rmk_test *t)
+{
+    RMK_TEST_RUN(t, test_circle_phi_is_distance_to_the_circle);
+    RMK_TEST_RUN(t, test_box_phi_matches_distance_to_its_edges);
+    RMK_TEST_RUN(t, test_polygon_phi_matches_brute_force_distance_and_crossing_sign);
+    RMK_TEST_RUN(t, test_capsule_phi_is_polyline_distance_minus_radius);
+    RMK_TEST_RUN(t, test_ellipse_phi_matches_a_densely_sampled_ellipse);
+    RMK_TEST_RUN(t, test_naca4_is_distmesh_airfoil_function);
+    RMK_TEST_RUN(t, test_csg_values_are_min_max_by_definition_and_signs_follow_sets);
+    RMK_TEST_RUN(t, test_csg_naca_domain_has_the_airfoil_as_a_hole);
+    RMK_TEST_RUN(t, test_moving_a_part_changes_phi_without_rebuilding);
+    RMK_TEST_RUN(t, test_builder_rejects_each_fault_with_its_own_status);
+    RMK_TEST_RUN(t, test_bbox_contains_every_cases_domain);
+    RMK_TEST_RUN(t, test_sincos_is_accurate_and_periodic);
+    RMK_TEST_RUN(t, test_project_point_lands_on_the_boundary_in_few_steps);
+    RMK_TEST_RUN(t, test_project_point_refuses_bad_input_and_leaves_output);
+}
