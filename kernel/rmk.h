@@ -22,6 +22,7 @@
 #include "rmk_geom.h"
 #include "rmk_bsdf.h"
 #include "rmk_project.h"
+#include "rmk_density.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

@@ -18,6 +18,7 @@ void suite_ops(rmk_test *t);
 void suite_ops_random(rmk_test *t);
 void suite_geom(rmk_test *t);
 void suite_bsdf(rmk_test *t);
+void suite_density(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -45,6 +46,7 @@ int rmk_tests_run(int quick)
     suite_ops_random(&t);
     suite_geom(&t);
     suite_bsdf(&t);
+    suite_density(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");
