@@ -23,6 +23,9 @@
 #include "rmk_bsdf.h"
 #include "rmk_project.h"
 #include "rmk_density.h"
+#include "rmk_smooth.h"
+#include "rmk_remesh.h"
+#include "rmk_generate.h"
 
 #define RMK_VERSION_MAJOR 0
 #define RMK_VERSION_MINOR 1

@@ -19,6 +19,8 @@ void suite_ops_random(rmk_test *t);
 void suite_geom(rmk_test *t);
 void suite_bsdf(rmk_test *t);
 void suite_density(rmk_test *t);
+void suite_smooth(rmk_test *t);
+void suite_remesh(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -47,6 +49,8 @@ int rmk_tests_run(int quick)
     suite_geom(&t);
     suite_bsdf(&t);
     suite_density(&t);
+    suite_smooth(&t);
+    suite_remesh(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

@@ -1,0 +1,537 @@
+/* rmk_generate.c - a mesh from nothing (see rmk_generate.h). */
+#include "rmk_generate.h"
+#include "rmk_math.h"
+#include "rmk_predicates.h"
+
+#define R0 RMK_R(0.0)
+#define SQRT3_2 RMK_R(0.86602540378443864676)
+#define NO_TRI ((size_t)-1)
+#ifndef RMK_GENERATE_VLIM
+#define RMK_GENERATE_VLIM RMK_R(1e-3)
+#endif
+
+/* The lattice: nx points per row, ny rows; point (j, i) at
+ * (ox + (i + (j odd ? 1/2 : 0)) s, oy + j s sqrt(3)/2). Row pair j (rows j
+ * and j + 1) has 2 (nx - 1) triangles: "up" d = 0 and "down" d = 1 for
+ * each i < nx - 1, id = 2 (j (nx - 1) + i) + d. */
+typedef struct lattice {
+    size_t nx, ny;
+    rmk_real ox, oy, s;
+} lattice;
+
+static size_t lat_nt(const lattice *L) { return 2u * (L->nx - 1u) * (L->ny - 1u); }
+
+static void lat_point(const lattice *L, size_t j, size_t i, rmk_real p[2])
+{
+    rmk_real fi = (rmk_real)i + ((j & 1u) != 0u ? RMK_R(0.5) : R0);
+    p[0] = L->ox + fi * L->s;
+    p[1] = L->oy + (rmk_real)j * (L->s * SQRT3_2);
+}
+
+static size_t lat_tri(const lattice *L, size_t j, size_t i, size_t d)
+{
+    return 2u * (j * (L->nx - 1u) + i) + d;
+}
+
+/* Lattice vertex ids of triangle id, counter-clockwise. */
+static void lat_corners(const lattice *L, size_t id, size_t c[3])
+{
+    size_t d = id & 1u;
+    size_t cell = id >> 1u;
+    size_t j = cell / (L->nx - 1u);
+    size_t i = cell % (L->nx - 1u);
+    size_t lo = j * L->nx;      /* first point of row j */
+    size_t hi = lo + L->nx;     /* first point of row j + 1 */
+    if ((j & 1u) == 0u) {
+        if (d == 0u) {
+            c[0] = lo + i; c[1] = lo + i + 1u; c[2] = hi + i;
+        } else {
+            c[0] = lo + i + 1u; c[1] = hi + i + 1u; c[2] = hi + i;
+        }
+    } else {
+        if (d == 0u) {
+            c[0] = lo + i; c[1] = hi + i + 1u; c[2] = hi + i;
+        } else {
+            c[0] = lo + i; c[1] = lo + i + 1u; c[2] = hi + i + 1u;
+        }
+    }
+}
+
+/* The up-to-six triangles around point (j, i), counter-clockwise from the
+ * +x direction; NO_TRI where the lattice ends. */
+static void lat_around(const lattice *L, size_t j, size_t i, size_t k[6])
+{
+    size_t n;
+    size_t ci = L->nx - 1u; /* cells per row pair */
+    for (n = 0u; n < 6u; n++) {
+        k[n] = NO_TRI;
+    }
+    if (j + 1u < L->ny) {           /* row pair j, above */
+        if ((j & 1u) == 0u) {
+            if (i < ci) { k[0] = lat_tri(L, j, i, 0u); }
+            if (i >= 1u) { k[1] = lat_tri(L, j, i - 1u, 1u); k[2] = lat_tri(L, j, i - 1u, 0u); }
+        } else {
+            if (i < ci) { k[0] = lat_tri(L, j, i, 1u); k[1] = lat_tri(L, j, i, 0u); }
+            if (i >= 1u) { k[2] = lat_tri(L, j, i - 1u, 1u); }
+        }
+    }
+    if (j >= 1u) {                  /* row pair j - 1, below */
+        size_t jb = j - 1u;
+        if ((jb & 1u) == 0u) {
+            if (i >= 1u) { k[3] = lat_tri(L, jb, i - 1u, 1u); }
+            if (i < ci) { k[4] = lat_tri(L, jb, i, 0u); k[5] = lat_tri(L, jb, i, 1u); }
+        } else {
+            if (i >= 1u) { k[3] = lat_tri(L, jb, i - 1u, 0u); k[4] = lat_tri(L, jb, i - 1u, 1u); }
+            if (i < ci) { k[5] = lat_tri(L, jb, i, 0u); }
+        }
+    }
+}
+
+static int size_ok(rmk_real h)
+{
+    if (!rmk_isfinite(h)) {
+        return RMK_E_NONFINITE;
+    }
+    return h > R0 ? RMK_OK : RMK_E_HRANGE;
+}
+
+/* The smallest size over the sample grid (inside points if there are any). */
+static int smallest_size(const rmk_generate_params *gp, rmk_real *hmin)
+{
+    size_t a;
+    size_t b;
+    rmk_real best_in = R0;
+    rmk_real best_all = R0;
+    bool any_in = false;
+    bool any = false;
+    if (gp->size.fn == NULL) {
+        *hmin = gp->h0;
+        return RMK_OK;
+    }
+    for (a = 0u; a < RMK_GENERATE_SAMPLES; a++) {     /* 17 x 17 samples */
+        for (b = 0u; b < RMK_GENERATE_SAMPLES; b++) {
+            rmk_real p[2];
+            rmk_real h;
+            rmk_real d;
+            int st;
+            rmk_real fa = (rmk_real)a / (rmk_real)(RMK_GENERATE_SAMPLES - 1u);
+            rmk_real fb = (rmk_real)b / (rmk_real)(RMK_GENERATE_SAMPLES - 1u);
+            p[0] = gp->box[0] + fa * (gp->box[2] - gp->box[0]);
+            p[1] = gp->box[1] + fb * (gp->box[3] - gp->box[1]);
+            h = gp->size.fn(p, gp->size.ctx);
+            st = size_ok(h);
+            if (st != RMK_OK) {
+                return st;
+            }
+            d = gp->sdf->phi(p, gp->sdf->ctx);
+            if (!any || h < best_all) {
+                best_all = h;
+                any = true;
+            }
+            if (d <= R0 && (!any_in || h < best_in)) {
+                best_in = h;
+                any_in = true;
+            }
+        }
+    }
+    *hmin = any_in ? best_in : best_all;
+    return RMK_OK;
+}
+
+static bool lattice_for(const rmk_generate_params *gp, rmk_real s, size_t max_lattice, lattice *L)
+{
+    rmk_real w = gp->box[2] - gp->box[0];
+    rmk_real hgt = gp->box[3] - gp->box[1];
+    rmk_real cx = w / s;
+    rmk_real cy = hgt / (s * SQRT3_2);
+    if (!(cx < (rmk_real)max_lattice) || !(cy < (rmk_real)max_lattice)) {
+        return false;
+    }
+    L->nx = (size_t)cx + 4u;
+    L->ny = (size_t)cy + 4u;
+    if (L->nx > max_lattice / L->ny) {
+        return false;
+    }
+    L->s = s;
+    L->ox = gp->box[0] - s;
+    L->oy = gp->box[1] - s * SQRT3_2;
+    return true;
+}
+
+/* Step 3: which lattice triangles are inside. Returns the count. */
+static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t *keep,
+                       size_t *kept, size_t *centred)
+{
+    size_t t;
+    size_t n = 0u;
+    size_t nc = 0u;
+    rmk_real geps = RMK_R(1e-3) * L->s;
+    rmk_real vlim = RMK_GENERATE_VLIM * L->s;
+    for (t = 0u; t < lat_nt(L); t++) { /* every lattice triangle once */
+        size_t c[3];
+        rmk_real p[3][2];
+        rmk_real g[2];
+        unsigned k;
+        bool in = true;
+        lat_corners(L, t, c);
+        for (k = 0u; k < 3u; k++) {
+            rmk_real d;
+            lat_point(L, c[k] / L->nx, c[k] % L->nx, p[k]);
+            d = gp->sdf->phi(p[k], gp->sdf->ctx);
+            if (!rmk_isfinite(d)) {
+                return RMK_E_NONFINITE;
+            }
+            if (!(d < vlim)) {
+                in = false;
+            }
+        }
+        {
+            rmk_real d;
+            g[0] = (p[0][0] + p[1][0] + p[2][0]) / RMK_R(3.0);
+            g[1] = (p[0][1] + p[1][1] + p[2][1]) / RMK_R(3.0);
+            d = gp->sdf->phi(g, gp->sdf->ctx);
+            if (!rmk_isfinite(d)) {
+                return RMK_E_NONFINITE;
+            }
+            if (d < R0) {
+                nc++; /* the area estimate of the domain */
+            }
+            in = in && d < -geps;
+        }
+        keep[t] = in ? 1u : 0u;
+        if (in) {
+            n++;
+        }
+    }
+    *kept = n;
+    *centred = nc;
+    return RMK_OK;
+}
+
+/* Step 4 for one point: keep only its largest fan. Returns triangles dropped. */
+static size_t one_fan(const lattice *L, uint8_t *keep, size_t j, size_t i)
+{
+    size_t k[6];
+    bool b[6];
+    size_t n;
+    size_t runs = 0u;
+    size_t best_start = 0u;
+    size_t best_len = 0u;
+    size_t dropped = 0u;
+    lat_around(L, j, i, k);
+    for (n = 0u; n < 6u; n++) {
+        b[n] = k[n] != NO_TRI && keep[k[n]] != 0u;
+    }
+    for (n = 0u; n < 6u; n++) { /* runs of kept triangles, cyclically */
+        if (b[n] && !b[(n + 5u) % 6u]) {
+            size_t len = 0u;
+            while (len < 6u && b[(n + len) % 6u]) { /* at most 6 */
+                len++;
+            }
+            runs++;
+            if (len > best_len) {
+                best_len = len;
+                best_start = n;
+            }
+        }
+    }
+    if (runs <= 1u) {
+        return 0u;
+    }
+    for (n = 0u; n < 6u; n++) {
+        size_t off = (n + 6u - best_start) % 6u;
+        if (b[n] && off >= best_len) {
+            keep[k[n]] = 0u;
+            dropped++;
+        }
+    }
+    return dropped;
+}
+
+static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* a fan has at most nt triangles */
+        rmk_index b = rmk_edge_dest(m, e);
+        rmk_index c = m->tri[rmk_edge_prev(e)];
+        if (rmk_orient2d(q, &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]) <= 0) {
+            return false;
+        }
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
+                      rmk_generate_info *info)
+{
+    size_t f;
+    for (f = 0u; f < gp->n_fixed; f++) { /* each point: one scan of the vertices */
+        const rmk_real *q = &gp->fixed[2u * f];
+        rmk_real d;
+        bool on_boundary;
+        size_t v;
+        rmk_index best = RMK_NONE;
+        rmk_real best_d2 = R0;
+        if (!rmk_isfinite(q[0]) || !rmk_isfinite(q[1])) {
+            info->index = f;
+            return RMK_E_NONFINITE;
+        }
+        d = gp->sdf->phi(q, gp->sdf->ctx);
+        on_boundary = rmk_abs(d) <= RMK_R(1e-2) * s;
+        for (v = 0u; v < (size_t)m->nv; v++) {
+            rmk_real dx;
+            rmk_real dy;
+            rmk_real d2;
+            uint8_t fl = m->vflag[v];
+            if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED)) != 0u) {
+                continue;
+            }
+            if (on_boundary && (fl & RMK_VF_BOUNDARY) == 0u) {
+                continue;
+            }
+            dx = m->xy[2u * v] - q[0];
+            dy = m->xy[2u * v + 1u] - q[1];
+            d2 = dx * dx + dy * dy;
+            if (best == RMK_NONE || d2 < best_d2) {
+                best = (rmk_index)v;
+                best_d2 = d2;
+            }
+        }
+        if (best == RMK_NONE || !fan_ok(m, best, q)) {
+            info->index = f;
+            return RMK_E_REFUSED;
+        }
+        m->xy[2u * (size_t)best] = q[0];
+        m->xy[2u * (size_t)best + 1u] = q[1];
+        m->vflag[best] = (uint8_t)(m->vflag[best] | RMK_VF_FIXED);
+    }
+    return RMK_OK;
+}
+
+static void info_clear(rmk_generate_info *info)
+{
+    info->spacing = R0;
+    info->lattice_vertices = 0u;
+    info->lattice_triangles = 0u;
+    info->kept = 0u;
+    info->dropped = 0u;
+    info->vertices = 0u;
+    info->triangles = 0u;
+    info->index = 0u;
+}
+
+int rmk_generate_start(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_params *gp,
+                       rmk_generate_info *info_out)
+{
+    rmk_generate_info info;
+    size_t mark;
+    size_t max_lat;
+    rmk_real s;
+    lattice L;
+    uint8_t *keep = NULL;
+    rmk_index *vmap;
+    rmk_real *xy;
+    rmk_index *tri;
+    size_t kept = 0u;
+    size_t nv = 0u;
+    size_t nt = 0u;
+    size_t t;
+    size_t v;
+    unsigned grow;
+    size_t centred = 0u;
+    bool calibrated = false;
+    bool recal = false;
+    bool fits = false;
+    int st;
+    info_clear(&info);
+    if (mesh == NULL || arena == NULL || gp == NULL || gp->sdf == NULL || gp->sdf->phi == NULL ||
+        (gp->fixed == NULL && gp->n_fixed > 0u)) {
+        return RMK_E_ARG;
+    }
+    for (v = 0u; v < 4u; v++) {
+        if (!rmk_isfinite(gp->box[v])) {
+            return RMK_E_ARG;
+        }
+    }
+    if (!(gp->box[2] > gp->box[0]) || !(gp->box[3] > gp->box[1])) {
+        return RMK_E_ARG;
+    }
+    if (gp->size.fn == NULL && size_ok(gp->h0) != RMK_OK) {
+        return RMK_E_ARG;
+    }
+    max_lat = gp->max_lattice != 0u ? gp->max_lattice : 4u * (size_t)mesh->max_vertices;
+    st = smallest_size(gp, &s);
+    if (st != RMK_OK) {
+        return st;
+    }
+    mark = rmk_arena_mark(arena);
+    keep = (uint8_t *)rmk_arena_alloc(arena, RMK_ARENA_ARRAY_BYTES(2u * max_lat, 1u), RMK_ARENA_ALIGN);
+    vmap = (rmk_index *)rmk_arena_alloc(arena, RMK_ARENA_ARRAY_BYTES(max_lat, sizeof(rmk_index)),
+                                        RMK_ARENA_ALIGN);
+    xy = (rmk_real *)rmk_arena_alloc(
+        arena, RMK_ARENA_ARRAY_BYTES(2u * (size_t)mesh->max_vertices, sizeof(rmk_real)),
+        RMK_ARENA_ALIGN);
+    tri = (rmk_index *)rmk_arena_alloc(
+        arena, RMK_ARENA_ARRAY_BYTES(3u * (size_t)mesh->max_triangles, sizeof(rmk_index)),
+        RMK_ARENA_ALIGN);
+    if (keep == NULL || vmap == NULL || xy == NULL || tri == NULL) {
+        (void)rmk_arena_rollback(arena, mark);
+        return RMK_E_NOMEM;
+    }
+    /* At most RMK_GENERATE_GROW growths and one calibration. */
+    for (grow = 0u; grow <= RMK_GENERATE_GROW + 1u && !fits; grow++) {
+        size_t sweeps;
+        size_t changed = 1u;
+        size_t dropped = 0u;
+        if (grow > 0u && !recal) {
+            s *= RMK_R(1.25);
+        }
+        recal = false;
+        if (!lattice_for(gp, s, max_lat, &L)) {
+            continue;
+        }
+        st = keep_inside(gp, &L, keep, &kept, &centred);
+        if (st != RMK_OK) {
+            (void)rmk_arena_rollback(arena, mark);
+            return st;
+        }
+        if (!calibrated && gp->size.fn == NULL && kept > 0u && kept < centred) {
+            /* The kept triangles miss a strip along the boundary that the
+             * springs will stretch the mesh over: shrink the spacing by the
+             * square root of the area ratio (estimated by the triangles
+             * whose centroid is inside), once, so that the node count
+             * matches h. */
+            s *= rmk_sqrt((rmk_real)kept / (rmk_real)centred);
+            calibrated = true;
+            recal = true; /* the next try keeps this spacing */
+            continue;
+        }
+        calibrated = true;
+        /* Fix-up sweeps: each sweep that changes something drops >= 1 triangle. */
+        for (sweeps = 0u; sweeps <= kept && changed != 0u; sweeps++) {
+            size_t j;
+            size_t i;
+            changed = 0u;
+            for (j = 0u; j < L.ny; j++) {
+                for (i = 0u; i < L.nx; i++) {
+                    changed += one_fan(&L, keep, j, i);
+                }
+            }
+            dropped += changed;
+        }
+        /* Count what is left and number the used points. */
+        for (v = 0u; v < L.nx * L.ny; v++) {
+            vmap[v] = RMK_NONE;
+        }
+        nv = 0u;
+        nt = 0u;
+        fits = true;
+        for (t = 0u; t < lat_nt(&L) && fits; t++) {
+            size_t c[3];
+            unsigned k;
+            if (keep[t] == 0u) {
+                continue;
+            }
+            if (nt >= (size_t)mesh->max_triangles) {
+                fits = false;
+                break;
+            }
+            lat_corners(&L, t, c);
+            for (k = 0u; k < 3u; k++) {
+                if (vmap[c[k]] == RMK_NONE) {
+                    if (nv >= (size_t)mesh->max_vertices) {
+                        fits = false;
+                        break;
+                    }
+                    vmap[c[k]] = (rmk_index)nv;
+                    lat_point(&L, c[k] / L.nx, c[k] % L.nx, &xy[2u * nv]);
+                    nv++;
+                }
+                tri[3u * nt + k] = vmap[c[k]];
+            }
+            nt++;
+        }
+        info.spacing = s;
+        info.lattice_vertices = L.nx * L.ny;
+        info.lattice_triangles = lat_nt(&L);
+        info.kept = kept;
+        info.dropped = dropped;
+    }
+    if (!fits || nt == 0u) {
+        (void)rmk_arena_rollback(arena, mark);
+        return RMK_E_CAPACITY;
+    }
+    if (gp->size.fn != NULL) {
+        for (v = 0u; v < nv; v++) { /* check the sizes before the mesh is written */
+            st = size_ok(gp->size.fn(&xy[2u * v], gp->size.ctx));
+            if (st != RMK_OK) {
+                (void)rmk_arena_rollback(arena, mark);
+                return st;
+            }
+        }
+    }
+    st = rmk_mesh2_import(mesh, arena, xy, nv, tri, nt, NULL);
+    (void)rmk_arena_rollback(arena, mark);
+    if (st != RMK_OK) {
+        return st;
+    }
+    info.vertices = nv;
+    info.triangles = nt;
+    for (v = 0u; v < nv; v++) { /* sizes at the vertices */
+        mesh->h[v] = gp->size.fn == NULL ? gp->h0 : gp->size.fn(&mesh->xy[2u * v], gp->size.ctx);
+    }
+    st = snap_fixed(mesh, gp, s, &info);
+    if (info_out != NULL) { /* field by field: no memcpy */
+        info_out->spacing = info.spacing;
+        info_out->lattice_vertices = info.lattice_vertices;
+        info_out->lattice_triangles = info.lattice_triangles;
+        info_out->kept = info.kept;
+        info_out->dropped = info.dropped;
+        info_out->vertices = info.vertices;
+        info_out->triangles = info.triangles;
+        info_out->index = info.index;
+    }
+    return st;
+}
+
+int rmk_generate(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_params *gp,
+                 const rmk_remesh_params *rp, rmk_generate_info *info,
+                 rmk_remesh_report *report)
+{
+    rmk_remesh_params p;
+    int st;
+    if (gp == NULL) {
+        return RMK_E_ARG;
+    }
+    st = rmk_generate_start(mesh, arena, gp, info);
+    if (st != RMK_OK) {
+        return st;
+    }
+    (void)rmk_remesh_defaults(&p, gp->sdf);
+    if (rp != NULL) { /* field by field: no memcpy */
+        p.max_iter = rp->max_iter;
+        p.dptol = rp->dptol;
+        p.density_every = rp->density_every;
+        p.density_until = rp->density_until;
+        p.alpha = rp->alpha;
+        p.beta = rp->beta;
+        p.flip_passes = rp->flip_passes;
+        p.flip_rule = rp->flip_rule;
+        p.flip_margin = rp->flip_margin;
+        p.q_min_goal = rp->q_min_goal;
+        p.q_mean_goal = rp->q_mean_goal;
+        p.fscale = rp->fscale;
+        p.dt = rp->dt;
+        p.halvings = rp->halvings;
+    }
+    p.sdf = gp->sdf;
+    p.size.fn = gp->size.fn;
+    p.size.ctx = gp->size.ctx;
+    return rmk_remesh_run(mesh, arena, &p, report);
+}

@@ -1,0 +1,420 @@
+/* rmk_remesh.c - the resumable remeshing driver (see rmk_remesh.h). */
+#include "rmk_remesh.h"
+#include "rmk_math.h"
+
+#define R0 RMK_R(0.0)
+
+enum {
+    ST_ITER = 0,    /* start an iteration: density pass or not */
+    ST_DENSITY = 1, /* a density pass is running */
+    ST_FLIP = 2,    /* flip sweeps */
+    ST_SMOOTH = 3,  /* a spring iteration is running */
+    ST_DONE = 4,
+    ST_REPAIR = 5   /* boundary repair sweep (after the flips) */
+};
+
+/* Boundary repair: an interior vertex c that the springs press against a
+ * boundary edge (a, b) (triangle quality below RMK_REMESH_REPAIR_Q) takes
+ * the boundary's place: the edge is split at m (projected onto phi = 0)
+ * and c is collapsed into m. This is what DistMesh's re-triangulation does
+ * when a node reaches the boundary, done with the two local operators. If
+ * the collapse is refused the split is undone by collapsing m into a
+ * (which restores the old triangles) when that is allowed. */
+static int repair_edge(rmk_remesh *r, rmk_index e)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index c = m->tri[rmk_edge_prev(e)];
+    rmk_index a = rmk_edge_org(m, e);
+    rmk_index b = rmk_edge_dest(m, e);
+    rmk_index mid;
+    rmk_real q;
+    int st;
+    if ((m->vflag[c] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return RMK_OK;
+    }
+    q = rmk_tri_quality(&m->xy[2u * (size_t)a], &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]);
+    if (!(q < RMK_REMESH_REPAIR_Q)) {
+        return RMK_OK;
+    }
+    st = rmk_mesh2_split(m, e, r->prm.sdf, &mid, NULL);
+    if (st != RMK_OK) {
+        return RMK_OK; /* refused or full: leave it */
+    }
+    r->report.splits++;
+    /* e now runs a -> mid in (a, mid, c); next(e) runs mid -> c. */
+    st = rmk_mesh2_collapse(m, rmk_edge_next(e), RMK_COLLAPSE_DEST, NULL, NULL);
+    if (st == RMK_OK) {
+        r->report.collapses++;
+        r->report.repairs++;
+        return RMK_OK;
+    }
+    if (rmk_mesh2_collapse(m, e, RMK_COLLAPSE_DEST, NULL, NULL) == RMK_OK) {
+        r->report.splits--;
+    }
+    return RMK_OK;
+}
+
+int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
+{
+    if (prm == NULL) {
+        return RMK_E_ARG;
+    }
+    prm->sdf = sdf;
+    prm->size.fn = NULL;
+    prm->size.ctx = NULL;
+    prm->max_iter = 200u;
+    prm->dptol = RMK_R(1e-3);
+    prm->density_every = 4u;
+    prm->density_until = 40u;
+    prm->alpha = RMK_DENSITY_ALPHA;
+    prm->beta = RMK_DENSITY_BETA;
+    prm->flip_passes = 8u;
+    prm->flip_rule = RMK_FLIP_DELAUNAY;
+    prm->flip_margin = RMK_R(0.01);
+    prm->q_min_goal = R0;
+    prm->q_mean_goal = R0;
+    prm->fscale = RMK_SMOOTH_FSCALE;
+    prm->dt = RMK_SMOOTH_DT;
+    prm->halvings = RMK_SMOOTH_HALVINGS;
+    return RMK_OK;
+}
+
+const char *rmk_remesh_stop_str(rmk_remesh_stop stop)
+{
+    switch (stop) {
+    case RMK_REMESH_RUNNING: return "running";
+    case RMK_REMESH_CONVERGED: return "converged";
+    case RMK_REMESH_SETTLED: return "settled below the quality goal";
+    case RMK_REMESH_ITER_CAP: return "iteration cap";
+    default: return "unknown";
+    }
+}
+
+static bool params_ok(const rmk_remesh_params *p)
+{
+    return p->max_iter >= 1u && rmk_isfinite(p->dptol) && p->dptol > R0 &&
+           p->density_every >= 1u && p->flip_passes >= 1u &&
+           (p->flip_rule == RMK_FLIP_DELAUNAY || p->flip_rule == RMK_FLIP_QUALITY) &&
+           rmk_isfinite(p->flip_margin) && p->flip_margin >= R0 &&
+           rmk_isfinite(p->q_min_goal) && rmk_isfinite(p->q_mean_goal) &&
+           (p->sdf == NULL || p->sdf->phi != NULL);
+}
+
+static void report_copy(rmk_remesh_report *d, const rmk_remesh_report *s)
+{
+    d->stop = s->stop;
+    d->iterations = s->iterations;
+    d->density_passes = s->density_passes;
+    d->splits = s->splits;
+    d->collapses = s->collapses;
+    d->flips = s->flips;
+    d->held = s->held;
+    d->shortened = s->shortened;
+    d->units = s->units;
+    d->capacity_full = s->capacity_full;
+    d->max_move = s->max_move;
+    d->min_q = s->min_q;
+    d->mean_q = s->mean_q;
+    d->index = s->index;
+    d->repairs = s->repairs;
+}
+
+int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
+                    const rmk_remesh_params *prm)
+{
+    rmk_smooth_params sp;
+    size_t v;
+    int st;
+    if (r == NULL || mesh == NULL || arena == NULL || prm == NULL || !params_ok(prm)) {
+        return RMK_E_ARG;
+    }
+    st = rmk_density_defaults(&r->dopt);
+    if (st != RMK_OK) {
+        return st;
+    }
+    r->dopt.alpha = prm->alpha;
+    r->dopt.beta = prm->beta;
+    r->dopt.size.fn = prm->size.fn;
+    r->dopt.size.ctx = prm->size.ctx;
+    r->dopt.sdf = prm->sdf;
+    r->dopt.max_candidates = 0u;
+    r->dopt.max_visits = 0u;
+    if (!(rmk_isfinite(prm->alpha) && rmk_isfinite(prm->beta) && prm->beta > R0 &&
+          prm->alpha >= RMK_R(2.0) * prm->beta)) {
+        return RMK_E_ARG;
+    }
+    if (rmk_mesh2_check(mesh, NULL) != RMK_OK) {
+        return RMK_E_INVALID;
+    }
+    if (prm->size.fn == NULL) {
+        for (v = 0u; v < (size_t)mesh->nv; v++) { /* nv vertex slots */
+            rmk_real h = mesh->h[v];
+            if (!rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
+                continue;
+            }
+            if (!rmk_isfinite(h)) {
+                return RMK_E_NONFINITE;
+            }
+            if (!(h > R0)) {
+                return RMK_E_HRANGE;
+            }
+        }
+    }
+    if (rmk_arena_left(arena) < RMK_REMESH_BYTES(mesh->max_vertices, mesh->max_triangles)) {
+        return RMK_E_NOMEM;
+    }
+    st = rmk_smooth_defaults(&sp);
+    if (st != RMK_OK) {
+        return st;
+    }
+    sp.fscale = prm->fscale;
+    sp.dt = prm->dt;
+    sp.halvings = prm->halvings;
+    sp.size.fn = prm->size.fn;
+    sp.size.ctx = prm->size.ctx;
+    sp.sdf = prm->sdf;
+    st = rmk_smooth_begin(&r->smooth, mesh, arena, &sp);
+    if (st != RMK_OK) {
+        return st;
+    }
+    r->mesh = mesh;
+    r->arena = arena;
+    r->prm.sdf = prm->sdf;
+    r->prm.size.fn = prm->size.fn;
+    r->prm.size.ctx = prm->size.ctx;
+    r->prm.max_iter = prm->max_iter;
+    r->prm.dptol = prm->dptol;
+    r->prm.density_every = prm->density_every;
+    r->prm.density_until = prm->density_until;
+    r->prm.alpha = prm->alpha;
+    r->prm.beta = prm->beta;
+    r->prm.flip_passes = prm->flip_passes;
+    r->prm.flip_rule = prm->flip_rule;
+    r->prm.flip_margin = prm->flip_margin;
+    r->prm.q_min_goal = prm->q_min_goal;
+    r->prm.q_mean_goal = prm->q_mean_goal;
+    r->prm.fscale = prm->fscale;
+    r->prm.dt = prm->dt;
+    r->prm.halvings = prm->halvings;
+    r->stage = ST_ITER;
+    r->error = RMK_OK;
+    r->density_on = prm->density_until > 0u;
+    r->dens_active = false;
+    r->flip_cursor = 0u;
+    r->flip_pass = 0u;
+    r->flips_in_pass = 0u;
+    r->report.stop = RMK_REMESH_RUNNING;
+    r->report.iterations = 0u;
+    r->report.density_passes = 0u;
+    r->report.splits = 0u;
+    r->report.collapses = 0u;
+    r->report.flips = 0u;
+    r->report.held = 0u;
+    r->report.shortened = 0u;
+    r->report.units = 0u;
+    r->report.capacity_full = false;
+    r->report.max_move = R0;
+    r->report.min_q = R0;
+    r->report.mean_q = R0;
+    r->report.index = 0u;
+    r->report.repairs = 0u;
+    return RMK_OK;
+}
+
+/* The decision after a completed spring iteration. */
+static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
+{
+    rmk_remesh_report *rep = &r->report;
+    rep->iterations++;
+    rep->held += sr->held;
+    rep->shortened += sr->shortened;
+    rep->max_move = sr->max_move;
+    rep->min_q = sr->min_q;
+    rep->mean_q = sr->mean_q;
+    if (rep->iterations >= r->prm.density_until) {
+        r->density_on = false;
+    }
+    if (!r->density_on && sr->max_move < r->prm.dptol && sr->max_boundary < r->prm.dptol) {
+        bool good = sr->min_q >= r->prm.q_min_goal && sr->mean_q >= r->prm.q_mean_goal;
+        rep->stop = good ? RMK_REMESH_CONVERGED : RMK_REMESH_SETTLED;
+        r->stage = ST_DONE;
+    } else if (rep->iterations >= r->prm.max_iter) {
+        rep->stop = RMK_REMESH_ITER_CAP;
+        r->stage = ST_DONE;
+    } else {
+        r->stage = ST_ITER;
+    }
+}
+
+/* The end of a density pass: count, decide whether the density phase goes on. */
+static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
+{
+    int st = rmk_density_end(&r->dens, r->arena);
+    r->dens_active = false;
+    r->report.density_passes++;
+    r->report.splits += dr->splits;
+    r->report.collapses += dr->collapses;
+    if (dr->capacity_full) {
+        r->report.capacity_full = true;
+    }
+    if (dr->splits + dr->collapses == 0u) {
+        r->density_on = false;
+    }
+    r->stage = ST_FLIP;
+    r->flip_cursor = 0u;
+    r->flip_pass = 0u;
+    r->flips_in_pass = 0u;
+    return st;
+}
+
+int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
+{
+    size_t used = 0u;
+    int st = RMK_OK;
+    if (r == NULL || r->mesh == NULL) {
+        return RMK_E_ARG;
+    }
+    if (r->error != RMK_OK) {
+        st = r->error;
+    }
+    /* Each round spends at least one unit or moves to the next stage; the
+     * stages of one iteration are finite (bounded passes and sweeps), and
+     * the iterations are capped by max_iter. */
+    while (st == RMK_OK && r->stage != ST_DONE && used < budget) {
+        rmk_mesh2 *m = r->mesh;
+        switch (r->stage) {
+        case ST_ITER:
+            if (r->density_on && r->report.iterations % r->prm.density_every == 0u) {
+                st = rmk_density_begin(&r->dens, m, r->arena, &r->dopt);
+                if (st != RMK_OK) {
+                    r->report.index = r->dens.report.index;
+                    break;
+                }
+                r->dens_active = true;
+                used += 6u * (size_t)m->nt; /* the candidate listing */
+                r->stage = ST_DENSITY;
+            } else {
+                r->stage = ST_FLIP;
+                r->flip_cursor = 0u;
+                r->flip_pass = 0u;
+                r->flips_in_pass = 0u;
+            }
+            break;
+        case ST_DENSITY: {
+            rmk_density_report dr;
+            size_t before = r->dens.report.visited;
+            int phase0 = r->dens.phase;
+            int dst = rmk_density_step(&r->dens, budget - used, &dr);
+            used += dr.visited - before;
+            if (r->dens.phase != phase0 && phase0 == 0) {
+                used += 6u * (size_t)m->nt; /* the collapse listing */
+            }
+            if (dst == RMK_OK) {
+                st = density_finish(r, &dr);
+            } else if (dst != RMK_E_BUDGET) {
+                r->report.index = dr.index;
+                (void)rmk_density_end(&r->dens, r->arena);
+                r->dens_active = false;
+                st = dst;
+            }
+            break;
+        }
+        case ST_FLIP:
+            if (r->flip_cursor < 3u * (size_t)m->nt) {
+                rmk_index e = (rmk_index)r->flip_cursor;
+                bool flipped = false;
+                r->flip_cursor++;
+                used++;
+                if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
+                    e < m->adj[e]) {
+                    st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin,
+                                           &flipped, NULL);
+                    if (flipped) {
+                        r->flips_in_pass++;
+                        r->report.flips++;
+                    }
+                }
+            } else {
+                r->flip_pass++;
+                if (r->flips_in_pass == 0u || r->flip_pass >= r->prm.flip_passes) {
+                    r->stage = ST_REPAIR;
+                    r->flip_cursor = 0u;
+                } else {
+                    r->flip_cursor = 0u;
+                    r->flips_in_pass = 0u;
+                }
+            }
+            break;
+        case ST_REPAIR:
+            if (r->flip_cursor < 3u * (size_t)m->nt) {
+                rmk_index e = (rmk_index)r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (r->prm.sdf != NULL && rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) &&
+                    m->adj[e] == RMK_NONE) {
+                    st = repair_edge(r, e);
+                }
+            } else {
+                st = rmk_smooth_restart(&r->smooth);
+                r->stage = ST_SMOOTH;
+            }
+            break;
+        case ST_SMOOTH: {
+            rmk_smooth_report sr;
+            size_t before = r->smooth.report.units;
+            int sst = rmk_smooth_step(&r->smooth, budget - used, &sr);
+            used += sr.units - before;
+            if (sst == RMK_OK) {
+                after_iteration(r, &sr);
+            } else if (sst != RMK_E_BUDGET) {
+                r->report.index = sr.index;
+                st = sst;
+            }
+            break;
+        }
+        default:
+            r->stage = ST_DONE;
+            break;
+        }
+    }
+    r->report.units += used;
+    if (st != RMK_OK) {
+        r->error = st;
+    }
+    if (report != NULL) {
+        report_copy(report, &r->report);
+    }
+    if (st != RMK_OK) {
+        return st;
+    }
+    return r->stage == ST_DONE ? RMK_OK : RMK_E_BUDGET;
+}
+
+int rmk_remesh_end(rmk_remesh *r)
+{
+    int st = RMK_OK;
+    if (r == NULL || r->mesh == NULL || r->arena == NULL) {
+        return RMK_E_ARG;
+    }
+    if (r->dens_active) {
+        (void)rmk_density_end(&r->dens, r->arena);
+        r->dens_active = false;
+    }
+    st = rmk_smooth_end(&r->smooth, r->arena);
+    r->mesh = NULL;
+    return st;
+}
+
+int rmk_remesh_run(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_remesh_params *prm,
+                   rmk_remesh_report *report)
+{
+    rmk_remesh r;
+    int st = rmk_remesh_init(&r, mesh, arena, prm);
+    int st2;
+    if (st != RMK_OK) {
+        return st;
+    }
+    st = rmk_remesh_step(&r, RMK_REMESH_NO_BUDGET, report);
+    st2 = rmk_remesh_end(&r);
+    return st != RMK_OK ? st : st2;
+}

@@ -1,0 +1,166 @@
+/*
+ * rmk_remesh.h - the resumable remeshing driver (DESIGN steps 3-7):
+ * density control, flips and spring iterations, interleaved, until the
+ * nodes settle, cut into slices of a work budget so that a firmware can
+ * spread one remesh over many time slices. docs/remesh.md has the method,
+ * the parameters and the measurements.
+ *
+ * One iteration:
+ *   1. density pass (rmk_density_*) when the iteration is a multiple of
+ *      density_every, while the density phase lasts: it ends at the first
+ *      pass that neither splits nor collapses, or after density_until
+ *      iterations, whichever comes first (DistMesh-like: first get the
+ *      node count right, then let the springs settle without changes);
+ *   2. flip sweeps over all edges with flip_rule (rmk_mesh2_flip_if),
+ *      until a sweep flips nothing or after flip_passes sweeps;
+ *   2b. boundary repair sweep over the boundary half-edges (with a
+ *      domain): a triangle with q < RMK_REMESH_REPAIR_Q on a boundary edge
+ *      whose third vertex c is interior (the springs pressed c against the
+ *      boundary) is replaced by splitting the edge at m on phi = 0 and
+ *      collapsing c into m, so c's place becomes a boundary vertex (what
+ *      DistMesh's re-triangulation does); a refused collapse undoes the
+ *      split when it can;
+ *   3. one spring iteration (rmk_smooth_*), which also measures q.
+ * Stop (report.stop): after an iteration with no density phase left and
+ * the largest wanted interior move below dptol * h:
+ *   RMK_REMESH_CONVERGED  and min q >= q_min_goal, mean q >= q_mean_goal;
+ *   RMK_REMESH_SETTLED    but the quality goal is missed (more iterations
+ *                         would not move the nodes, so the driver stops);
+ *   RMK_REMESH_ITER_CAP   max_iter iterations done without settling.
+ *
+ * Work units (the budget of rmk_remesh_step): a density candidate visit
+ * (one split or collapse at most), a half-edge slot in a flip sweep (one
+ * flip_if) or in the repair sweep (at most one split and two collapses),
+ * and the units of rmk_smooth_step (one slot of a sweep). The
+ * start of a density pass and its change to the collapse phase list the
+ * candidates in one go (two sweeps over the half-edges, 2 size calls per
+ * edge each); that is charged as 6 nt units when it happens, so a call can
+ * overrun its budget by one such charge. Budget 0 does nothing.
+ *
+ * Memory: RMK_REMESH_BYTES(max_vertices, max_triangles) bytes from the
+ * arena: the spring forces (taken at init, kept until rmk_remesh_end) and
+ * room for a density pass (taken at the start of each pass and returned at
+ * its end). init checks that the arena has all of it. Between init and end
+ * nothing else may allocate from this arena, and the mesh must not be
+ * changed by anything but the driver.
+ *
+ * Validity: after every return of rmk_remesh_step the mesh passes
+ * rmk_mesh2_check (the operators are atomic, a spring move is applied
+ * vertex by vertex only when it inverts nothing). On an error the work
+ * done before it stays done; the driver then refuses to go on.
+ */
+#ifndef RMK_REMESH_H
+#define RMK_REMESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdbool.h>
+#include "rmk_config.h"
+#include "rmk_status.h"
+#include "rmk_arena.h"
+#include "rmk_mesh2.h"
+#include "rmk_sdf.h"
+#include "rmk_ops.h"
+#include "rmk_density.h"
+#include "rmk_smooth.h"
+
+#define RMK_REMESH_NO_BUDGET ((size_t)-1)
+
+/* Boundary repair threshold: a triangle on a boundary edge whose third
+ * vertex is interior and whose q is below this is repaired (see step 2b). */
+#define RMK_REMESH_REPAIR_Q RMK_R(0.3)
+
+/* Bytes the driver needs from the arena (see above). f16: 8 B per vertex
+ * slot (forces) + 1 B per vertex slot + 4 B per triangle slot (density). */
+#define RMK_REMESH_BYTES(max_v, max_t) \
+    (RMK_SMOOTH_BYTES(max_v) + RMK_DENSITY_BYTES((max_v), (max_t)))
+
+typedef enum rmk_remesh_stop {
+    RMK_REMESH_RUNNING = 0,
+    RMK_REMESH_CONVERGED = 1,
+    RMK_REMESH_SETTLED = 2,
+    RMK_REMESH_ITER_CAP = 3
+} rmk_remesh_stop;
+
+typedef struct rmk_remesh_params {
+    const rmk_sdf *sdf;       /* the domain (NULL: no projection, boundary vertices
+                                 move freely; not recommended) */
+    rmk_density_size size;    /* fn == NULL: the vertex sizes mesh->h */
+    size_t max_iter;          /* iteration cap, >= 1; default 200 */
+    rmk_real dptol;           /* settled when max interior move < dptol h; 1e-3 */
+    unsigned density_every;   /* density pass every k iterations, >= 1; 4 */
+    size_t density_until;     /* no density pass from this iteration on; 40 */
+    rmk_real alpha, beta;     /* density thresholds (rmk_density_options) */
+    unsigned flip_passes;     /* flip sweeps per iteration, cap; 8 */
+    rmk_flip_rule flip_rule;  /* RMK_FLIP_DELAUNAY */
+    rmk_real flip_margin;     /* for RMK_FLIP_QUALITY; 0.01 */
+    rmk_real q_min_goal;      /* 0 = no goal */
+    rmk_real q_mean_goal;     /* 0 = no goal */
+    rmk_real fscale, dt;      /* springs: 1.2, 0.2 */
+    unsigned halvings;        /* rmk_smooth_params.halvings: 4 */
+} rmk_remesh_params;
+
+typedef struct rmk_remesh_report {
+    rmk_remesh_stop stop;
+    size_t iterations;        /* spring iterations completed */
+    size_t density_passes;
+    size_t splits, collapses, flips;
+    size_t held, shortened;   /* spring moves refused / halved, summed */
+    size_t units;             /* work units spent since init */
+    bool capacity_full;       /* a density pass found the mesh full */
+    rmk_real max_move;        /* of the last spring iteration (relative to h) */
+    rmk_real min_q, mean_q;   /* after the last spring iteration */
+    size_t index;             /* a bad size: where (see rmk_density / rmk_smooth) */
+    size_t repairs;           /* interior vertices moved onto the boundary (split +
+                                 collapse, counted in splits and collapses too) */
+} rmk_remesh_report;
+
+/* The driver's state; fields private. */
+typedef struct rmk_remesh {
+    rmk_mesh2 *mesh;
+    rmk_arena *arena;
+    rmk_remesh_params prm;
+    rmk_density_options dopt;
+    rmk_density dens;
+    rmk_smooth smooth;
+    int stage;
+    int error;
+    bool density_on;
+    bool dens_active;
+    size_t flip_cursor;
+    unsigned flip_pass;
+    size_t flips_in_pass;
+    rmk_remesh_report report;
+} rmk_remesh;
+
+/* The defaults above for domain sdf and vertex sizes. Errors: RMK_E_ARG. */
+int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf);
+
+/* Checks the parameters and the mesh (rmk_mesh2_check, and with vertex
+ * sizes every live h finite and > 0), takes the spring buffer and checks
+ * that RMK_REMESH_BYTES(mesh->max_vertices, mesh->max_triangles) fit.
+ * Errors (nothing taken): RMK_E_ARG, RMK_E_INVALID (mesh check fails),
+ * RMK_E_NONFINITE / RMK_E_HRANGE (a vertex size), RMK_E_NOMEM. */
+int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
+                    const rmk_remesh_params *prm);
+
+/* Works for at most `budget` units (plus one listing charge, see above).
+ * Returns RMK_OK when the remesh has stopped (report->stop says why; more
+ * calls return RMK_OK at once), RMK_E_BUDGET when the budget ran out
+ * first, RMK_E_ARG, or an error of density control / the springs (a bad
+ * size: RMK_E_NONFINITE, RMK_E_HRANGE; RMK_E_NOMEM), after which every
+ * call returns the same error. The mesh is valid after every return.
+ * report may be NULL. */
+int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report);
+
+/* Returns the driver's bytes to the arena (also in the middle of a pass:
+ * the mesh stays as valid as it is). Errors: RMK_E_ARG. */
+int rmk_remesh_end(rmk_remesh *r);
+
+/* init, step without budget, end. Same statuses. */
+int rmk_remesh_run(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_remesh_params *prm,
+                   rmk_remesh_report *report);
+
+const char *rmk_remesh_stop_str(rmk_remesh_stop stop);
+
+#endif /* RMK_REMESH_H */

@@ -1,0 +1,159 @@
+/*
+ * rmk_smooth.h - one iteration of force equilibrium (DESIGN steps 4-5):
+ * repulsive springs on the edges, a forward Euler step, projection onto
+ * the domain, and a per-vertex guard that never lets a triangle invert.
+ *
+ * The iteration, for a mesh whose edges have lengths l and wanted sizes
+ * h_mid at their midpoints:
+ *   1. scale = fscale * sqrt(sum l^2 / sum h_mid^2) over all live edges
+ *      (each interior edge once: half-edges e with adj[e] == RMK_NONE or
+ *      e < adj[e]);
+ *   2. every edge with l < l0 = scale * h_mid pushes its two ends apart
+ *      with force (l0 - l) (k = 1; longer edges pull nothing); the forces
+ *      are summed at the nodes (Jacobi: all from the positions at step 1);
+ *   3. each vertex that is neither RMK_VF_FIXED nor RMK_VF_CORNER, in
+ *      increasing slot order, gets the candidate p' = p + dt F; with a
+ *      domain (sdf) a RMK_VF_BOUNDARY vertex's candidate is projected onto
+ *      phi = 0 (rmk_project_point, difference step sqrt(eps) h, at most
+ *      project_steps Newton steps);
+ *   4. the move d = p' - p is applied only if every triangle of the
+ *      vertex's fan stays exactly counter-clockwise (rmk_orient2d > 0, the
+ *      neighbours at their current positions: vertices earlier in the
+ *      order have already moved) and, for an interior vertex with a
+ *      domain, the new point is strictly inside (phi < 0); otherwise d is
+ *      halved up to `halvings` times, and if no fraction works the vertex
+ *      stays. Each accepted move leaves a valid mesh, so the mesh is valid
+ *      after every vertex.
+ *      Why interior vertices are not projected onto phi = 0 as in DistMesh:
+ *      DistMesh re-triangulates, so a node that reaches the boundary
+ *      becomes a boundary node. rmk keeps the connectivity; an interior
+ *      vertex pushed onto the boundary would sit on a boundary edge and
+ *      make a flat triangle (measured: q = 0.000 in the square tests).
+ *      Keeping it inside leaves the springs to push it back.
+ *   5. min and mean q over the live triangles of the result.
+ * Everything runs in a fixed order; the same rmk_real gives the same bits
+ * on every target.
+ *
+ * Size source (rmk_density_size, shared with density control): fn == NULL
+ * uses the vertex sizes mesh->h (h_mid = (h[a] + h[b]) / 2, the size at a
+ * vertex is h[v]); else fn(p, ctx) at the midpoint / at the vertex. Sizes
+ * must be finite and > 0 (RMK_E_HRANGE / RMK_E_NONFINITE otherwise).
+ *
+ * Work units (the budget of rmk_smooth_step): one unit is one slot visited
+ * in one of the sweeps: a vertex slot when the forces are cleared, a
+ * half-edge slot in the sums and in the forces (at most 2 size
+ * evaluations each), a vertex slot in the move (at most 1 + 5
+ * project_steps phi evaluations for a boundary vertex, 1 + halvings for an
+ * interior one, 1 + halvings fan walks of <= deg exact orientations, 1
+ * size evaluation), a triangle slot in the quality sweep.
+ * One whole iteration is nv + 3 nt + 3 nt + nv + nt units; the changes
+ * of phase cost nothing, so a call that spends its last unit on the last
+ * slot completes the iteration. With vertex sizes every h is checked in
+ * the sums sweep, before anything moves.
+ *
+ * Memory: RMK_SMOOTH_BYTES(max_vertices): the force (2 reals) per vertex
+ * slot; nothing else (the candidate position lives on the stack while its
+ * vertex is processed).
+ */
+#ifndef RMK_SMOOTH_H
+#define RMK_SMOOTH_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdbool.h>
+#include "rmk_config.h"
+#include "rmk_status.h"
+#include "rmk_arena.h"
+#include "rmk_mesh2.h"
+#include "rmk_sdf.h"
+#include "rmk_density.h"
+
+#define RMK_SMOOTH_FSCALE RMK_R(1.2)
+#define RMK_SMOOTH_DT RMK_R(0.2)
+#define RMK_SMOOTH_HALVINGS 4u
+#define RMK_SMOOTH_MAX_HALVINGS 16u
+#define RMK_SMOOTH_PROJECT_STEPS 3u
+#define RMK_SMOOTH_NO_BUDGET ((size_t)-1)
+
+/* Bytes rmk_smooth_begin takes: the force per vertex slot. */
+#define RMK_SMOOTH_BYTES(max_vertices) \
+    RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_vertices), sizeof(rmk_real))
+
+typedef struct rmk_smooth_params {
+    rmk_real fscale;         /* > 1 (springs slightly compressed), finite; 1.2 */
+    rmk_real dt;             /* Euler step, 0 < dt <= 1; 0.2 */
+    unsigned halvings;       /* tries with d/2, d/4, ...: 0 .. RMK_SMOOTH_MAX_HALVINGS; 4 */
+    unsigned project_steps;  /* Newton steps, 1 .. RMK_PROJECT_MAX_ITER; 3 */
+    rmk_density_size size;   /* the size field */
+    const rmk_sdf *sdf;      /* the domain, or NULL: no projection at all */
+} rmk_smooth_params;
+
+typedef struct rmk_smooth_report {
+    size_t edges;            /* live edges */
+    size_t pushing;          /* edges with l < l0 */
+    size_t moved;            /* vertices that moved (full or shortened move) */
+    size_t shortened;        /* moved by a halved step */
+    size_t held;             /* wanted to move but every fraction would invert */
+    size_t projected;        /* boundary candidates projected onto phi = 0 */
+    size_t project_failed;   /* projections that failed (the vertex stayed) */
+    size_t triangles;        /* live triangles in the quality sweep */
+    rmk_real scale;          /* fscale * sqrt(sum l^2 / sum h^2) */
+    rmk_real max_move;       /* largest wanted interior move dt |F| / h(v) */
+    rmk_real max_moved;      /* largest interior move actually made / h(v) */
+    rmk_real max_boundary;   /* largest boundary-vertex move actually made / h(v)
+                                (after projection: the slide along phi = 0) */
+    rmk_real min_q;          /* after the iteration */
+    rmk_real mean_q;
+    size_t index;            /* a bad size: the vertex or half-edge */
+    size_t units;            /* work units spent on this iteration so far */
+} rmk_smooth_report;
+
+/* The state of an iteration between calls; fields private. */
+typedef struct rmk_smooth {
+    rmk_mesh2 *mesh;
+    rmk_smooth_params prm;
+    rmk_real *force;         /* [2 * mesh->max_vertices] */
+    size_t arena_mark;
+    size_t cursor;
+    int phase;               /* 0 clear, 1 sums, 2 forces, 3 move, 4 quality, 5 done */
+    rmk_real sum_l2, sum_h2;
+    rmk_real sum_q;
+    rmk_smooth_report report;
+} rmk_smooth;
+
+/* fscale 1.2, dt 0.2, 4 halvings, 3 Newton steps, vertex sizes, no sdf.
+ * Errors: RMK_E_ARG. */
+int rmk_smooth_defaults(rmk_smooth_params *prm);
+
+/* Checks the parameters, takes RMK_SMOOTH_BYTES(mesh->max_vertices) from
+ * the arena and starts an iteration. The mesh must pass rmk_mesh2_check
+ * and must not be changed by anything else until the iteration is done
+ * (rmk_smooth_restart may follow changes made between iterations).
+ * Errors (nothing taken): RMK_E_ARG (NULL, parameters out of range,
+ * sdf without phi), RMK_E_INVALID (counts above capacity), RMK_E_NOMEM. */
+int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
+                     const rmk_smooth_params *prm);
+
+/* Starts a new iteration with the same buffer (the mesh may have been
+ * changed by the operators since the last one). Errors: RMK_E_ARG. */
+int rmk_smooth_restart(rmk_smooth *s);
+
+/* Goes on for at most `budget` units (see above; budget 0 does no unit
+ * but may finish an iteration whose slots are all done). Returns RMK_OK when the
+ * iteration is complete (then *report has its results), RMK_E_BUDGET when
+ * the budget ran out first (call again), RMK_E_ARG, or RMK_E_HRANGE /
+ * RMK_E_NONFINITE for a bad size (report->index; the iteration stops, the
+ * moves made stay). After every return the mesh passes rmk_mesh2_check:
+ * the mesh is only written by single-vertex moves that keep every triangle
+ * counter-clockwise. report may be NULL. */
+int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report);
+
+/* Rolls the arena back to its level before begin. Errors: RMK_E_ARG. */
+int rmk_smooth_end(rmk_smooth *s, rmk_arena *arena);
+
+/* One whole iteration: begin, step without budget, end. The bytes are
+ * back in the arena when it returns. Same statuses. */
+int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_params *prm,
+                         rmk_smooth_report *report);
+
+#endif /* RMK_SMOOTH_H */
