@@ -57,8 +57,8 @@ static double seconds(void)
 }
 
 /* The per-node field to limit: --sol FILE, else the named field. */
-static const meshio_field *size_field(meshio_mesh *m, const char *in, const char *name, const char *sol,
-                                      FILE *err)
+const meshio_field *tool_size_field(meshio_mesh *m, const char *in, const char *name, const char *sol,
+                                     FILE *err)
 {
     const meshio_field *f;
     if (sol != NULL) {
@@ -135,7 +135,7 @@ int rmk_cmd_gradlimit(int argc, char **argv, const char *prog, FILE *out, FILE *
     removed = meshio_compact(&m);
     if (removed == (size_t)-1) { fprintf(err, "rmk: out of memory\n"); goto done; }
     if (removed > 0) fprintf(err, "rmk: note: %s: removed %zu unused nodes\n", in, removed);
-    f = size_field(&m, in, field, sol, err);
+    f = tool_size_field(&m, in, field, sol, err);
     if (f == NULL) goto done;
     st = tool_kmesh_load(&k, &m, RMK_GRADLIMIT_SCRATCH_BYTES(m.nv), in, err);
     if (st != RMK_OK) goto done;

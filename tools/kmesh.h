@@ -23,6 +23,15 @@ typedef struct tool_kmesh {
  * RMK_E_NOMEM when malloc fails; k owns nothing then. */
 int tool_kmesh_load(tool_kmesh *k, const meshio_mesh *m, size_t scratch_bytes, const char *path,
                     FILE *err);
+/* As tool_kmesh_load, with vertex and triangle capacities of at least
+ * max_v, max_t (for commands that refine the mesh). */
+int tool_kmesh_load_cap(tool_kmesh *k, const meshio_mesh *m, size_t max_v, size_t max_t,
+                        size_t scratch_bytes, const char *path, FILE *err);
 void tool_kmesh_free(tool_kmesh *k);
+
+/* The live vertices and triangles of a kernel mesh, renumbered densely,
+ * into a fresh meshio mesh, with the sizes mesh->h as the node field "h".
+ * Returns 0, or -1 when out of memory (out freed). */
+int tool_kmesh_export(const rmk_mesh2 *mesh, meshio_mesh *out);
 
 #endif

@@ -26,6 +26,8 @@ static const char usage_main[] =
     "                   limit the gradient of a node size field to G\n"
     "  sizefield IN --error FIELD -p P --hmin A --hmax B --tol T -o OUT\n"
     "                   a size field from an error indicator, gradient-limited\n"
+    "  mesh CASE -o OUT generate a mesh of a benchmark case (rmk mesh --help lists them)\n"
+    "  remesh IN -o OUT remesh a mesh to its size field, boundary from the mesh itself\n"
     "  help [COMMAND]   show this help, or the help of one command\n"
     "\n"
     "exit status: 0 success, 1 I/O, format or mesh error, 2 usage error\n";
@@ -325,6 +327,8 @@ static const struct {
     {"quality", cmd_quality, usage_quality},
     {"gradlimit", rmk_cmd_gradlimit, rmk_usage_gradlimit},
     {"sizefield", rmk_cmd_sizefield, rmk_usage_sizefield},
+    {"mesh", rmk_cmd_mesh, rmk_usage_mesh},
+    {"remesh", rmk_cmd_remesh, rmk_usage_remesh},
     {"help", cmd_help, usage_help},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

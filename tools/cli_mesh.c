@@ -1,0 +1,366 @@
+/*
+ * cli_mesh.c - `rmk mesh CASE` (a mesh from nothing for the CASES.md cases)
+ * and `rmk remesh IN` (an existing mesh to its size field).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include "cases.h"
+#include "cli_size.h"
+#include "kmesh.h"
+#include "meshio.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define EXIT_USAGE 2
+
+const char rmk_usage_mesh[] =
+    "usage: rmk mesh CASE [-s SCALE] [--max-iter N] [--quiet] -o OUT\n"
+    "\n"
+    "Generates a mesh of a public benchmark case (../shared/docs/CASES.md) from its\n"
+    "domain and size function alone: a coarse lattice cut to the domain, then\n"
+    "density control, springs, projection and flips (rmk_generate). SCALE\n"
+    "multiplies h. Prints a progress line on stderr during long runs and one JSON\n"
+    "summary on stdout (with the bar: the better of DistMesh and Gmsh).\n"
+    "\n"
+    "cases:\n";
+
+const char rmk_usage_remesh[] =
+    "usage: rmk remesh IN [--field NAME | --sol FILE] [-g G | --hgrad R | --no-limit]\n"
+    "                  [--max-iter N] [--quiet] -o OUT\n"
+    "\n"
+    "Remeshes IN to its per-node size field (default field \"h0\"; see gradlimit),\n"
+    "gradient-limited first (default G = 0.3). The domain is IN's own boundary\n"
+    "(rmk_bsdf), with corners sharper than 30 degrees kept fixed. OUT gets the\n"
+    "new mesh with its sizes as field \"h\". Progress on stderr, one JSON line on\n"
+    "stdout.\n";
+
+static double seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int usage(FILE *err, const char *text, const char *what, const char *arg)
+{
+    fprintf(err, "rmk: %s%s%s\n", what, arg ? " " : "", arg ? arg : "");
+    fputs(text, err);
+    return EXIT_USAGE;
+}
+
+static int parse_num(const char *s, double *out)
+{
+    char *end;
+    errno = 0;
+    *out = strtod(s, &end);
+    return end != s && *end == '\0' && errno == 0 && isfinite(*out);
+}
+
+/* Mean of l / h over the edges, h from the size source at the midpoint. */
+static double mean_l_over_h(const rmk_mesh2 *m, const rmk_density_size *size)
+{
+    size_t e, n = 0;
+    double sum = 0.0;
+    for (e = 0; e < 3u * (size_t)m->nt; e++) {
+        rmk_index o = m->adj[e];
+        const rmk_real *a, *b;
+        rmk_real mid[2], h;
+        double dx, dy;
+        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri((rmk_index)e))) continue;
+        if (o != RMK_NONE && o < e) continue; /* each edge once */
+        a = &m->xy[2 * (size_t)m->tri[e]];
+        b = &m->xy[2 * (size_t)m->tri[rmk_edge_next((rmk_index)e)]];
+        mid[0] = (a[0] + b[0]) / 2;
+        mid[1] = (a[1] + b[1]) / 2;
+        if (size->fn != NULL) h = size->fn(mid, size->ctx);
+        else h = (m->h[m->tri[e]] + m->h[m->tri[rmk_edge_next((rmk_index)e)]]) / 2;
+        dx = (double)(b[0] - a[0]);
+        dy = (double)(b[1] - a[1]);
+        sum += sqrt(dx * dx + dy * dy) / (double)h;
+        n++;
+    }
+    return n ? sum / (double)n : 0.0;
+}
+
+/* Runs the driver to its end in slices, with a progress line per second. */
+static int drive(rmk_remesh *r, rmk_remesh_report *rep, int quiet, FILE *err, double t0)
+{
+    double last = t0;
+    int st;
+    for (;;) {
+        st = rmk_remesh_step(r, 200000u, rep);
+        if (st == RMK_E_BUDGET) st = RMK_OK; /* a slice spent: the mesh is valid, go on */
+        if (st != RMK_OK || rep->stop != RMK_REMESH_RUNNING) return st;
+        if (!quiet && seconds() - last > 1.0) {
+            last = seconds();
+            fprintf(err, "rmk: %.1f s: iteration %zu, %zu splits, %zu collapses, %zu flips, min q %.3f\n",
+                    last - t0, rep->iterations, rep->splits, rep->collapses, rep->flips, (double)rep->min_q);
+        }
+    }
+}
+
+static void print_summary(FILE *out, const char *command, const char *name, const rmk_mesh2 *m,
+                          const rmk_remesh_report *rep, double lh, double secs, size_t arena_peak,
+                          const tool_case *c)
+{
+    rmk_mesh2_stats st;
+    rmk_mesh2_stats_compute(m, &st);
+    fprintf(out,
+            "{\"command\":\"%s\",\"case\":\"%s\",\"vertices\":%zu,\"triangles\":%zu,\"min_q\":%.4f,"
+            "\"mean_q\":%.4f,\"mean_l_over_h\":%.4f,\"stop\":\"%s\",\"iterations\":%zu,\"splits\":%zu,"
+            "\"collapses\":%zu,\"flips\":%zu,\"time_s\":%.3f,\"arena_peak_bytes\":%zu,"
+            "\"bytes_per_vertex\":%.1f",
+            command, name, st.vertices, st.triangles, (double)st.min_q, (double)st.mean_q, lh,
+            rmk_remesh_stop_str(rep->stop), rep->iterations, rep->splits, rep->collapses, rep->flips, secs,
+            arena_peak, st.vertices ? (double)arena_peak / (double)st.vertices : 0.0);
+    if (c != NULL)
+        fprintf(out, ",\"bar_min_q\":%.3f,\"bar_mean_q\":%.3f,\"meets_bar\":%s", c->bar_min_q, c->bar_mean_q,
+                ((double)st.min_q >= c->bar_min_q && (double)st.mean_q >= c->bar_mean_q && lh >= 0.9 && lh <= 1.1)
+                    ? "true" : "false");
+    fputs("}\n", out);
+}
+
+static int write_kernel_mesh(const rmk_mesh2 *mesh, const char *path, FILE *err)
+{
+    meshio_mesh o;
+    meshio_error e;
+    int rc;
+    if (tool_kmesh_export(mesh, &o) != 0) {
+        fprintf(err, "rmk: out of memory\n");
+        return -1;
+    }
+    rc = meshio_write(path, &o, &e);
+    if (rc != 0) fprintf(err, "rmk: %s\n", e.msg);
+    meshio_free(&o);
+    return rc;
+}
+
+int rmk_cmd_mesh(int argc, char **argv, const char *prog, FILE *out, FILE *err)
+{
+    const char *name = NULL, *outp = NULL;
+    double scale = 1.0, max_iter = 0.0, t0, secs;
+    int i, quiet = 0, st, ret = 1;
+    tool_case c;
+    rmk_sdf sdf;
+    rmk_real box[4];
+    size_t est = 0, max_v, max_t, bytes, gx, gy;
+    void *buf = NULL;
+    rmk_arena arena;
+    rmk_mesh2 mesh;
+    rmk_generate_params gp;
+    rmk_generate_info gi;
+    rmk_remesh_params rp;
+    rmk_remesh r;
+    rmk_remesh_report rep;
+    (void)prog;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            int k;
+            fputs(rmk_usage_mesh, out);
+            for (k = 0; tool_case_names[k] != NULL; k++)
+                fprintf(out, "  %-15s %s\n", tool_case_names[k], tool_case_what(tool_case_names[k]));
+            return 0;
+        } else if (strcmp(a, "-s") == 0 && i + 1 < argc) {
+            if (!parse_num(argv[++i], &scale) || scale <= 0.0) return usage(err, rmk_usage_mesh, "-s needs a number > 0, not", argv[i]);
+        } else if (strcmp(a, "--max-iter") == 0 && i + 1 < argc) {
+            if (!parse_num(argv[++i], &max_iter) || max_iter < 1.0) return usage(err, rmk_usage_mesh, "--max-iter needs N >= 1, not", argv[i]);
+        } else if (strcmp(a, "--quiet") == 0) quiet = 1;
+        else if (strcmp(a, "-o") == 0 && i + 1 < argc) outp = argv[++i];
+        else if (a[0] == '-') return usage(err, rmk_usage_mesh, "unknown or incomplete option", a);
+        else if (name == NULL) name = a;
+        else return usage(err, rmk_usage_mesh, "unexpected argument", a);
+    }
+    if (name == NULL || outp == NULL) return usage(err, rmk_usage_mesh, "mesh needs CASE and -o OUT", NULL);
+    if (tool_case_setup(&c, name, scale) != 0) return usage(err, rmk_usage_mesh, "unknown case", name);
+    if (!meshio_can_write(meshio_format_of(outp))) return usage(err, rmk_usage_mesh, "cannot write", outp);
+    rmk_geom_sdf(&c.geom, &sdf);
+    rmk_geom_bbox(&c.geom, box);
+    /* Capacity from the area and h: triangles ~ integral of 1 / (sqrt(3)/4 h^2). */
+    {
+        double ex = 0.0;
+        const size_t n = 256;
+        double cw = (double)(box[2] - box[0]) / (double)n, ch = (double)(box[3] - box[1]) / (double)n;
+        for (gy = 0; gy < n; gy++)
+            for (gx = 0; gx < n; gx++) {
+                rmk_real p[2];
+                double h;
+                p[0] = box[0] + (rmk_real)(((double)gx + 0.5) * cw);
+                p[1] = box[1] + (rmk_real)(((double)gy + 0.5) * ch);
+                if (sdf.phi(p, sdf.ctx) > 0) continue;
+                h = (double)tool_case_h(p, &c);
+                ex += cw * ch / (0.4330127 * h * h);
+            }
+        est = (size_t)ex;
+    }
+    max_t = 2 * est + 400;
+    max_v = max_t / 2 + 400;
+    if (max_t > RMK_MESH2_MAX_TRIANGLES || max_v > RMK_MESH2_MAX_VERTICES) {
+        fprintf(err, "rmk: %s at scale %g needs about %zu triangles: too many for this build\n", name, scale, est);
+        return 1;
+    }
+    bytes = RMK_MESH2_BYTES(max_v, max_t) + RMK_GENERATE_SCRATCH_BYTES(4 * max_v, max_v, max_t) +
+            RMK_REMESH_BYTES(max_v, max_t) + 4096;
+    buf = malloc(bytes);
+    if (buf == NULL) { fprintf(err, "rmk: out of memory\n"); return 1; }
+    t0 = seconds();
+    st = rmk_arena_init(&arena, buf, bytes);
+    if (st == RMK_OK) st = rmk_mesh2_init(&mesh, &arena, max_v, max_t);
+    memset(&gp, 0, sizeof gp);
+    gp.sdf = &sdf;
+    gp.box[0] = box[0]; gp.box[1] = box[1]; gp.box[2] = box[2]; gp.box[3] = box[3];
+    if (c.uniform_h > 0.0) { /* a uniform size: the generator calibrates its lattice */
+        gp.size.fn = NULL;
+        gp.h0 = (rmk_real)c.uniform_h;
+    } else {
+        gp.size.fn = tool_case_h;
+        gp.size.ctx = &c;
+    }
+    gp.fixed = c.nfixed ? c.fixed : NULL;
+    gp.n_fixed = c.nfixed;
+    gp.max_lattice = 4 * max_v;
+    if (st == RMK_OK) st = rmk_generate_start(&mesh, &arena, &gp, &gi);
+    if (st != RMK_OK) {
+        fprintf(err, "rmk: %s: generating the start mesh failed: %s\n", name, rmk_status_str(st));
+        goto done;
+    }
+    rmk_remesh_defaults(&rp, &sdf);
+    rp.size = gp.size;
+    if (max_iter >= 1.0) rp.max_iter = (size_t)max_iter;
+    st = rmk_remesh_init(&r, &mesh, &arena, &rp);
+    if (st == RMK_OK) st = drive(&r, &rep, quiet, err, t0);
+    if (st != RMK_OK) {
+        fprintf(err, "rmk: %s: remeshing failed: %s\n", name, rmk_status_str(st));
+        goto done;
+    }
+    secs = seconds() - t0;
+    if (rmk_mesh2_check(&mesh, NULL) != RMK_OK) {
+        fprintf(err, "rmk: %s: internal error: the mesh fails its check\n", name);
+        goto done;
+    }
+    if (write_kernel_mesh(&mesh, outp, err) != 0) goto done;
+    print_summary(out, "mesh", name, &mesh, &rep, mean_l_over_h(&mesh, &rp.size), secs, rmk_arena_peak(&arena), &c);
+    rmk_remesh_end(&r);
+    ret = 0;
+done:
+    free(buf);
+    return ret;
+}
+
+int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err)
+{
+    const char *in = NULL, *outp = NULL, *field = "h0", *sol = NULL;
+    double g = 0.3, hgrad = -1.0, max_iter = 0.0, t0, secs, est = 0.0;
+    int i, quiet = 0, no_limit = 0, have_g = 0, st, ret = 1;
+    meshio_mesh m;
+    meshio_error e;
+    const meshio_field *f;
+    tool_kmesh k;
+    size_t v, t, removed, max_v, max_t, ne, cells, corners;
+    rmk_bsdf bsdf;
+    rmk_sdf sdf;
+    rmk_remesh_params rp;
+    rmk_remesh r;
+    rmk_remesh_report rep;
+    rmk_real *h0 = NULL;
+    (void)prog;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        int nx = i + 1 < argc;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) { fputs(rmk_usage_remesh, out); return 0; }
+        else if (strcmp(a, "--field") == 0 && nx) field = argv[++i];
+        else if (strcmp(a, "--sol") == 0 && nx) sol = argv[++i];
+        else if (strcmp(a, "-o") == 0 && nx) outp = argv[++i];
+        else if (strcmp(a, "--quiet") == 0) quiet = 1;
+        else if (strcmp(a, "--no-limit") == 0) no_limit = 1;
+        else if (strcmp(a, "-g") == 0 && nx) {
+            have_g = 1;
+            if (!parse_num(argv[++i], &g) || g <= 0.0) return usage(err, rmk_usage_remesh, "-g needs a number > 0, not", argv[i]);
+        } else if (strcmp(a, "--hgrad") == 0 && nx) {
+            if (!parse_num(argv[++i], &hgrad) || hgrad <= 1.0) return usage(err, rmk_usage_remesh, "--hgrad needs a ratio > 1, not", argv[i]);
+            g = log(hgrad);
+        } else if (strcmp(a, "--max-iter") == 0 && nx) {
+            if (!parse_num(argv[++i], &max_iter) || max_iter < 1.0) return usage(err, rmk_usage_remesh, "--max-iter needs N >= 1, not", argv[i]);
+        } else if (a[0] == '-') return usage(err, rmk_usage_remesh, "unknown or incomplete option", a);
+        else if (in == NULL) in = a;
+        else return usage(err, rmk_usage_remesh, "unexpected argument", a);
+    }
+    if (in == NULL || outp == NULL) return usage(err, rmk_usage_remesh, "remesh needs IN and -o OUT", NULL);
+    if (have_g + (hgrad > 0.0) + no_limit > 1) return usage(err, rmk_usage_remesh, "give at most one of -g, --hgrad, --no-limit", NULL);
+    if (!meshio_can_read(meshio_format_of(in))) return usage(err, rmk_usage_remesh, "cannot read", in);
+    if (!meshio_can_write(meshio_format_of(outp))) return usage(err, rmk_usage_remesh, "cannot write", outp);
+    meshio_init(&m);
+    if (meshio_read(in, &m, &e) != 0) { fprintf(err, "rmk: %s\n", e.msg); return 1; }
+    removed = meshio_compact(&m);
+    if (removed == (size_t)-1) { fprintf(err, "rmk: out of memory\n"); goto done; }
+    f = tool_size_field(&m, in, field, sol, err);
+    if (f == NULL) goto done;
+    for (v = 0; v < m.nv; v++)
+        if (!(f->values[v] > 0.0) || !isfinite(f->values[v])) {
+            fprintf(err, "rmk: %s: size %g at node %zu: sizes must be finite and > 0\n", in, f->values[v], v + 1);
+            goto done;
+        }
+    /* Capacity: the new triangle count ~ sum of area / (sqrt(3)/4 h^2). */
+    for (t = 0; t < m.nt; t++) {
+        const uint32_t *c = &m.tri[3 * t];
+        double hm = (f->values[c[0]] + f->values[c[1]] + f->values[c[2]]) / 3.0;
+        est += fabs(meshio_tri_area2(&m.xy[2 * c[0]], &m.xy[2 * c[1]], &m.xy[2 * c[2]])) / 2.0 / (0.4330127 * hm * hm);
+    }
+    max_t = (size_t)(2.0 * est) + m.nt + 400;
+    max_v = max_t / 2 + m.nv + 400;
+    if (max_t > RMK_MESH2_MAX_TRIANGLES) max_t = RMK_MESH2_MAX_TRIANGLES;
+    if (max_v > RMK_MESH2_MAX_VERTICES) max_v = RMK_MESH2_MAX_VERTICES;
+    ne = 3 * m.nt; /* at most; the real count is known after the import */
+    cells = ne < 64 ? 64 : ne;
+    t0 = seconds();
+    st = tool_kmesh_load_cap(&k, &m, max_v, max_t,
+                             RMK_GRADLIMIT_SCRATCH_BYTES(max_v) + RMK_BSDF_BYTES(ne, cells) +
+                                 RMK_REMESH_BYTES(max_v, max_t) + 4096,
+                             in, err);
+    if (st != RMK_OK) goto done;
+    h0 = malloc(m.nv * sizeof *h0);
+    if (h0 == NULL) { fprintf(err, "rmk: out of memory\n"); goto done_k; }
+    for (v = 0; v < m.nv; v++) h0[v] = (rmk_real)f->values[v];
+    if (no_limit) {
+        for (v = 0; v < m.nv; v++) k.mesh.h[v] = h0[v];
+    } else if ((st = rmk_gradlimit(&k.mesh, &k.arena, (rmk_real)g, h0, k.mesh.h, NULL)) != RMK_OK) {
+        fprintf(err, "rmk: %s: gradient limiting failed: %s\n", in, rmk_status_str(st));
+        goto done_k;
+    }
+    if ((st = rmk_bsdf_boundary_edges(&k.mesh, &ne)) == RMK_OK &&
+        (st = rmk_bsdf_build(&bsdf, &k.mesh, &k.arena, ne < 64 ? 64 : ne)) == RMK_OK &&
+        (st = rmk_bsdf_sdf(&bsdf, &sdf)) == RMK_OK)
+        st = rmk_bsdf_flag_corners(&k.mesh, (rmk_real)0.5235987755982988, &corners);
+    if (st != RMK_OK) {
+        fprintf(err, "rmk: %s: boundary distance failed: %s\n", in, rmk_status_str(st));
+        goto done_k;
+    }
+    rmk_remesh_defaults(&rp, &sdf);
+    rp.size.fn = NULL; /* the vertex sizes mesh->h */
+    if (max_iter >= 1.0) rp.max_iter = (size_t)max_iter;
+    st = rmk_remesh_init(&r, &k.mesh, &k.arena, &rp);
+    if (st == RMK_OK) st = drive(&r, &rep, quiet, err, t0);
+    if (st != RMK_OK) {
+        fprintf(err, "rmk: %s: remeshing failed: %s\n", in, rmk_status_str(st));
+        goto done_k;
+    }
+    secs = seconds() - t0;
+    if (rmk_mesh2_check(&k.mesh, NULL) != RMK_OK) {
+        fprintf(err, "rmk: %s: internal error: the mesh fails its check\n", in);
+        goto done_k;
+    }
+    if (write_kernel_mesh(&k.mesh, outp, err) != 0) goto done_k;
+    print_summary(out, "remesh", in, &k.mesh, &rep, mean_l_over_h(&k.mesh, &rp.size), secs,
+                  rmk_arena_peak(&k.arena), NULL);
+    rmk_remesh_end(&r);
+    ret = 0;
+done_k:
+    tool_kmesh_free(&k);
+done:
+    free(h0);
+    meshio_free(&m);
+    return ret;
+}
