@@ -1,8 +1,19 @@
 /*
  * bench_gradlimit.c - how fast rmk_gradlimit limits a steep size field on
  * 10^3 .. 10^6 vertices, against the edge-sweep relaxation that mmg uses
- * (100 sweeps over every edge: h_i = min(h_i, h_j + g l_ij) both ways).
- * Prints one JSON object per size. Host only (libc for timing and memory).
+ * (sweeps over every edge: h_i = min(h_i, h_j + g l_ij) both ways), in two
+ * forms:
+ *   "mmg":  as mmg's gradation loop runs it: over the triangles, each of
+ *           the 3 edges (interior edges twice), the length computed each
+ *           time, early exit after a sweep that changed nothing, at most
+ *           100 sweeps;
+ *   "list": 100 sweeps over a precomputed list of the edges (each once,
+ *           its length stored: its best case), no early exit.
+ * For each: the time of the capped run, the sweeps it ran, how many sweeps
+ * it needs to converge (an untimed run without the cap, up to 5000), and
+ * the error of the capped result against rmk's (max and mean of
+ * (h_sweep - h_rmk) / h_rmk). Prints one JSON object per size. Host only
+ * (libc for timing and memory).
  */
 #define _ISOC11_SOURCE
 #define _POSIX_C_SOURCE 200809L
@@ -66,8 +77,9 @@ static void band(const rmk_mesh2 *m, rmk_real *h0)
     }
 }
 
-/* The baseline: every edge once per sweep (interior edges through the
- * half-edge with e < adj[e]), lengths precomputed (in its favour). */
+/* The edge-list baseline: every edge once per sweep (interior edges
+ * through the half-edge with e < adj[e]), lengths precomputed (in its
+ * favour). */
 typedef struct edge { rmk_index a, b; rmk_real l; } edge;
 
 static size_t edges(const rmk_mesh2 *m, edge *out)
@@ -88,7 +100,10 @@ static size_t edges(const rmk_mesh2 *m, edge *out)
     return n;
 }
 
-static int sweeps(const edge *ed, size_t ne, rmk_real g, rmk_real *h, int max_sweeps)
+/* Runs max_sweeps sweeps and returns the last one that changed
+ * something; with stop_early it stops after the first sweep without a
+ * change (the timed baseline runs all of them). */
+static int sweeps(const edge *ed, size_t ne, rmk_real g, rmk_real *h, int max_sweeps, int stop_early)
 {
     int s, last_change = 0;
     for (s = 0; s < max_sweeps; s++) {
@@ -100,15 +115,20 @@ static int sweeps(const edge *ed, size_t ne, rmk_real g, rmk_real *h, int max_sw
             else if (ha + gl < hb) { h[ed[k].b] = ha + gl; changed = 1; }
         }
         if (changed) last_change = s + 1;
+        else if (stop_early) break;
     }
     return last_change;
 }
 
-/* The same 100 sweeps the way mmg's gradation loop runs them: over the
- * triangles, each of the 3 edges, the length computed on the way. */
-static void sweeps_mmg(const rmk_mesh2 *m, rmk_real g, rmk_real *h, int max_sweeps)
+/* The same sweeps the way mmg's gradation loop runs them: over the
+ * triangles, each of the 3 edges, the length computed on the way, early
+ * exit after a sweep without change. Returns the sweeps run (the last one
+ * changed nothing, unless the cap was reached) and in *converged whether
+ * it ended by the early exit. */
+static int sweeps_mmg(const rmk_mesh2 *m, rmk_real g, rmk_real *h, int max_sweeps, int *converged)
 {
     int s;
+    *converged = 0;
     for (s = 0; s < max_sweeps; s++) {
         size_t t;
         int changed = 0;
@@ -123,9 +143,26 @@ static void sweeps_mmg(const rmk_mesh2 *m, rmk_real g, rmk_real *h, int max_swee
                 else if (h[a] + gl < h[b]) { h[b] = h[a] + gl; changed = 1; }
             }
         }
-        if (!changed) break;
+        if (!changed) { *converged = 1; return s + 1; }
     }
+    return max_sweeps;
 }
+
+/* max and mean of (h - ref) / ref */
+static void above(const rmk_real *h, const rmk_real *ref, size_t n, double *max, double *mean)
+{
+    size_t v;
+    double sum = 0.0;
+    *max = 0.0;
+    for (v = 0; v < n; v++) {
+        double d = ((double)h[v] - (double)ref[v]) / (double)ref[v];
+        if (d > *max) *max = d;
+        sum += d;
+    }
+    *mean = sum / (double)n;
+}
+
+#define CONVERGE_CAP 5000
 
 int main(void)
 {
@@ -145,8 +182,10 @@ int main(void)
         rmk_arena arena;
         rmk_mesh2 mesh;
         rmk_gradlimit_report rep;
-        int rep_i, reps = nv < 200000 ? 10 : 3, last_change = 0;
-        double best = 1e30, best_sw = 1e30, best_mmg = 1e30, maxdiff = 0;
+        int rep_i, reps = nv < 200000 ? 10 : 3;
+        int list_last = 0, list_conv = 0, mmg_run = 0, mmg_conv_flag = 0, mmg_conv = 0, dummy;
+        double best = 1e30, best_sw = 1e30, best_mmg = 1e30;
+        double mmg_max, mmg_mean, list_max, list_mean, mmgc_max, mmgc_mean;
         size_t ne, v;
         if (bytes < RMK_GRADLIMIT_SCRATCH_BYTES(nv)) bytes = RMK_GRADLIMIT_SCRATCH_BYTES(nv);
         bytes += RMK_GRADLIMIT_SCRATCH_BYTES(nv);
@@ -164,35 +203,51 @@ int main(void)
             t1 = now();
             if (t1 - t0 < best) best = t1 - t0;
         }
+        /* Edge list: 100 sweeps, timed; then the error of that result. */
         for (rep_i = 0; rep_i < (reps > 3 ? 3 : reps); rep_i++) {
             double t0, t1;
             for (v = 0; v < nv; v++) hs[v] = h0[v];
             t0 = now();
-            last_change = sweeps(ed, ne, g, hs, 100);
+            list_last = sweeps(ed, ne, g, hs, 100, 0);
             t1 = now();
             if (t1 - t0 < best_sw) best_sw = t1 - t0;
         }
+        above(hs, h, nv, &list_max, &list_mean);
+        /* mmg-style: at most 100 sweeps with its early exit, timed. */
         for (rep_i = 0; rep_i < (reps > 3 ? 3 : reps); rep_i++) {
             double t0, t1;
             for (v = 0; v < nv; v++) hs[v] = h0[v];
             t0 = now();
-            sweeps_mmg(&mesh, g, hs, 100);
+            mmg_run = sweeps_mmg(&mesh, g, hs, 100, &mmg_conv_flag);
             t1 = now();
             if (t1 - t0 < best_mmg) best_mmg = t1 - t0;
         }
-        for (v = 0; v < nv; v++) {
-            double d = (double)(hs[v] - h[v]) / (double)h[v];
-            if (d > maxdiff) maxdiff = d;
-        }
+        above(hs, h, nv, &mmg_max, &mmg_mean);
+        /* Untimed: how many sweeps each needs to converge (a sweep that
+         * changes nothing ends it; the count is the last sweep with a
+         * change), and the converged error against rmk. */
+        for (v = 0; v < nv; v++) hs[v] = h0[v];
+        list_conv = sweeps(ed, ne, g, hs, CONVERGE_CAP, 1);
+        for (v = 0; v < nv; v++) hs[v] = h0[v];
+        mmg_conv = sweeps_mmg(&mesh, g, hs, CONVERGE_CAP, &dummy);
+        mmg_conv = dummy ? mmg_conv - 1 : -1; /* the last sweep changed nothing */
+        above(hs, h, nv, &mmgc_max, &mmgc_mean);
+        if (list_conv == CONVERGE_CAP) list_conv = -1;
         printf("{\"bench\":\"gradlimit\",\"real\":\"%s\",\"index_bits\":%d,\"vertices\":%zu,"
                "\"triangles\":%zu,\"rmk_s\":%.6f,\"vertices_per_s\":%.0f,\"ns_per_vertex\":%.1f,"
-               "\"ns_per_vertex_log2v\":%.2f,\"pops\":%zu,\"reopened\":%zu,"
-               "\"scratch_bytes\":%zu,\"sweep100_mmg_s\":%.6f,\"speedup_vs_sweep100_mmg\":%.1f,"
-               "\"sweep100_edgelist_s\":%.6f,\"speedup_vs_sweep100_edgelist\":%.1f,"
-               "\"sweeps_until_settled\":%d,\"sweep_max_above_rmk\":%.4f}\n",
+               "\"ns_per_vertex_log2v\":%.2f,\"pops\":%zu,\"reopened\":%zu,\"scratch_bytes\":%zu,"
+               "\"mmg100_s\":%.6f,\"mmg100_sweeps_run\":%d,\"mmg100_converged\":%s,"
+               "\"speedup_vs_mmg100\":%.2f,\"mmg100_max_above_rmk\":%.4f,\"mmg100_mean_above_rmk\":%.4f,"
+               "\"mmg_sweeps_to_converge\":%d,\"mmg_converged_max_above_rmk\":%.4f,"
+               "\"mmg_converged_mean_above_rmk\":%.4f,"
+               "\"list100_s\":%.6f,\"speedup_vs_list100\":%.2f,\"list100_last_changing_sweep\":%d,"
+               "\"list100_max_above_rmk\":%.4f,\"list100_mean_above_rmk\":%.4f,"
+               "\"list_sweeps_to_converge\":%d}\n",
                RMK_REAL_NAME, RMK_INDEX_BITS, nv, nt, best, (double)nv / best, 1e9 * best / (double)nv,
                1e9 * best / ((double)nv * log2((double)nv)), rep.pops, rep.reopened,
-               (size_t)RMK_GRADLIMIT_SCRATCH_BYTES(nv), best_mmg, best_mmg / best, best_sw, best_sw / best, last_change, maxdiff);
+               (size_t)RMK_GRADLIMIT_SCRATCH_BYTES(nv), best_mmg, mmg_run, mmg_conv_flag ? "true" : "false",
+               best_mmg / best, mmg_max, mmg_mean, mmg_conv, mmgc_max, mmgc_mean,
+               best_sw, best_sw / best, list_last, list_max, list_mean, list_conv);
         fflush(stdout);
         free(xy); free(tri); free(h0); free(h); free(hs); free(ed); free(buf);
     }

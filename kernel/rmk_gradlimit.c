@@ -6,11 +6,19 @@
  *   h[v]   the current value (starts at h0[v], only ever decreases);
  *   src[v] the vertex whose cone h0[src] + g |x - x_src| the value came
  *          from (src[v] = v at the start);
- *   pos[v] v's slot in the heap, RMK_NONE when v is not in it. A live vertex
- *          not in the heap is "frozen".
- * The heap holds vertex indices ordered by (h, index): a strict total order,
+ *   pos[v] GL_STATIC while v is trial with h == h0 (in the static queue),
+ *          its slot in the heap once lowered or re-opened, RMK_NONE when
+ *          frozen.
+ * Trial vertices are taken in the order (h, index): a strict total order,
  * so the pop sequence, and with it every result bit, depends only on the
- * input values and the vertex numbering, never on the platform.
+ * input values and the vertex numbering, never on the platform or on how
+ * the queue is organised (see "the queue").
+ *
+ * Speed without changing a bit: every shortcut below either reuses a value
+ * computed with exactly the same operations (spokes and cones per fan
+ * walk, cones per relaxation) or skips work whose outcome is known from an
+ * exact lower bound (a cone is >= its h0, an edge candidate >= h_j, ...).
+ * docs/gradlimit.md, "Speed", lists them.
  */
 #include "rmk_gradlimit.h"
 #include "rmk_math.h"
@@ -28,10 +36,12 @@ typedef struct gl_state {
     rmk_index *src;
     rmk_real *h2;       /* the cone of src2 at the vertex, RMK_REAL_MAX if none */
     rmk_index *src2;    /* the best other source seen, RMK_NONE if none */
-    rmk_index *heap;
-    rmk_real *hkey;     /* hkey[k] = h[heap[k]] */
-    rmk_index *pos;
+    rmk_index *heap;    /* the heap of lowered trial vertices, key h[] */
+    rmk_index *pos;     /* slot in heap; GL_STATIC: in the static queue; RMK_NONE: frozen */
+    rmk_index *sq;      /* the static queue: live vertices sorted by (h0, index) */
     size_t n;           /* entries in the heap */
+    size_t nsq;         /* entries in the static queue */
+    size_t sq_next;     /* its first entry not yet consumed */
     rmk_real g;
     rmk_real tol;
     size_t reopen_left; /* re-openings still allowed */
@@ -39,76 +49,214 @@ typedef struct gl_state {
     rmk_gradlimit_method method;
 } gl_state;
 
-/* ------------------------------------------------------------ the heap */
+/* ------------------------------------------------------------ the queue */
 
-/* Heap order (key, vertex): keys are copied into the heap (hkey) so the
- * sifts read contiguous memory. */
+/* Trial vertices are ordered by (h, vertex index), a strict total order,
+ * so the pop sequence depends only on the values, never on how the queue
+ * is organised: any correct priority queue gives the same result bits.
+ * This one has two parts:
+ *   - the static queue sq: every live vertex, sorted once by (h0, index)
+ *     (a stable LSD radix sort of the bit patterns of h0, which order like
+ *     the values since h0 > 0). A vertex is "static" (pos == GL_STATIC)
+ *     while h == h0; its entry is consumed in order, or skipped once the
+ *     vertex has left (each entry is passed once: <= live steps in all);
+ *   - a 4-ary heap of the lowered trial vertices (the front), keyed by h:
+ *     a vertex moves there when its value first drops, or when it is
+ *     re-opened. The children of slot k are 4k+1 .. 4k+4.
+ * The next vertex is the smaller of the two heads. */
+#define GL_ARITY 4u
+#define GL_STATIC ((rmk_index)(RMK_NONE - 1u)) /* > every heap slot: nv <= RMK_NONE - 1 */
+
 static bool gl_before(rmk_real ha, rmk_index a, rmk_real hb, rmk_index b)
 {
     return ha < hb || (ha == hb && a < b);
 }
 
-static void gl_place(gl_state *s, size_t i, rmk_real key, rmk_index v)
+static void gl_place(gl_state *s, size_t i, rmk_index v)
 {
-    s->hkey[i] = key;
     s->heap[i] = v;
     s->pos[v] = (rmk_index)i;
 }
 
-/* Moves vertex v with key `key` from slot i up to its place. At most
- * log2(n) + 1 steps: every step halves i. */
-static void gl_sift_up(gl_state *s, size_t i, rmk_real key, rmk_index v)
+/* Moves vertex v (key h[v]) from slot i up to its place. At most
+ * log4(n) + 1 steps: every step divides i by 4. */
+static void gl_sift_up(gl_state *s, size_t i, rmk_index v)
 {
-    while (i > 0u) { /* bound: log2(n) halvings */
-        size_t parent = (i - 1u) / 2u;
-        if (!gl_before(key, v, s->hkey[parent], s->heap[parent])) {
+    rmk_real key = s->h[v];
+    while (i > 0u) { /* bound: log4(n) divisions */
+        size_t parent = (i - 1u) / GL_ARITY;
+        rmk_index pv = s->heap[parent];
+        if (!gl_before(key, v, s->h[pv], pv)) {
             break;
         }
-        gl_place(s, i, s->hkey[parent], s->heap[parent]);
+        gl_place(s, i, pv);
         i = parent;
     }
-    gl_place(s, i, key, v);
+    gl_place(s, i, v);
 }
 
-/* Moves the entry at slot i down to its place. At most log2(n) + 1 steps:
- * every step doubles i (plus one) until it passes n. */
-static void gl_sift_down(gl_state *s, size_t i)
-{
-    rmk_real key = s->hkey[i];
-    rmk_index v = s->heap[i];
-    for (;;) { /* bound: log2(n) doublings */
-        size_t c = 2u * i + 1u;
-        if (c >= s->n) {
-            break;
-        }
-        if (c + 1u < s->n && gl_before(s->hkey[c + 1u], s->heap[c + 1u], s->hkey[c], s->heap[c])) {
-            c++;
-        }
-        if (!gl_before(s->hkey[c], s->heap[c], key, v)) {
-            break;
-        }
-        gl_place(s, i, s->hkey[c], s->heap[c]);
-        i = c;
-    }
-    gl_place(s, i, key, v);
-}
-
-static rmk_index gl_pop(gl_state *s)
+/* Removes the top of the heap. Bottom-up: the hole at the root follows
+ * the smaller children down to a leaf (at most log4(n) + 1 levels, up to
+ * 3 comparisons each), then the last entry is sifted up from there. */
+static rmk_index gl_heap_pop(gl_state *s)
 {
     rmk_index v = s->heap[0];
     s->n--;
     if (s->n > 0u) {
-        gl_place(s, 0u, s->hkey[s->n], s->heap[s->n]);
-        gl_sift_down(s, 0u);
+        const size_t n = s->n;
+        size_t i = 0u;
+        for (;;) { /* bound: log4(n) levels */
+            size_t c = GL_ARITY * i + 1u;
+            size_t end;
+            size_t best;
+            rmk_index bv;
+            rmk_real bk;
+            if (c >= n) {
+                break;
+            }
+            end = n - c < GL_ARITY ? n : c + GL_ARITY;
+            best = c;
+            bv = s->heap[c];
+            bk = s->h[bv];
+            for (c = c + 1u; c < end; c++) { /* bound: 3 more children */
+                rmk_index cv = s->heap[c];
+                rmk_real ck = s->h[cv];
+                /* Written without branches (the outcome is a coin toss). */
+                bool lt = (ck < bk) | ((ck == bk) & (cv < bv));
+                best = lt ? c : best;
+                bk = lt ? ck : bk;
+                bv = lt ? cv : bv;
+            }
+            gl_place(s, i, bv);
+            i = best;
+        }
+        gl_sift_up(s, i, s->heap[n]);
+    }
+    return v;
+}
+
+/* Puts trial vertex v (static, or frozen being re-opened) into the heap. */
+static void gl_push(gl_state *s, rmk_index v)
+{
+    s->n++;
+    gl_sift_up(s, s->n - 1u, v);
+}
+
+/* Skips the static queue's entries of vertices that left it; then says
+ * whether any trial vertex is left. */
+static bool gl_any_trial(gl_state *s)
+{
+    while (s->sq_next < s->nsq && s->pos[s->sq[s->sq_next]] != GL_STATIC) {
+        s->sq_next++; /* bound: nsq over the whole run */
+    }
+    return s->n > 0u || s->sq_next < s->nsq;
+}
+
+/* The next vertex to freeze (marked frozen); gl_any_trial() must have
+ * returned true just before. */
+static rmk_index gl_next(gl_state *s)
+{
+    rmk_index v;
+    if (s->sq_next < s->nsq) {
+        v = s->sq[s->sq_next];
+        if (s->n > 0u && gl_before(s->h[s->heap[0]], s->heap[0], s->h[v], v)) {
+            v = gl_heap_pop(s);
+        } else {
+            s->sq_next++;
+        }
+    } else {
+        v = gl_heap_pop(s);
     }
     s->pos[v] = RMK_NONE;
     return v;
 }
 
-static void gl_push(gl_state *s, rmk_index v)
+/* Sorts the live vertices by (h0, index) into s->sq: a stable LSD radix
+ * sort on the bit patterns of h0 (positive finite reals order like their
+ * bit patterns), starting from index order, with ka/kb (nv reals) as key
+ * buffers, ib (nv indices) as index buffer and s->pos (not yet in use) as
+ * the 2^rb counters, rb = min(8, floor(log2 n)) bits per digit. A digit
+ * equal in every key costs a counting pass only. Bound: ceil(bits / rb)
+ * <= 64 passes of 2 n + 2^rb steps (4 or 8 passes once n >= 256). */
+#if RMK_REAL_DOUBLE
+typedef uint64_t gl_bits;
+#else
+typedef uint32_t gl_bits;
+#endif
+
+typedef union gl_pun {
+    rmk_real r;
+    gl_bits u;
+} gl_pun;
+
+static size_t gl_digit(rmk_real x, unsigned shift, gl_bits mask)
 {
-    s->n++;
-    gl_sift_up(s, s->n - 1u, s->h[v], v);
+    gl_pun p;
+    p.r = x;
+    return (size_t)((p.u >> shift) & mask);
+}
+
+static void gl_sort_static(gl_state *s, rmk_real *ka, rmk_real *kb, rmk_index *ib)
+{
+    rmk_index *cnt = s->pos;
+    rmk_index *isrc = s->sq;
+    rmk_index *idst = ib;
+    rmk_real *ksrc = ka;
+    rmk_real *kdst = kb;
+    const size_t n = s->nsq;
+    unsigned rb = 8u;
+    size_t nd;
+    gl_bits mask;
+    unsigned shift;
+    size_t k;
+    if (n < 2u) {
+        return;
+    }
+    while (((size_t)1u << rb) > n) { /* bound: 7 steps */
+        rb--;
+    }
+    nd = (size_t)1u << rb;
+    mask = (gl_bits)(nd - 1u);
+    for (shift = 0u; shift < 8u * (unsigned)sizeof(gl_bits); shift += rb) { /* bound: <= 64 */
+        size_t d;
+        rmk_index sum = 0u;
+        bool trivial = false;
+        for (d = 0u; d < nd; d++) { /* bound: 2^rb <= 256 */
+            cnt[d] = 0u;
+        }
+        for (k = 0u; k < n; k++) { /* bound: n */
+            cnt[gl_digit(ksrc[k], shift, mask)]++;
+        }
+        for (d = 0u; d < nd; d++) { /* bound: 2^rb */
+            rmk_index c = cnt[d];
+            trivial = trivial || (size_t)c == n;
+            cnt[d] = sum;
+            sum = (rmk_index)(sum + c);
+        }
+        if (trivial) {
+            continue; /* every key has this digit: the order stays */
+        }
+        for (k = 0u; k < n; k++) { /* bound: n */
+            size_t d2 = gl_digit(ksrc[k], shift, mask);
+            rmk_index at = cnt[d2];
+            cnt[d2] = (rmk_index)(at + 1u);
+            kdst[at] = ksrc[k];
+            idst[at] = isrc[k];
+        }
+        {
+            rmk_index *ti = isrc;
+            rmk_real *tk = ksrc;
+            isrc = idst;
+            idst = ti;
+            ksrc = kdst;
+            kdst = tk;
+        }
+    }
+    if (isrc != s->sq) {
+        for (k = 0u; k < n; k++) { /* bound: n */
+            s->sq[k] = isrc[k];
+        }
+    }
 }
 
 /* ------------------------------------------------------------ geometry */
@@ -120,31 +268,45 @@ static rmk_real gl_dist(const rmk_real *p, const rmk_real *q)
     return rmk_sqrt(dx * dx + dy * dy);
 }
 
-/* Does the direction from xi to xs lie in the closed angle of the
- * counter-clockwise triangle (xi, xp, xq) at xi? Both tests are exact
- * antisymmetric cross products, so the sectors of the triangles around a
- * vertex cover every direction once (a direction on a shared edge passes
- * in both triangles). */
-static bool gl_in_sector(const rmk_real *xi, const rmk_real *xp, const rmk_real *xq,
-                         const rmk_real *xs)
+/* The angle of the counter-clockwise triangle (xi, xp, xq) at xi, as its
+ * two edge vectors from xi (computed once per relaxation). */
+typedef struct gl_sector {
+    const rmk_real *xi;
+    rmk_real ax, ay; /* xp - xi */
+    rmk_real bx, by; /* xq - xi */
+} gl_sector;
+
+static void gl_sector_init(gl_sector *sc, const rmk_real *xi, const rmk_real *xp, const rmk_real *xq)
 {
-    rmk_real ax = xp[0] - xi[0], ay = xp[1] - xi[1];
-    rmk_real bx = xq[0] - xi[0], by = xq[1] - xi[1];
-    rmk_real wx = xs[0] - xi[0], wy = xs[1] - xi[1];
-    return ax * wy - ay * wx >= RMK_R(0.0) && wx * by - wy * bx >= RMK_R(0.0);
+    sc->xi = xi;
+    sc->ax = xp[0] - xi[0];
+    sc->ay = xp[1] - xi[1];
+    sc->bx = xq[0] - xi[0];
+    sc->by = xq[1] - xi[1];
+}
+
+/* Does the direction from xi to xs lie in the closed angle? Both tests
+ * are exact antisymmetric cross products, so the sectors of the triangles
+ * around a vertex cover every direction once (a direction on a shared
+ * edge passes in both triangles). */
+static bool gl_in_sector(const gl_sector *sc, const rmk_real *xs)
+{
+    rmk_real wx = xs[0] - sc->xi[0], wy = xs[1] - sc->xi[1];
+    return sc->ax * wy - sc->ay * wx >= RMK_R(0.0) && wx * sc->by - wy * sc->bx >= RMK_R(0.0);
 }
 
 /* The triangle update: the least of f(t) = hj + t (hk - hj) + g |xj + t (xk - xj) - xi|
- * over t in (0, 1) (DESIGN step 2). Returns false when the minimum is at an
- * end point (those are the edge candidates) or the edge is degenerate;
- * else the value in *out and the parameter in *t_out. */
-static bool gl_tri_update(const rmk_real *xi, const rmk_real *xj, const rmk_real *xk, rmk_real hj,
-                          rmk_real hk, rmk_real g, rmk_real *out, rmk_real *t_out)
+ * over t in (0, 1) (DESIGN step 2). ee = |xk - xj|^2 and le = its root
+ * are passed in (the fan walk computes each spoke once). Returns false
+ * when the minimum is at an end point (those are the edge candidates) or
+ * the edge is degenerate; else the value in *out and the parameter in
+ * *t_out. */
+static bool gl_tri_update(const rmk_real *xi, const rmk_real *xj, const rmk_real *xk, rmk_real ee,
+                          rmk_real le, rmk_real hj, rmk_real hk, rmk_real g, rmk_real *out,
+                          rmk_real *t_out)
 {
     rmk_real dx = xj[0] - xi[0], dy = xj[1] - xi[1];
     rmk_real ex = xk[0] - xj[0], ey = xk[1] - xj[1];
-    rmk_real ee = ex * ex + ey * ey;
-    rmk_real le;
     rmk_real sl;
     rmk_real dh = hk - hj;
     rmk_real delta;
@@ -153,7 +315,6 @@ static bool gl_tri_update(const rmk_real *xi, const rmk_real *xj, const rmk_real
     if (!(ee > RMK_R(0.0))) {
         return false;
     }
-    le = rmk_sqrt(ee);
     sl = dh / (g * le);
     if (!(sl > RMK_R(-1.0) && sl < RMK_R(1.0))) {
         return false; /* |dh| >= g |e|: the best point is an end */
@@ -226,67 +387,226 @@ static void gl_offer(gl_state *s, rmk_index i, const gl_pair *b)
     s->src[i] = cur.s1;
     s->h2[i] = cur.c2;
     s->src2[i] = cur.s2;
-    if (!trial) {
-        gl_push(s, i);
+    if (!trial || (cur.c1 < hi && s->pos[i] == GL_STATIC)) {
+        gl_push(s, i); /* re-opened, or lowered for the first time */
     } else if (cur.c1 < hi) {
-        gl_sift_up(s, s->pos[i], cur.c1, i);
+        gl_sift_up(s, s->pos[i], i);
     }
+}
+
+/* The vertex v just frozen, read once per pop: no relaxation of its fan
+ * changes v's fields (the corners relaxed are the other two of each
+ * triangle). */
+typedef struct gl_pop {
+    rmk_index v;
+    const rmk_real *xv;
+    rmk_real hv;
+    rmk_index sv;  /* src[v] */
+    rmk_index s2v; /* src2[v] */
+} gl_popped;
+
+/* What the fan walk of v knows about one neighbour i: the spoke
+ * |x_i - x_v| (squared and its root) and the cones of v's two sources at
+ * x_i, each computed on first use with exactly the operations a fresh
+ * evaluation would do, so reusing them changes no bit. */
+#define GL_HAVE_LEN 1u
+#define GL_HAVE_CJ 2u
+#define GL_HAVE_C2 4u
+
+typedef struct gl_nb {
+    rmk_index i; /* RMK_NONE: empty */
+    unsigned have;
+    rmk_real ee;
+    rmk_real len;
+    rmk_real cj; /* h0[sv] + g |x_i - x_sv| */
+    rmk_real c2; /* h0[s2v] + g |x_i - x_s2v| */
+} gl_nb;
+
+static void gl_nb_reset(gl_nb *nb, rmk_index i)
+{
+    nb->i = i;
+    nb->have = 0u;
+}
+
+static inline rmk_real gl_nb_len(const gl_popped *P, gl_nb *nb, const rmk_real *xi)
+{
+    if ((nb->have & GL_HAVE_LEN) == 0u) {
+        rmk_real dx = P->xv[0] - xi[0];
+        rmk_real dy = P->xv[1] - xi[1];
+        nb->ee = dx * dx + dy * dy; /* = |x_i - x_v|^2 either way round */
+        nb->len = rmk_sqrt(nb->ee);
+        nb->have |= GL_HAVE_LEN;
+    }
+    return nb->len;
+}
+
+static inline rmk_real gl_nb_cj(const gl_state *s, const gl_popped *P, gl_nb *nb, const rmk_real *xi)
+{
+    if ((nb->have & GL_HAVE_CJ) == 0u) {
+        rmk_real d = P->sv == P->v ? gl_nb_len(P, nb, xi) : gl_dist(xi, &s->m->xy[2u * (size_t)P->sv]);
+        nb->cj = s->h0[P->sv] + s->g * d;
+        nb->have |= GL_HAVE_CJ;
+    }
+    return nb->cj;
+}
+
+/* Cones h0[sv] + g |x_i - x_sv| met in one relaxation, so a source seen
+ * twice (the source of j, of k and of the apex are often the same) costs
+ * one root. Bound: at most GL_MEMO entries, further ones are recomputed. */
+#define GL_MEMO 6u
+
+typedef struct gl_memo {
+    rmk_index s[GL_MEMO];
+    rmk_real c[GL_MEMO];
+    unsigned n;
+} gl_memo;
+
+static inline rmk_real gl_cone(const gl_state *s, const gl_popped *P, gl_nb *nb, gl_memo *mo,
+                        const rmk_real *xi, rmk_index sv)
+{
+    unsigned k;
+    rmk_real c;
+    if (sv == P->sv) {
+        return gl_nb_cj(s, P, nb, xi);
+    }
+    if (sv == P->s2v) {
+        if ((nb->have & GL_HAVE_C2) == 0u) {
+            nb->c2 = s->h0[sv] + s->g * gl_dist(xi, &s->m->xy[2u * (size_t)sv]);
+            nb->have |= GL_HAVE_C2;
+        }
+        return nb->c2;
+    }
+    for (k = 0u; k < mo->n; k++) { /* bound: GL_MEMO */
+        if (mo->s[k] == sv) {
+            return mo->c[k];
+        }
+    }
+    c = s->h0[sv] + s->g * gl_dist(xi, &s->m->xy[2u * (size_t)sv]);
+    if (mo->n < GL_MEMO) {
+        mo->s[mo->n] = sv;
+        mo->c[mo->n] = c;
+        mo->n++;
+    }
+    return c;
+}
+
+/* The triangle update of corner xi across the spoke (v, k), k's record
+ * nk giving |x_k - x_v| (its root first, then the square: the root fills
+ * the record). */
+static bool gl_tri_update_nb(const gl_state *s, const gl_popped *P, gl_nb *nk, const rmk_real *xi,
+                             const rmk_real *xk, rmk_real *out, rmk_real *t_out)
+{
+    rmk_real le = gl_nb_len(P, nk, xk);
+    return gl_tri_update(xi, P->xv, xk, nk->ee, le, P->hv, s->h[nk->i], s->g, out, t_out);
 }
 
 /* Offers the cone of source sv at xi to b if it is lower than what b has
  * and the straight line from sv reaches xi through the triangle
- * (xi, xp, xq): sector test at xi. */
-static void gl_try_cone(const gl_state *s, gl_pair *b, const rmk_real *xi, const rmk_real *xp,
-                        const rmk_real *xq, rmk_index sv)
+ * (xi, xp, xq): sector test at xi. The cheap exact tests come first: the
+ * cone is >= h0[sv], and the sector test needs no root. */
+static inline void gl_try_cone(const gl_state *s, const gl_popped *P, gl_nb *nb, gl_memo *mo, gl_pair *b,
+                        const gl_sector *sc, rmk_index sv)
 {
-    const rmk_real *xs;
     rmk_real c;
-    if (sv == RMK_NONE || sv == b->s1 || sv == b->s2) {
+    if (sv == RMK_NONE || sv == b->s1 || sv == b->s2 || !(s->h0[sv] < b->c2) ||
+        !gl_in_sector(sc, &s->m->xy[2u * (size_t)sv])) {
         return;
     }
-    xs = &s->m->xy[2u * (size_t)sv];
-    c = s->h0[sv] + s->g * gl_dist(xi, xs);
-    if (c < b->c2 && gl_in_sector(xi, xp, xq, xs)) {
+    c = gl_cone(s, P, nb, mo, sc->xi, sv);
+    if (c < b->c2) {
         gl_pair_add(b, c, sv);
     }
 }
 
+/* The twin of half-edge e, or RMK_NONE on the boundary (also for a twin
+ * out of range, so an invalid adjacency cannot make the solver read
+ * outside the arrays). */
+static inline rmk_index gl_twin(const rmk_mesh2 *m, rmk_index e)
+{
+    rmk_index o = m->adj[e];
+    if (o == RMK_NONE || (size_t)o >= 3u * (size_t)m->nt || m->tri[rmk_edge_prev(o)] >= m->nv) {
+        return RMK_NONE;
+    }
+    return o;
+}
+
 /* Relaxes corner i of the counter-clockwise triangle (i, p, q) from the
- * vertex just frozen, which is p (p_popped) or q. opp is the twin of the
- * edge (p, q) opposite i, RMK_NONE on the boundary: a straight line from a
- * source can only reach i through this triangle across an interior edge. */
-static void gl_relax(gl_state *s, rmk_index i, rmk_index p, rmk_index q, bool p_popped,
-                     rmk_index opp)
+ * vertex just frozen, j = P->v, which is p or q; k is the
+ * other. ni and nk are the fan walk's records of i and k. opp_e is the
+ * half-edge (p, q) opposite i; its twin opp is RMK_NONE on the boundary: a
+ * straight line from a source can only reach i through this triangle
+ * across an interior edge. */
+static void gl_relax(gl_state *s, const gl_popped *P, gl_nb *ni, gl_nb *nk, rmk_index p, rmk_index q,
+                     rmk_index opp_e)
 {
     const rmk_real *xy = s->m->xy;
-    rmk_index j = p_popped ? p : q;
-    rmk_index k = p_popped ? q : p;
+    rmk_index i = ni->i;
+    rmk_index j = P->v;
+    rmk_index k = nk->i;
     const rmk_real *xi = &xy[2u * (size_t)i];
-    const rmk_real *xj = &xy[2u * (size_t)j];
     const rmk_real *xk = &xy[2u * (size_t)k];
     bool k_frozen = s->pos[k] == RMK_NONE;
     bool i_frozen = s->pos[i] == RMK_NONE;
+    rmk_index sj = P->sv;
+    gl_memo mo;
     gl_pair b;
     rmk_real c;
     rmk_real t;
-    if (i_frozen && s->reopen_left == 0u) {
-        return; /* nothing could change it */
+    mo.n = 0u;
+    if (i_frozen) {
+        /* A frozen corner changes only if some candidate is below
+         * thr = h - tol h (gl_offer). Every candidate has a cheap exact
+         * lower bound: the edge h_j + g l >= h_j, a cone >= its h0, and
+         * the floored triangle update >= min(cone of src j, cone of src k).
+         * When all of them are >= thr, nothing can happen: return without
+         * the triangle update (exact: the same outcome as evaluating). */
+        rmk_real hi = s->h[i];
+        rmk_real thr;
+        if (s->reopen_left == 0u) {
+            return; /* nothing could change it */
+        }
+        thr = hi - s->tol * hi;
+        if (s->method != RMK_GRADLIMIT_TRIANGLE &&
+            (!(P->hv < thr) || !(P->hv + s->g * gl_nb_len(P, ni, xi) < thr))) {
+            if (s->method == RMK_GRADLIMIT_EDGE) {
+                return;
+            }
+            if ((!(s->h0[sj] < thr) || !(gl_nb_cj(s, P, ni, xi) < thr))) {
+                rmk_index sk;
+                if (!k_frozen) {
+                    return;
+                }
+                sk = s->src[k];
+                if (!(s->h0[sk] < thr) || !(gl_cone(s, P, ni, &mo, xi, sk) < thr)) {
+                    return;
+                }
+            }
+        }
     }
-    b.c1 = s->h[j] + s->g * gl_dist(xi, xj);
-    b.s1 = s->src[j];
+    b.c1 = P->hv + s->g * gl_nb_len(P, ni, xi);
+    b.s1 = sj;
     b.c2 = RMK_REAL_MAX;
     b.s2 = RMK_NONE;
     if (s->method == RMK_GRADLIMIT_CONE) {
-        const rmk_real *xp = &xy[2u * (size_t)p];
-        const rmk_real *xq = &xy[2u * (size_t)q];
-        rmk_index sj = s->src[j];
-        rmk_real cj = s->h0[sj] + s->g * gl_dist(xi, &xy[2u * (size_t)sj]);
+        rmk_real cj = gl_nb_cj(s, P, ni, xi);
+        rmk_index opp = gl_twin(s->m, opp_e);
+        gl_sector sc;
+        bool cj_seen = false; /* the cone of src j passes through this triangle */
+        if (opp != RMK_NONE) {
+            gl_sector_init(&sc, xi, &xy[2u * (size_t)p], &xy[2u * (size_t)q]);
+            cj_seen = gl_in_sector(&sc, &xy[2u * (size_t)sj]);
+        }
         /* The triangle update, floored by the lower of the cones of the
          * sources of j and k (seen through this triangle or not), so it
-         * never goes below the brute-force value. */
-        if (k_frozen && gl_tri_update(xi, xj, xk, s->h[j], s->h[k], s->g, &c, &t)) {
+         * never goes below the brute-force value. It is skipped when it
+         * cannot matter: if the floor is the cone of src j (ck >= cj) and
+         * that cone is taken below anyway (cj_seen), the update is a value
+         * >= cj with the source of the edge candidate, so after the cone
+         * b is {min(edge, cj), src j} with or without it. */
+        if (k_frozen && !(cj_seen && !(gl_cone(s, P, ni, &mo, xi, s->src[k]) < cj)) &&
+            gl_tri_update_nb(s, P, nk, xi, xk, &c, &t)) {
             rmk_index sk = s->src[k];
-            rmk_real ck = s->h0[sk] + s->g * gl_dist(xi, &xy[2u * (size_t)sk]);
+            rmk_real ck = gl_cone(s, P, ni, &mo, xi, sk);
             rmk_real low = cj;
             rmk_index lsrc = sj;
             if (ck < cj) {
@@ -297,7 +617,7 @@ static void gl_relax(gl_state *s, rmk_index i, rmk_index p, rmk_index q, bool p_
         }
         if (opp != RMK_NONE) {
             rmk_index o = s->m->tri[rmk_edge_prev(opp)];
-            if (cj < b.c2 && gl_in_sector(xi, xp, xq, &xy[2u * (size_t)sj])) {
+            if (cj < b.c2 && cj_seen) {
                 gl_pair_add(&b, cj, sj);
             }
             /* A frozen corner is re-opened by what changed: j's value and
@@ -307,47 +627,40 @@ static void gl_relax(gl_state *s, rmk_index i, rmk_index p, rmk_index q, bool p_
                 gl_offer(s, i, &b);
                 return;
             }
-            gl_try_cone(s, &b, xi, xp, xq, s->src2[j]);
+            gl_try_cone(s, P, ni, &mo, &b, &sc, P->s2v);
             if (k_frozen) {
-                gl_try_cone(s, &b, xi, xp, xq, s->src[k]);
-                gl_try_cone(s, &b, xi, xp, xq, s->src2[k]);
+                gl_try_cone(s, P, ni, &mo, &b, &sc, s->src[k]);
+                gl_try_cone(s, P, ni, &mo, &b, &sc, s->src2[k]);
             }
             /* One triangle further: the apex o across (p, q). A line from
              * o (or its sources) that passes the sector test crosses (p, q)
              * and stays inside the two triangles. */
             if (s->pos[o] == RMK_NONE) {
                 const rmk_real *xo = &xy[2u * (size_t)o];
-                c = s->h[o] + s->g * gl_dist(xi, xo);
-                if (c < b.c2 && gl_in_sector(xi, xp, xq, xo)) {
-                    gl_pair_add(&b, c, s->src[o]);
+                rmk_real ho = s->h[o];
+                if (ho < b.c2 && gl_in_sector(&sc, xo)) {
+                    c = ho + s->g * gl_dist(xi, xo);
+                    if (c < b.c2) {
+                        gl_pair_add(&b, c, s->src[o]);
+                    }
                 }
-                gl_try_cone(s, &b, xi, xp, xq, s->src[o]);
-                gl_try_cone(s, &b, xi, xp, xq, s->src2[o]);
+                gl_try_cone(s, P, ni, &mo, &b, &sc, s->src[o]);
+                gl_try_cone(s, P, ni, &mo, &b, &sc, s->src2[o]);
             }
         }
     } else if (s->method == RMK_GRADLIMIT_TRIANGLE && k_frozen &&
-               gl_tri_update(xi, xj, xk, s->h[j], s->h[k], s->g, &c, &t) && c < b.c1) {
+               gl_tri_update_nb(s, P, nk, xi, xk, &c, &t) && c < b.c1) {
         b.c1 = c;
         b.s1 = t < RMK_R(0.5) ? s->src[j] : s->src[k];
     }
     gl_offer(s, i, &b);
 }
 
-/* The twin of half-edge e, or RMK_NONE on the boundary (also for a twin
- * out of range, so an invalid adjacency cannot make the solver read
- * outside the arrays). */
-static rmk_index gl_twin(const rmk_mesh2 *m, rmk_index e)
-{
-    rmk_index o = m->adj[e];
-    if (o == RMK_NONE || (size_t)o >= 3u * (size_t)m->nt || m->tri[rmk_edge_prev(o)] >= m->nv) {
-        return RMK_NONE;
-    }
-    return o;
-}
-
 /* Walks the fan of v (frozen just now) and relaxes the two other corners
- * of each triangle. At most nt + 1 steps; a walk that does not end is an
- * invalid mesh. */
+ * of each triangle. Consecutive triangles (v, a, b), (v, b, c) share b, so
+ * the record of b (spoke, cones of v's sources) carries over; the first
+ * neighbour's record is kept for the closing triangle. At most nt + 1
+ * steps; a walk that does not end is an invalid mesh. */
 static int gl_relax_fan(gl_state *s, rmk_index v)
 {
     const rmk_mesh2 *m = s->m;
@@ -355,11 +668,22 @@ static int gl_relax_fan(gl_state *s, rmk_index v)
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
     size_t steps;
+    gl_popped P;
+    gl_nb nb[3]; /* nb[0] the first neighbour; nb[1], nb[2] rotate */
+    unsigned prev = 0u; /* the record of last step's b (0: none yet) */
+    P.v = v;
+    P.xv = &m->xy[2u * (size_t)v];
+    P.hv = s->h[v];
+    P.sv = s->src[v];
+    P.s2v = s->src2[v];
+    gl_nb_reset(&nb[0], RMK_NONE);
     for (steps = 0u; steps <= (size_t)m->nt; steps++) { /* bound: a fan has <= nt triangles */
         rmk_index en;
         rmk_index ep;
         rmk_index a;
         rmk_index b;
+        unsigned ia;
+        unsigned ib;
         if ((size_t)e >= ne || m->tri[e] != v || !rmk_mesh2_triangle_live(m, rmk_edge_tri(e))) {
             return RMK_E_INVALID;
         }
@@ -370,10 +694,30 @@ static int gl_relax_fan(gl_state *s, rmk_index v)
         if (a >= m->nv || b >= m->nv) {
             return RMK_E_INVALID;
         }
+        /* a's record: the first neighbour's at step 0, else last step's b
+         * (on a valid mesh always), else a fresh one. */
+        if (steps == 0u) {
+            ia = 0u;
+            gl_nb_reset(&nb[0], a);
+        } else if (prev != 0u && nb[prev].i == a) {
+            ia = prev;
+        } else {
+            ia = prev == 1u ? 2u : 1u;
+            gl_nb_reset(&nb[ia], a);
+        }
+        /* b's record: the first neighbour's when the fan closes, else a
+         * fresh one other than a's. */
+        if (ia != 0u && nb[0].i == b) {
+            ib = 0u;
+        } else {
+            ib = ia == 1u ? 2u : 1u;
+            gl_nb_reset(&nb[ib], b);
+        }
+        prev = ib;
         /* Triangle (v, a, b): a sees (a, b, v), opposite edge b->v = ep;
          * b sees (b, v, a), opposite edge v->a = e. */
-        gl_relax(s, a, b, v, false, gl_twin(m, ep));
-        gl_relax(s, b, v, a, true, gl_twin(m, e));
+        gl_relax(s, &P, &nb[ia], &nb[ib], b, v, ep);
+        gl_relax(s, &P, &nb[ib], &nb[ia], v, a, e);
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
             return RMK_OK;
@@ -460,10 +804,13 @@ int rmk_gradlimit_run(const rmk_mesh2 *mesh, rmk_arena *scratch, const rmk_gradl
     s.src = (rmk_index *)rmk_arena_alloc(scratch, nv * sizeof(rmk_index), RMK_ARENA_ALIGN);
     s.heap = (rmk_index *)rmk_arena_alloc(scratch, nv * sizeof(rmk_index), RMK_ARENA_ALIGN);
     s.pos = (rmk_index *)rmk_arena_alloc(scratch, nv * sizeof(rmk_index), RMK_ARENA_ALIGN);
-    s.hkey = (rmk_real *)rmk_arena_alloc(scratch, nv * sizeof(rmk_real), RMK_ARENA_ALIGN);
+    /* The static queue takes the third real array's bytes (a real is at
+     * least as wide as an index), so the total stays
+     * RMK_GRADLIMIT_SCRATCH_BYTES. */
+    s.sq = (rmk_index *)rmk_arena_alloc(scratch, nv * sizeof(rmk_real), RMK_ARENA_ALIGN);
     s.h2 = (rmk_real *)rmk_arena_alloc(scratch, nv * sizeof(rmk_real), RMK_ARENA_ALIGN);
     s.src2 = (rmk_index *)rmk_arena_alloc(scratch, nv * sizeof(rmk_index), RMK_ARENA_ALIGN);
-    if (s.h == NULL || s.src == NULL || s.heap == NULL || s.pos == NULL || s.hkey == NULL || s.h2 == NULL ||
+    if (s.h == NULL || s.src == NULL || s.heap == NULL || s.pos == NULL || s.sq == NULL || s.h2 == NULL ||
         s.src2 == NULL) {
         (void)rmk_arena_rollback(scratch, mark);
         return RMK_E_NOMEM;
@@ -476,6 +823,18 @@ int rmk_gradlimit_run(const rmk_mesh2 *mesh, rmk_arena *scratch, const rmk_gradl
     s.reopen_left = opt->max_reopen == RMK_GRADLIMIT_REOPEN_AUTO ? live : opt->max_reopen;
     s.reopened = 0u;
     s.n = 0u;
+    s.nsq = 0u;
+    s.sq_next = 0u;
+    /* The static queue, sorted with h and h2 as key buffers, src2 as index
+     * buffer and pos as counters (all four are set afterwards). */
+    for (v = 0u; v < nv; v++) { /* bound: nv */
+        if (rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
+            s.sq[s.nsq] = (rmk_index)v;
+            s.h[s.nsq] = h0[v];
+            s.nsq++;
+        }
+    }
+    gl_sort_static(&s, s.h, s.h2, s.src2);
     for (v = 0u; v < nv; v++) { /* bound: nv */
         s.pos[v] = RMK_NONE;
         s.src[v] = (rmk_index)v;
@@ -483,24 +842,18 @@ int rmk_gradlimit_run(const rmk_mesh2 *mesh, rmk_arena *scratch, const rmk_gradl
         s.src2[v] = RMK_NONE;
         if (rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
             s.h[v] = h0[v];
-            s.heap[s.n] = (rmk_index)v;
-            s.hkey[s.n] = h0[v];
-            s.pos[v] = (rmk_index)s.n;
-            s.n++;
+            s.pos[v] = GL_STATIC;
         }
-    }
-    for (v = s.n / 2u; v > 0u; v--) { /* bound: n/2 sift-downs (heapify) */
-        gl_sift_down(&s, v - 1u);
     }
     /* Each pop freezes one vertex; a vertex comes back only through a
      * re-opening, so pops <= live + max_reopen. */
-    while (s.n > 0u) { /* bound: live + reopen cap pops */
+    while (gl_any_trial(&s)) { /* bound: live + reopen cap pops */
         rmk_index u;
         if (opt->max_pops != 0u && pops >= opt->max_pops) {
             st = RMK_E_BUDGET;
             break;
         }
-        u = gl_pop(&s);
+        u = gl_next(&s);
         pops++;
         st = gl_relax_fan(&s, u);
         if (st != RMK_OK) {

@@ -6,7 +6,8 @@
  *     h(x) = min_y ( h0(y) + g dist(x, y) ),
  * dist measured inside the domain (straight on a convex one). The solver is
  * an ordered (Dijkstra-like) one on the mesh itself: every live vertex starts
- * "trial" with h = h0 in a binary heap; the smallest is popped and frozen,
+ * "trial" with h = h0 (in a queue sorted once by h0; a vertex moves to a
+ * 4-ary heap when its value drops); the smallest is popped and frozen,
  * and the triangles around it relax their other corners. Each value carries
  * the vertex it came from (its "source" s), so the main candidate is the
  * exact cone h0(s) + g |x - x_s|; it is accepted only when the straight line
@@ -27,10 +28,11 @@
  * Memory: RMK_GRADLIMIT_SCRATCH_BYTES(mesh->nv) bytes of `scratch`, taken
  * and returned before the call returns (on every path). Nothing else.
  *
- * Work: at most P = (live vertices) + max_reopen heap pops (max_reopen is
+ * Work: a sort of the live vertices by h0 (radix, 4 or 8 passes of O(nv)),
+ * then at most P = (live vertices) + max_reopen pops (max_reopen is
  * an option, by default the number of live vertices, so P <= 2 nv); each pop
  * walks the fan of the popped vertex once (degree d steps, each O(1) plus
- * at most two heap sifts of <= log2(nv) + 1 levels). Without re-openings
+ * at most two heap sifts of <= log4(nv) + 1 levels). Without re-openings
  * the walks together visit every live triangle 3 times: O(nt log nv) total;
  * with them, O((nt + max_reopen * max_degree) log nv). A budget max_pops
  * stops earlier with RMK_E_BUDGET.
@@ -46,8 +48,9 @@
 #include "rmk_mesh2.h"
 
 /* Scratch bytes for a mesh with nv vertex slots: per slot three reals (the
- * working size, the cone of the second source, the heap key) and four
- * indices (the source, the second source, the heap and the heap position). */
+ * working size, the cone of the second source, and one real-sized slot of
+ * the sorted queue) and four indices (the source, the second source, the
+ * heap and the queue position). */
 #define RMK_GRADLIMIT_SCRATCH_BYTES(nv) \
     (3u * RMK_ARENA_ARRAY_BYTES((nv), sizeof(rmk_real)) + \
      4u * RMK_ARENA_ARRAY_BYTES((nv), sizeof(rmk_index)))
