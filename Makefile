@@ -96,9 +96,12 @@ $(BUILD)/host/bench/%: bench/%.c $(TOOL_OBJS)
 	@mkdir -p $(dir $@)
 	$(CC) -O2 -g $(COMMON_FLAGS) $(cfg_flags_$(TOOL_CFG)) $(INCLUDES) $(TEST_WARN) $< $(TOOL_OBJS) -lm -o $@
 
-# Each benchmark prints JSON lines on stdout.
-bench: $(BENCH_BINS)
-	@for b in $^; do ./$$b; done
+# Each benchmark prints JSON lines on stdout; then the case and remeshing
+# runs of the rmk tool (bench/bench_cases.sh, bench/bench_remesh.sh).
+bench: $(BENCH_BINS) $(BUILD)/host/rmk
+	@for b in $(BENCH_BINS); do ./$$b; done
+	@RMK=$(BUILD)/host/rmk bash bench/bench_cases.sh
+	@RMK=$(BUILD)/host/rmk bash bench/bench_remesh.sh
 
 # ---------------------------------------------------------------- checks
 check-host: $(HOST_TEST_BINS)

@@ -3,6 +3,7 @@
  */
 #include "rmk_cli.h"
 #include "cli_size.h"
+#include "cli_svg.h"
 #include "meshio.h"
 #include "rmk_mesh2.h"
 
@@ -21,6 +22,8 @@ static const char usage_main[] =
     "                   .mesh (read/write Medit; sizes in the .sol beside it)\n"
     "                   .vtk  (write legacy VTK ASCII)\n"
     "                   .svg  (write a picture coloured by quality)\n"
+    "  svg IN OUT.svg [--field NAME [--log]]\n"
+    "                   a picture coloured by quality or by a node field\n"
     "  quality FILE     print the quality statistics of a mesh as one JSON object\n"
     "  gradlimit IN -g G -o OUT\n"
     "                   limit the gradient of a node size field to G\n"
@@ -325,6 +328,7 @@ static const struct {
 } commands[] = {
     {"convert", cmd_convert, usage_convert},
     {"quality", cmd_quality, usage_quality},
+    {"svg", rmk_cmd_svg, rmk_usage_svg},
     {"gradlimit", rmk_cmd_gradlimit, rmk_usage_gradlimit},
     {"sizefield", rmk_cmd_sizefield, rmk_usage_sizefield},
     {"mesh", rmk_cmd_mesh, rmk_usage_mesh},

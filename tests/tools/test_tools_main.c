@@ -11,6 +11,7 @@ void suite_tools_formats(rmk_test *t);
 void suite_tools_cli(rmk_test *t);
 void suite_tools_elementdata(rmk_test *t);
 void suite_tools_cli_size(rmk_test *t);
+void suite_tools_svg(rmk_test *t);
 
 void rmk_test_write(const char *text)
 {
@@ -24,6 +25,7 @@ int main(void)
     suite_tools_cli(&t);
     suite_tools_elementdata(&t);
     suite_tools_cli_size(&t);
+    suite_tools_svg(&t);
     rmk_test_putu(t.passed);
     rmk_test_write(" passed, ");
     rmk_test_putu(t.failed);
