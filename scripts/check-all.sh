@@ -59,6 +59,7 @@ for c in f16 d32; do
     part "asan-$c" ./build/asan/$c/tests
 done
 part tools "$MAKE" -j2 check-tools
+part valgrind bash scripts/valgrind-tests.sh ./build/host/f16/tests ./build/host/d32/tests
 part freestanding "$MAKE" freestanding
 part stack-bound "$MAKE" stack
 part cmake bash scripts/check-cmake.sh
