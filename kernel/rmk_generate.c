@@ -2,6 +2,7 @@
 #include "rmk_generate.h"
 #include "rmk_math.h"
 #include "rmk_predicates.h"
+#include "rmk_smooth.h"
 
 #define R0 RMK_R(0.0)
 #define SQRT3_2 RMK_R(0.86602540378443864676)
@@ -185,6 +186,21 @@ static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t 
                 in = false;
             }
         }
+        for (k = 0u; k < 9u && in; k++) { /* 3 points on each edge */
+            rmk_real w = RMK_R(0.25) * (rmk_real)(k % 3u + 1u);
+            const rmk_real *a = p[k / 3u];
+            const rmk_real *b = p[(k / 3u + 1u) % 3u];
+            rmk_real d;
+            g[0] = a[0] + w * (b[0] - a[0]);
+            g[1] = a[1] + w * (b[1] - a[1]);
+            d = gp->sdf->phi(g, gp->sdf->ctx);
+            if (!rmk_isfinite(d)) {
+                return RMK_E_NONFINITE;
+            }
+            if (!(d < vlim)) {
+                in = false;
+            }
+        }
         {
             rmk_real d;
             g[0] = (p[0][0] + p[1][0] + p[2][0]) / RMK_R(3.0);
@@ -268,10 +284,10 @@ static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
 }
 
 static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
-                      rmk_generate_info *info)
+                      rmk_generate_info *info, size_t first)
 {
     size_t f;
-    for (f = 0u; f < gp->n_fixed; f++) { /* each point: one scan of the vertices */
+    for (f = first; f < gp->n_fixed; f++) { /* each point: one scan of the vertices */
         const rmk_real *q = &gp->fixed[2u * f];
         rmk_real d;
         bool on_boundary;
@@ -298,12 +314,13 @@ static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
             dx = m->xy[2u * v] - q[0];
             dy = m->xy[2u * v + 1u] - q[1];
             d2 = dx * dx + dy * dy;
-            if (best == RMK_NONE || d2 < best_d2) {
+            /* the nearest vertex whose snap inverts nothing */
+            if ((best == RMK_NONE || d2 < best_d2) && fan_ok(m, (rmk_index)v, q)) {
                 best = (rmk_index)v;
                 best_d2 = d2;
             }
         }
-        if (best == RMK_NONE || !fan_ok(m, best, q)) {
+        if (best == RMK_NONE) {
             info->index = f;
             return RMK_E_REFUSED;
         }
@@ -312,6 +329,45 @@ static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
         m->vflag[best] = (uint8_t)(m->vflag[best] | RMK_VF_FIXED);
     }
     return RMK_OK;
+}
+
+/* A snap was refused: the lattice is too coarse for the boundary near the
+ * point (a thin part: the airfoil's trailing edge). Fit the mesh first,
+ * with the points so far fixed: rounds of one density pass and
+ * RMK_GENERATE_PREFIT_SPRINGS spring iterations (boundary vertices
+ * projected onto phi = 0), then the snaps are tried again from the
+ * refused point on; at most RMK_GENERATE_PREFIT_ROUNDS rounds. Uses
+ * RMK_DENSITY_BYTES + RMK_SMOOTH_BYTES of the arena while it runs. */
+static int prefit(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_params *gp, rmk_real s,
+                  rmk_generate_info *info)
+{
+    rmk_density_options dopt;
+    rmk_smooth_params sp;
+    unsigned round;
+    int st = RMK_E_REFUSED;
+    (void)rmk_density_defaults(&dopt);
+    (void)rmk_smooth_defaults(&sp);
+    dopt.size.fn = gp->size.fn;
+    dopt.size.ctx = gp->size.ctx;
+    dopt.sdf = gp->sdf;
+    sp.size.fn = gp->size.fn;
+    sp.size.ctx = gp->size.ctx;
+    sp.sdf = gp->sdf;
+    for (round = 0u; round < RMK_GENERATE_PREFIT_ROUNDS && st == RMK_E_REFUSED; round++) {
+        unsigned k;
+        int dst = rmk_density_pass(mesh, arena, &dopt, NULL);
+        if (dst != RMK_OK) {
+            return dst;
+        }
+        for (k = 0u; k < RMK_GENERATE_PREFIT_SPRINGS; k++) {
+            dst = rmk_smooth_iteration(mesh, arena, &sp, NULL);
+            if (dst != RMK_OK) {
+                return dst;
+            }
+        }
+        st = snap_fixed(mesh, gp, s, info, info->index);
+    }
+    return st;
 }
 
 static void info_clear(rmk_generate_info *info)
@@ -486,7 +542,10 @@ int rmk_generate_start(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_par
     for (v = 0u; v < nv; v++) { /* sizes at the vertices */
         mesh->h[v] = gp->size.fn == NULL ? gp->h0 : gp->size.fn(&mesh->xy[2u * v], gp->size.ctx);
     }
-    st = snap_fixed(mesh, gp, s, &info);
+    st = snap_fixed(mesh, gp, s, &info, 0u);
+    if (st == RMK_E_REFUSED) {
+        st = prefit(mesh, arena, gp, s, &info);
+    }
     if (info_out != NULL) { /* field by field: no memcpy */
         info_out->spacing = info.spacing;
         info_out->lattice_vertices = info.lattice_vertices;
@@ -529,6 +588,7 @@ int rmk_generate(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_params *g
         p.fscale = rp->fscale;
         p.dt = rp->dt;
         p.halvings = rp->halvings;
+        p.polish_rounds = rp->polish_rounds;
     }
     p.sdf = gp->sdf;
     p.size.fn = gp->size.fn;

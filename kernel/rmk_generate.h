@@ -22,11 +22,17 @@
  *   5. unused lattice vertices are dropped, the rest numbered in lattice
  *      order and imported (rmk_mesh2_import validates), h = the size at
  *      each vertex;
- *   6. fixed points: each is snapped onto the nearest vertex (the nearest
+ *   6. fixed points: each is snapped onto the nearest vertex whose snap
+ *      makes no triangle of its fan clockwise or flat (exact) (the nearest
  *      boundary vertex if |phi(point)| <= 1e-2 s, else the nearest vertex),
  *      which gets RMK_VF_FIXED; a vertex already fixed is not taken twice.
  *      A snap that would make a triangle of the vertex's fan clockwise or
- *      flat (exact) is refused (RMK_E_REFUSED, info->index = the point).
+ *      flat (exact) is not made; then the mesh is fitted first (the
+ *      lattice is too coarse there, e.g. at a thin trailing edge): up to
+ *      RMK_GENERATE_PREFIT_ROUNDS rounds of one density pass and
+ *      RMK_GENERATE_PREFIT_SPRINGS spring iterations with the points so
+ *      far fixed, retrying the snaps after each round; still refused:
+ *      RMK_E_REFUSED, info->index = the point.
  * Boundary vertices are not projected here: the driver's spring
  * iterations project every boundary vertex onto phi = 0, guarded against
  * inversions (so the first iterations pull the staircase onto the curve).
@@ -58,14 +64,21 @@
 #include "rmk_sdf.h"
 #include "rmk_density.h"
 #include "rmk_remesh.h"
+#include "rmk_smooth.h"
 
 /* Times the spacing may grow by 1.25 to fit the capacities. */
 #define RMK_GENERATE_GROW 48u
 /* Samples per side of the box for the smallest size. */
 #define RMK_GENERATE_SAMPLES 17u
 
+/* Fit rounds before a refused fixed point is tried again, and spring
+ * iterations per round (see step 6). */
+#define RMK_GENERATE_PREFIT_ROUNDS 12u
+#define RMK_GENERATE_PREFIT_SPRINGS 4u
+
 #define RMK_GENERATE_SCRATCH_BYTES(max_lattice, max_v, max_t) \
-    (RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_lattice), 1u) + \
+    (RMK_DENSITY_BYTES((max_v), (max_t)) + RMK_SMOOTH_BYTES(max_v) + \
+     RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_lattice), 1u) + \
      RMK_ARENA_ARRAY_BYTES((max_lattice), sizeof(rmk_index)) + \
      RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
      RMK_ARENA_ARRAY_BYTES(3u * (size_t)(max_t), sizeof(rmk_index)) + \

@@ -10,7 +10,11 @@ enum {
     ST_FLIP = 2,    /* flip sweeps */
     ST_SMOOTH = 3,  /* a spring iteration is running */
     ST_DONE = 4,
-    ST_REPAIR = 5   /* boundary repair sweep (after the flips) */
+    ST_REPAIR = 5,  /* boundary repair sweep (after the flips) */
+    ST_PTOPO = 6,   /* polish: degree clean-up sweep over the vertices */
+    ST_PFLIP = 7,   /* polish: quality flip sweeps */
+    ST_POPT = 8,    /* polish: quality-guarded vertex moves */
+    ST_PQ = 9       /* polish: the final quality sweep */
 };
 
 /* Boundary repair: an interior vertex c that the springs press against a
@@ -20,6 +24,37 @@ enum {
  * when a node reaches the boundary, done with the two local operators. If
  * the collapse is refused the split is undone by collapsing m into a
  * (which restores the old triangles) when that is allowed. */
+/* A flat ear: e = a -> b and next(e) = b -> c both on the boundary, the
+ * triangle's q below RMK_REMESH_REPAIR_Q (the springs projected b onto
+ * the line a c, or a vertex near a corner onto the wrong side). The
+ * middle vertex b goes (into a, else into c); if b is fixed or a corner,
+ * a goes into b, else c into b. One collapse at most. */
+static void repair_ear(rmk_remesh *r, rmk_index e)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index n = rmk_edge_next(e);
+    rmk_index a = rmk_edge_org(m, e);
+    rmk_index b = rmk_edge_dest(m, e);
+    rmk_index c = rmk_edge_dest(m, n);
+    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)a], &m->xy[2u * (size_t)b],
+                                 &m->xy[2u * (size_t)c]);
+    bool done;
+    if (!(q < RMK_REMESH_REPAIR_Q)) {
+        return;
+    }
+    if ((m->vflag[b] & (RMK_VF_FIXED | RMK_VF_CORNER)) == 0u) {
+        done = rmk_mesh2_collapse(m, e, RMK_COLLAPSE_DEST, NULL, NULL) == RMK_OK ||
+               rmk_mesh2_collapse(m, n, RMK_COLLAPSE_ORG, NULL, NULL) == RMK_OK;
+    } else {
+        done = rmk_mesh2_collapse(m, e, RMK_COLLAPSE_ORG, NULL, NULL) == RMK_OK ||
+               rmk_mesh2_collapse(m, n, RMK_COLLAPSE_DEST, NULL, NULL) == RMK_OK;
+    }
+    if (done) {
+        r->report.collapses++;
+        r->report.repairs++;
+    }
+}
+
 static int repair_edge(rmk_remesh *r, rmk_index e)
 {
     rmk_mesh2 *m = r->mesh;
@@ -29,6 +64,10 @@ static int repair_edge(rmk_remesh *r, rmk_index e)
     rmk_index mid;
     rmk_real q;
     int st;
+    if (m->adj[rmk_edge_next(e)] == RMK_NONE) {
+        repair_ear(r, e);
+        return RMK_OK;
+    }
     if ((m->vflag[c] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
         return RMK_OK;
     }
@@ -54,6 +93,49 @@ static int repair_edge(rmk_remesh *r, rmk_index e)
     return RMK_OK;
 }
 
+/* Polish clean-up of vertex v: an interior vertex (not fixed) with only
+ * three triangles is collapsed into one of its neighbours (the three
+ * triangles become one); the first of its edges whose collapse the
+ * operator allows. Returns whether it collapsed. */
+static bool polish_vertex(rmk_remesh *r, rmk_index v)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index e0;
+    rmk_index e;
+    rmk_index fan[3];
+    unsigned n = 0u;
+    unsigned k;
+    if (!rmk_mesh2_vertex_live(m, v) ||
+        (m->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return false;
+    }
+    e0 = m->vtri[v];
+    e = e0;
+    for (k = 0u; k < 4u; k++) { /* a degree-3 fan closes after 3 turns */
+        if (n >= 3u) {
+            return false; /* degree 4 or more */
+        }
+        fan[n++] = e;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            return false;
+        }
+        if (e == e0) {
+            break;
+        }
+    }
+    if (e != e0 || n != 3u) {
+        return false;
+    }
+    for (k = 0u; k < 3u; k++) {
+        if (rmk_mesh2_collapse(m, fan[k], RMK_COLLAPSE_ORG, NULL, NULL) == RMK_OK) {
+            r->report.collapses++;
+            return true;
+        }
+    }
+    return false;
+}
+
 int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
 {
     if (prm == NULL) {
@@ -76,6 +158,7 @@ int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
     prm->fscale = RMK_SMOOTH_FSCALE;
     prm->dt = RMK_SMOOTH_DT;
     prm->halvings = RMK_SMOOTH_HALVINGS;
+    prm->polish_rounds = 8u;
     return RMK_OK;
 }
 
@@ -117,6 +200,7 @@ static void report_copy(rmk_remesh_report *d, const rmk_remesh_report *s)
     d->mean_q = s->mean_q;
     d->index = s->index;
     d->repairs = s->repairs;
+    d->polish_moves = s->polish_moves;
 }
 
 int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
@@ -196,6 +280,10 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.fscale = prm->fscale;
     r->prm.dt = prm->dt;
     r->prm.halvings = prm->halvings;
+    r->prm.polish_rounds = prm->polish_rounds;
+    r->polish_round = 0u;
+    r->sum_q = R0;
+    r->nq = 0u;
     r->stage = ST_ITER;
     r->error = RMK_OK;
     r->density_on = prm->density_until > 0u;
@@ -218,7 +306,16 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->report.mean_q = R0;
     r->report.index = 0u;
     r->report.repairs = 0u;
+    r->report.polish_moves = 0u;
     return RMK_OK;
+}
+
+/* The driver has stopped: polish, if asked for, then done. */
+static void stop_now(rmk_remesh *r)
+{
+    r->flip_cursor = 0u;
+    r->polish_round = 0u;
+    r->stage = r->prm.polish_rounds > 0u ? ST_PTOPO : ST_DONE;
 }
 
 /* The decision after a completed spring iteration. */
@@ -237,10 +334,10 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
     if (!r->density_on && sr->max_move < r->prm.dptol && sr->max_boundary < r->prm.dptol) {
         bool good = sr->min_q >= r->prm.q_min_goal && sr->mean_q >= r->prm.q_mean_goal;
         rep->stop = good ? RMK_REMESH_CONVERGED : RMK_REMESH_SETTLED;
-        r->stage = ST_DONE;
+        stop_now(r);
     } else if (rep->iterations >= r->prm.max_iter) {
         rep->stop = RMK_REMESH_ITER_CAP;
-        r->stage = ST_DONE;
+        stop_now(r);
     } else {
         r->stage = ST_ITER;
     }
@@ -372,6 +469,90 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             }
             break;
         }
+        case ST_PTOPO:
+            if (r->flip_cursor < (size_t)m->nv) {
+                rmk_index v = (rmk_index)r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                (void)polish_vertex(r, v);
+            } else {
+                r->stage = ST_PFLIP;
+                r->flip_cursor = 0u;
+                r->flip_pass = 0u;
+                r->flips_in_pass = 0u;
+            }
+            break;
+        case ST_PFLIP:
+            if (r->flip_cursor < 3u * (size_t)m->nt) {
+                rmk_index e = (rmk_index)r->flip_cursor;
+                bool flipped = false;
+                r->flip_cursor++;
+                used++;
+                if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
+                    e < m->adj[e]) {
+                    st = rmk_mesh2_flip_if(m, e, RMK_FLIP_QUALITY, r->prm.flip_margin,
+                                           &flipped, NULL);
+                    if (flipped) {
+                        r->flips_in_pass++;
+                        r->report.flips++;
+                    }
+                }
+            } else {
+                r->flip_pass++;
+                r->flip_cursor = 0u;
+                if (r->flips_in_pass == 0u || r->flip_pass >= r->prm.flip_passes) {
+                    r->stage = ST_POPT;
+                }
+                r->flips_in_pass = 0u;
+            }
+            break;
+        case ST_POPT:
+            if (r->flip_cursor < (size_t)m->nv) {
+                rmk_index v = (rmk_index)r->flip_cursor;
+                bool moved = false;
+                r->flip_cursor++;
+                used++;
+                if (rmk_mesh2_vertex_live(m, v)) {
+                    st = rmk_smooth_vertex_opt(m, r->prm.sdf, v, &moved);
+                    if (moved) {
+                        r->report.polish_moves++;
+                    }
+                }
+            } else {
+                r->polish_round++;
+                r->flip_cursor = 0u;
+                if (r->polish_round >= r->prm.polish_rounds) {
+                    r->stage = ST_PQ;
+                    r->sum_q = R0;
+                    r->nq = 0u;
+                } else {
+                    r->stage = ST_PTOPO;
+                }
+            }
+            break;
+        case ST_PQ:
+            if (r->flip_cursor < (size_t)m->nt) {
+                size_t t = r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (m->tri[3u * t] != RMK_NONE) {
+                    const rmk_index *c = &m->tri[3u * t];
+                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
+                                                 &m->xy[2u * (size_t)c[1]],
+                                                 &m->xy[2u * (size_t)c[2]]);
+                    if (r->nq == 0u || q < r->report.min_q) {
+                        r->report.min_q = q;
+                    }
+                    r->sum_q += q;
+                    r->nq++;
+                }
+            } else {
+                if (r->nq > 0u) {
+                    r->report.mean_q = r->sum_q / (rmk_real)r->nq;
+                }
+                r->stage = ST_DONE;
+            }
+            break;
         default:
             r->stage = ST_DONE;
             break;

@@ -98,6 +98,8 @@ typedef struct rmk_remesh_params {
     rmk_real q_mean_goal;     /* 0 = no goal */
     rmk_real fscale, dt;      /* springs: 1.2, 0.2 */
     unsigned halvings;        /* rmk_smooth_params.halvings: 4 */
+    unsigned polish_rounds;   /* polish after the stop: rounds of (degree clean-up,
+                                 quality flips, quality-guarded vertex moves); 8 */
 } rmk_remesh_params;
 
 typedef struct rmk_remesh_report {
@@ -112,7 +114,9 @@ typedef struct rmk_remesh_report {
     rmk_real min_q, mean_q;   /* after the last spring iteration */
     size_t index;             /* a bad size: where (see rmk_density / rmk_smooth) */
     size_t repairs;           /* interior vertices moved onto the boundary (split +
-                                 collapse, counted in splits and collapses too) */
+                                 collapse, counted in splits and collapses too) and
+                                 flat boundary ears removed (a collapse) */
+    size_t polish_moves;      /* vertices moved by the polish */
 } rmk_remesh_report;
 
 /* The driver's state; fields private. */
@@ -130,6 +134,9 @@ typedef struct rmk_remesh {
     size_t flip_cursor;
     unsigned flip_pass;
     size_t flips_in_pass;
+    unsigned polish_round;
+    rmk_real sum_q;
+    size_t nq;
     rmk_remesh_report report;
 } rmk_remesh;
 

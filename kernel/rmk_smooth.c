@@ -482,3 +482,158 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
     st2 = rmk_smooth_end(&s, arena);
     return st != RMK_OK ? st : st2;
 }
+
+/* ------------------------------------------------- quality-guarded moves */
+
+#define OPT_MAX_FAN 64u /* RMK_OPS_MAX_DEGREE: longer fans are left alone */
+
+/* min q and sum of q over v's fan with v at p; false if a triangle would
+ * not be strictly counter-clockwise or the fan is longer than
+ * OPT_MAX_FAN. */
+static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real *qmin,
+                        rmk_real *qsum)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    rmk_real lo = RMK_R(2.0);
+    rmk_real sum = R0;
+    for (k = 0u; k < OPT_MAX_FAN; k++) { /* at most OPT_MAX_FAN triangles */
+        const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+        const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+        rmk_real q;
+        if (rmk_orient2d(p, b, c) <= 0) {
+            return false;
+        }
+        q = rmk_tri_quality(p, b, c);
+        if (q < lo) {
+            lo = q;
+        }
+        sum += q;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            *qmin = lo;
+            *qsum = sum;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* The two targets of v: the mean apex of the equilateral triangles on the
+ * opposite edges, and the mean of the neighbours (each neighbour once: b
+ * of every triangle, plus the last c of a boundary fan). */
+static bool fan_targets(const rmk_mesh2 *m, rmk_index v, rmk_real ideal[2], rmk_real lap[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    size_t n = 0u;
+    size_t nb = 0u;
+    rmk_real ix = R0, iy = R0, lx = R0, ly = R0;
+    for (k = 0u; k < OPT_MAX_FAN; k++) { /* at most OPT_MAX_FAN triangles */
+        const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+        const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+        rmk_real ex = c[0] - b[0];
+        rmk_real ey = c[1] - b[1];
+        /* (v, b, c) is counter-clockwise, so v is left of b -> c: the
+         * apex is the midpoint plus (sqrt(3)/2) times the left normal. */
+        ix += (b[0] + c[0]) * RMK_R(0.5) - RMK_R(0.86602540378443864676) * ey;
+        iy += (b[1] + c[1]) * RMK_R(0.5) + RMK_R(0.86602540378443864676) * ex;
+        lx += b[0];
+        ly += b[1];
+        n++;
+        nb++;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            lx += c[0];
+            ly += c[1];
+            nb++;
+            break;
+        }
+        if (e == e0) {
+            break;
+        }
+    }
+    if (n == 0u || k >= OPT_MAX_FAN) {
+        return false;
+    }
+    ideal[0] = ix / (rmk_real)n;
+    ideal[1] = iy / (rmk_real)n;
+    lap[0] = lx / (rmk_real)nb;
+    lap[1] = ly / (rmk_real)nb;
+    return true;
+}
+
+int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *moved)
+{
+    rmk_real *p;
+    rmk_real tg[4][2];
+    rmk_real q0;
+    rmk_real s0;
+    bool boundary;
+    unsigned k;
+    if (moved != NULL) {
+        *moved = false;
+    }
+    if (m == NULL) {
+        return RMK_E_ARG;
+    }
+    if ((size_t)v >= (size_t)m->nv || !rmk_mesh2_vertex_live(m, v)) {
+        return RMK_E_INDEX;
+    }
+    if ((m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return RMK_OK;
+    }
+    boundary = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+    if (boundary && (sdf == NULL || sdf->phi == NULL)) {
+        return RMK_OK;
+    }
+    p = &m->xy[2u * (size_t)v];
+    if (!fan_quality(m, v, p, &q0, &s0) || !fan_targets(m, v, tg[0], tg[1])) {
+        return RMK_OK;
+    }
+    tg[2][0] = (p[0] + tg[0][0]) * RMK_R(0.5);
+    tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
+    tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
+    tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
+    for (k = 0u; k < 4u; k++) { /* four candidates */
+        rmk_real c[2];
+        rmk_real q1;
+        rmk_real s1;
+        c[0] = tg[k][0];
+        c[1] = tg[k][1];
+        if (boundary) {
+            rmk_project_params pp;
+            rmk_real dx = c[0] - p[0];
+            rmk_real dy = c[1] - p[1];
+            rmk_real hl = rmk_sqrt(dx * dx + dy * dy);
+            if (!(hl > R0)) {
+                continue;
+            }
+            pp.h = hl;
+            pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
+            pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
+            if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
+                continue;
+            }
+        } else if (sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+            continue;
+        }
+        if (!coord_ok(c[0]) || !coord_ok(c[1]) || (c[0] == p[0] && c[1] == p[1])) {
+            continue;
+        }
+        if (!fan_quality(m, v, c, &q1, &s1)) {
+            continue;
+        }
+        if (q1 > q0 || (q1 == q0 && s1 > s0)) {
+            p[0] = c[0];
+            p[1] = c[1];
+            if (moved != NULL) {
+                *moved = true;
+            }
+            return RMK_OK;
+        }
+    }
+    return RMK_OK;
+}

@@ -156,4 +156,21 @@ int rmk_smooth_end(rmk_smooth *s, rmk_arena *arena);
 int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_params *prm,
                          rmk_smooth_report *report);
 
+/* Quality-guarded optimisation of one vertex (the polish phase of the
+ * driver): with v's fan of triangles (v, b_i, c_i), the candidates are
+ * (1) the mean of the "ideal" points, the apex of the equilateral triangle
+ * on each opposite edge (b_i, c_i) on v's side, (2) the mean of the
+ * neighbours (Laplacian), then (3, 4) the halfway points of both. A
+ * RMK_VF_BOUNDARY vertex's candidate is projected onto phi = 0 (needs
+ * sdf, else it stays); a fixed or corner vertex never moves. The first
+ * candidate (in that order) that keeps every fan triangle exactly
+ * counter-clockwise, keeps an interior vertex strictly inside (phi < 0)
+ * and raises the fan's min q (or keeps it and raises the fan's sum of q)
+ * is taken. *moved (may be NULL) says whether v moved. Work: at most 5
+ * fan walks of deg(v) <= RMK_OPS_MAX_DEGREE triangles, 4 projections (at
+ * most 1 + 5 RMK_SMOOTH_PROJECT_STEPS phi calls each) and 4 phi calls.
+ * Errors (mesh unchanged): RMK_E_ARG (NULL mesh), RMK_E_INDEX (v out of
+ * range or deleted). The mesh stays valid. */
+int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool *moved);
+
 #endif /* RMK_SMOOTH_H */

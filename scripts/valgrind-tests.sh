@@ -14,7 +14,7 @@ pass=0
 fail=0
 for b in "$@"; do
     echo "== valgrind $b --quick"
-    out=$(valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect "$b" --quick 2>&1) || rc=1
+    out=$(RMK_TEST_UNDER_VALGRIND=1 valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect "$b" --quick 2>&1) || rc=1
     echo "$out" | grep -vE '^[0-9]+ passed, [0-9]+ failed$'
     line=$(echo "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)
     p=${line%% passed*}

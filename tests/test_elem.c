@@ -623,8 +623,12 @@ static void test_bit_identical_spot_values(rmk_test *t)
 /* On the host, libm's long double functions (64-bit significand on x86,
  * 113 on aarch64) are the reference. They are looked up at run time
  * (glibc has dlopen in libc since 2.34), so the test binary needs no -lm;
- * without libm the test says it skipped. */
+ * a missing libm fails the test. The reference needs long double to be
+ * wider than double: valgrind computes long double as double, so under
+ * valgrind (scripts/valgrind-tests.sh sets RMK_TEST_UNDER_VALGRIND) the
+ * comparison is reported as not run; the plain host runs make it. */
 #include <dlfcn.h>
+#include <stdlib.h>
 typedef long double (*ld_fn1)(long double);
 typedef long double (*ld_fn2)(long double, long double);
 
@@ -658,6 +662,12 @@ static void test_accuracy_against_host_libm(rmk_test *t)
     ld_fn1 f_log = libm ? (ld_fn1)dlsym(libm, "log2l") : NULL;
     ld_fn1 f_exp = libm ? (ld_fn1)dlsym(libm, "exp2l") : NULL;
     ld_fn2 f_pow = libm ? (ld_fn2)dlsym(libm, "powl") : NULL;
+    if (getenv("RMK_TEST_UNDER_VALGRIND") != NULL) {
+        rmk_test_puts("  not run under valgrind (long double is emulated as double there); "
+                      "the plain host run checks it\n");
+        if (libm != NULL) dlclose(libm);
+        return;
+    }
     /* Every hosted build has glibc's libm: missing it is a failure, not a skip. */
     if (!RMK_CHECK(t, f_log != NULL && f_exp != NULL && f_pow != NULL)) {
         return;

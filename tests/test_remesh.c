@@ -182,11 +182,12 @@ static void test_unit_disc_from_nothing_meets_the_distmesh_bars(rmk_test *t)
     RMK_CHECK(t, ms.max_phi <= 1e-5);
     RMK_CHECK_INT(t, ms.stats.inverted + ms.stats.degenerate, 0);
     /* CASES.md: DistMesh 0.730 / 0.962, Gmsh 0.882 / 0.974. rmk reaches
-     * 0.788 / 0.963 (docs/remesh.md): above DistMesh on both, below Gmsh;
-     * asserted with a small margin until the Gmsh bar is reached. */
-    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.77));
+     * 0.851 / 0.970 with the polish (docs/remesh.md): above DistMesh on
+     * both, below Gmsh; asserted with a small margin until the Gmsh bar is
+     * reached. */
+    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.84));
     RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.730));
-    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.960));
+    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.968));
     RMK_CHECK(t, ms.mean_lh >= 0.9 && ms.mean_lh <= 1.1);
     RMK_CHECK(t, ms.stats.vertices >= 88u && ms.stats.vertices <= 130u);
     rmk_test_bits("remesh_circle", fx_mesh_hash(&tr_mesh));
@@ -295,6 +296,10 @@ static void test_remesh_square_with_a_size_jump_stays_valid_and_good(rmk_test *t
     RMK_CHECK_INT(t, ms.stats.inverted + ms.stats.degenerate, 0);
     RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.5));
     RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.93));
+    if (!t->quick) { /* reached 0.776 / 0.959 with the polish */
+        RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.75));
+        RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.955));
+    }
     RMK_CHECK(t, ms.mean_lh >= 0.8 && ms.mean_lh <= 1.2);
     /* The corners are still there. */
     {
@@ -358,6 +363,9 @@ static void test_fixed_points_become_fixed_vertices_that_stay(rmk_test *t)
     RMK_CHECK(t, ms.max_phi <= 1e-5);
     RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.6));
     RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.93));
+    /* reached 0.822 / 0.968 with the polish */
+    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.80));
+    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.960));
 }
 
 static void test_memory_stays_within_the_bar(rmk_test *t)

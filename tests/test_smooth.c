@@ -43,6 +43,8 @@ static int ts_setup(unsigned n, uint32_t seed, double jitter)
     return RMK_OK;
 }
 
+#define R0_TS RMK_R(0.0)
+
 static rmk_real ts_inf(void)
 {
     volatile double x = 1e300;
@@ -223,8 +225,64 @@ static void test_forces_take_the_documented_bytes(rmk_test *t)
     RMK_CHECK_INT(t, rmk_arena_used(&ts_arena), before);
 }
 
+/* The quality-guarded vertex move: on a strongly jittered grid, sweeps of
+ * rmk_smooth_vertex_opt never lower the fan's min q (so never the mesh's
+ * min q), keep the mesh valid, hold fixed/corner vertices, keep boundary
+ * vertices on the square's sides, and raise min q. */
+static void test_vertex_opt_raises_min_q_and_keeps_the_mesh_valid(rmk_test *t)
+{
+    rmk_real n = RMK_R(6.0);
+    rmk_sdf sdf;
+    rmk_mesh2_stats st0;
+    rmk_mesh2_stats st1;
+    size_t v;
+    unsigned k;
+    size_t moves = 0u;
+    if (!RMK_CHECK_INT(t, ts_setup(6u, 11u, 0.3), RMK_OK)) {
+        return;
+    }
+    sdf.phi = ts_square;
+    sdf.ctx = &n;
+    ts_mesh.vflag[8] |= RMK_VF_FIXED;
+    ts_save();
+    rmk_mesh2_stats_compute(&ts_mesh, &st0);
+    for (k = 0u; k < 6u; k++) {
+        rmk_real prev = R0_TS;
+        rmk_mesh2_stats sk;
+        rmk_mesh2_stats_compute(&ts_mesh, &sk);
+        prev = sk.min_q;
+        for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+            bool moved = false;
+            RMK_CHECK_INT(t, rmk_smooth_vertex_opt(&ts_mesh, &sdf, (rmk_index)v, &moved), RMK_OK);
+            if (moved) {
+                moves++;
+            }
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        rmk_mesh2_stats_compute(&ts_mesh, &sk);
+        RMK_CHECK(t, sk.min_q >= prev);
+    }
+    rmk_mesh2_stats_compute(&ts_mesh, &st1);
+    RMK_CHECK(t, moves > 0u);
+    RMK_CHECK(t, st1.min_q > st0.min_q);
+    RMK_CHECK(t, st1.mean_q > st0.mean_q);
+    RMK_CHECK_INT(t, st1.inverted + st1.degenerate, 0);
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        if ((ts_mesh.vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            RMK_CHECK(t, ts_mesh.xy[2u * v] == ts_xy0[2u * v] &&
+                             ts_mesh.xy[2u * v + 1u] == ts_xy0[2u * v + 1u]);
+        } else if ((ts_mesh.vflag[v] & RMK_VF_BOUNDARY) != 0u) {
+            rmk_real d = ts_square(&ts_mesh.xy[2u * v], &n);
+            RMK_CHECK(t, d <= RMK_R(1e-5) && d >= RMK_R(-1e-5));
+        }
+    }
+    RMK_CHECK_INT(t, rmk_smooth_vertex_opt(NULL, &sdf, 0u, NULL), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_smooth_vertex_opt(&ts_mesh, &sdf, ts_mesh.nv, NULL), RMK_E_INDEX);
+}
+
 void suite_smooth(rmk_test *t)
 {
+    RMK_TEST_RUN(t, test_vertex_opt_raises_min_q_and_keeps_the_mesh_valid);
     RMK_TEST_RUN(t, test_spring_iterations_never_invert_a_triangle);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
