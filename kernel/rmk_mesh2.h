@@ -37,7 +37,7 @@
 #define RMK_VF_DELETED  0x80u /* a free slot (on the free list) */
 
 /* Largest triangle capacity: 3*max_t - 1 must stay below RMK_NONE. */
-#define RMK_MESH2_MAX_TRIANGLES ((size_t)(RMK_INDEX_MAX / 3u) - 1u)
+#define RMK_MESH2_MAX_TRIANGLES ((size_t)RMK_INDEX_MAX / 3u - 1u)
 /* Largest |coordinate| import accepts (RMK_E_RANGE beyond): the in-circle
  * predicate forms fourth powers of coordinate differences, which must not
  * overflow rmk_real: 2^6 * RMK_MESH2_COORD_MAX^4 < RMK_REAL_MAX. */
@@ -89,7 +89,7 @@ typedef struct rmk_mesh2 {
 
 /* Topological primitives. */
 static inline rmk_index rmk_edge_tri(rmk_index e) { return (rmk_index)(e / 3u); }
-static inline unsigned rmk_edge_local(rmk_index e) { return (unsigned)(e % 3u); }
+static inline unsigned rmk_edge_local(rmk_index e) { return (unsigned)e % 3u; }
 static inline rmk_index rmk_edge_next(rmk_index e) /* next half-edge of the same triangle */
 { return (rmk_index)((e % 3u == 2u) ? e - 2u : e + 1u); }
 static inline rmk_index rmk_edge_prev(rmk_index e) /* previous half-edge of the same triangle */
@@ -114,7 +114,8 @@ int rmk_mesh2_init(rmk_mesh2 *mesh, rmk_arena *arena, size_t max_vertices, size_
 
 /* What rmk_mesh2_import found. On error `index` locates the fault: the
  * offending triangle (RMK_E_INDEX, _REPEATED, _DEGENERATE, _NONMANIFOLD,
- * _FOLDED) or vertex (RMK_E_NONFINITE, _NONMANIFOLD_VERTEX, _ISOLATED). */
+ * _FOLDED) or vertex (RMK_E_NONFINITE, _NONMANIFOLD_VERTEX, _FOLDED_VERTEX,
+ * _ISOLATED). */
 typedef struct rmk_mesh2_import_info {
     size_t reoriented; /* clockwise triangles turned counter-clockwise */
     size_t boundary_edges;
@@ -132,7 +133,9 @@ typedef struct rmk_mesh2_import_info {
  * above the mesh's capacity), RMK_E_NOMEM (arena has less than
  * RMK_MESH2_IMPORT_SCRATCH_BYTES(nv, nt) left), RMK_E_NONFINITE, RMK_E_INDEX,
  * RMK_E_REPEATED, RMK_E_DEGENERATE, RMK_E_NONMANIFOLD, RMK_E_FOLDED,
- * RMK_E_NONMANIFOLD_VERTEX, RMK_E_ISOLATED. `info` may be NULL. */
+ * RMK_E_NONMANIFOLD_VERTEX, RMK_E_FOLDED_VERTEX (all triangles turn
+ * counter-clockwise but wind around a vertex twice), RMK_E_ISOLATED. `info`
+ * may be NULL. */
 int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size_t nv,
                      const rmk_index *tri, size_t nt, rmk_mesh2_import_info *info);
 
@@ -151,7 +154,8 @@ typedef enum rmk_mesh2_fault {
     RMK_MF_FAN,           /* the triangles around a vertex are not one fan */
     RMK_MF_BOUNDARY_FLAG, /* RMK_VF_BOUNDARY disagrees with the adjacency */
     RMK_MF_NONFINITE,     /* a coordinate or size is NaN or infinite */
-    RMK_MF_FREE_LIST      /* a free list is broken */
+    RMK_MF_FREE_LIST,     /* a free list is broken */
+    RMK_MF_WINDING        /* the fan of a vertex winds around it more than once (folded) */
 } rmk_mesh2_fault;
 
 typedef struct rmk_mesh2_check_report {

@@ -26,20 +26,37 @@ static bool edge_live(const rmk_mesh2 *m, rmk_index e)
     return (size_t)e < 3u * (size_t)m->nt && rmk_mesh2_triangle_live(m, rmk_edge_tri(e));
 }
 
+/* Does the corner of triangle (v, a, b) at v, a counter-clockwise sector
+ * of less than pi, contain the direction +x? Exactly when a lies on or
+ * below v's horizontal and b strictly above it: a counter-clockwise turn of
+ * less than pi from below to above passes +x. Comparisons only, so exact. */
+static unsigned crosses_east(const rmk_real *v, const rmk_real *a, const rmk_real *b)
+{
+    return (a[1] <= v[1] && b[1] > v[1]) ? 1u : 0u;
+}
+
 /* Walks the fan of v from vtri[v]. Returns the number of half-edges seen and
  * whether the walk ended at the boundary; stops after `cap` steps. When
- * `target` is met, *found is set. */
+ * `target` is met, *found is set. *wraps counts how often the fan's
+ * corners cover the direction +x: 1 for an interior vertex of an embedded
+ * mesh, at most 1 for a boundary vertex; 2 or more means the fan winds
+ * around v more than once (a folded mesh whose triangles all turn
+ * counter-clockwise). */
 static size_t fan_walk(const rmk_mesh2 *m, rmk_index v, size_t cap, bool *at_boundary,
-                       rmk_index target, bool *found)
+                       rmk_index target, bool *found, unsigned *wraps)
 {
     rmk_index start = m->vtri[v];
     rmk_index e = start;
     size_t steps = 0u;
+    const rmk_real *pv = &m->xy[2u * (size_t)v];
     *at_boundary = false;
+    *wraps = 0u;
     do {
         if (e == target) {
             *found = true;
         }
+        *wraps += crosses_east(pv, &m->xy[2u * (size_t)m->tri[rmk_edge_next(e)]],
+                               &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
         steps++;
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE) {
@@ -133,6 +150,7 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         bool at_boundary;
         bool unused = false;
         bool flagged;
+        unsigned wraps;
         if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
             continue;
         }
@@ -140,8 +158,11 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         if (e == RMK_NONE || !edge_live(m, e) || m->tri[e] != (rmk_index)v) {
             return report(r, RMK_MF_VTRI, v);
         }
-        fan_edges += fan_walk(m, (rmk_index)v, ne, &at_boundary, RMK_NONE, &unused);
+        fan_edges += fan_walk(m, (rmk_index)v, ne, &at_boundary, RMK_NONE, &unused, &wraps);
         flagged = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+        if (wraps > 1u || (!at_boundary && wraps != 1u)) {
+            return report(r, RMK_MF_WINDING, v);
+        }
         if (at_boundary && m->adj[e] != RMK_NONE) {
             return report(r, RMK_MF_VTRI_BOUNDARY, v);
         }
@@ -154,11 +175,12 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         for (k = 0u; k < ne; k++) {
             bool found = false;
             bool at_boundary;
+            unsigned wraps;
             rmk_index e = (rmk_index)k;
             if (!edge_live(m, e)) {
                 continue;
             }
-            (void)fan_walk(m, m->tri[e], ne, &at_boundary, e, &found);
+            (void)fan_walk(m, m->tri[e], ne, &at_boundary, e, &found, &wraps);
             if (!found) {
                 return report(r, RMK_MF_FAN, m->tri[e]);
             }
@@ -216,6 +238,7 @@ const char *rmk_mesh2_fault_str(rmk_mesh2_fault fault)
     case RMK_MF_BOUNDARY_FLAG: return "boundary flag disagrees with adjacency";
     case RMK_MF_NONFINITE: return "coordinate or size not finite";
     case RMK_MF_FREE_LIST: return "free list broken";
+    case RMK_MF_WINDING: return "triangles wind around a vertex more than once (folded)";
     default: return "unknown fault";
     }
 }

@@ -229,6 +229,8 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
             s.vtri[v] = (rmk_index)i;
         } else if (s.vtri[v] == RMK_NONE) {
             s.vtri[v] = (rmk_index)i;
+        } else {
+            /* an interior half-edge and v already has one: keep it */
         }
     }
     /* A fan walk per vertex: e -> adj[prev(e)] turns counter-clockwise. It
@@ -237,18 +239,29 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
         rmk_index start;
         rmk_index e;
         uint32_t steps = 0u;
+        unsigned wraps;
         if ((s.vbits[i] & SV_BOUNDARY) != 0u && s.vtri[i] != RMK_NONE &&
             s.adj[s.vtri[i]] != RMK_NONE) {
             return fail(arena, mark, info, RMK_E_NONMANIFOLD_VERTEX, i);
         }
         start = s.vtri[i];
         e = start;
+        wraps = 0u;
         do {
+            /* The corner (v, dest, third) covers the direction +x iff dest is
+             * on or below v and the third vertex above (see the checker). */
+            const rmk_real *pa = &xy[2u * (size_t)s.tri[rmk_edge_next(e)]];
+            const rmk_real *pb = &xy[2u * (size_t)s.tri[rmk_edge_prev(e)]];
+            wraps += (pa[1] <= xy[2u * i + 1u] && pb[1] > xy[2u * i + 1u]) ? 1u : 0u;
             steps++;
             e = s.adj[rmk_edge_prev(e)];
         } while (e != RMK_NONE && e != start && steps <= s.count[i]);
         if (steps != s.count[i] || (e == RMK_NONE) != ((s.vbits[i] & SV_BOUNDARY) != 0u)) {
             return fail(arena, mark, info, RMK_E_NONMANIFOLD_VERTEX, i);
+        }
+        if (wraps > 1u || (e != RMK_NONE && wraps != 1u)) {
+            /* The triangles wind around this vertex twice: folded over. */
+            return fail(arena, mark, info, RMK_E_FOLDED_VERTEX, i);
         }
     }
 

@@ -29,6 +29,7 @@ const char *rmk_status_str(int status)
     case RMK_E_GEOM_VERTICES: return "RMK_E_GEOM_VERTICES: too few polygon or polyline vertices";
     case RMK_E_GEOM_TREE: return "RMK_E_GEOM_TREE: CSG structure invalid or geometry not finished";
     case RMK_E_GRADIENT: return "RMK_E_GRADIENT: gradient of phi vanishes or is not finite";
+    case RMK_E_FOLDED_VERTEX: return "RMK_E_FOLDED_VERTEX: triangles wind twice around a vertex";
     default: return "unknown rmk status";
     }
 }

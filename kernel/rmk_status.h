@@ -33,7 +33,8 @@ typedef enum rmk_status {
     RMK_E_GEOM_PARAM = -21,  /* a shape parameter out of range (size <= 0, empty box, rotation not unit) */
     RMK_E_GEOM_VERTICES = -22, /* a polygon with < 3 or a polyline with < 2 vertices */
     RMK_E_GEOM_TREE = -23,   /* CSG structure: an operator lacks operands, not one result, too deep, or not finished */
-    RMK_E_GRADIENT = -24     /* the gradient of phi vanishes or is not finite where a projection needs it */
+    RMK_E_GRADIENT = -24,    /* the gradient of phi vanishes or is not finite where a projection needs it */
+    RMK_E_FOLDED_VERTEX = -25 /* the triangles around a vertex wind around it more than once */
 } rmk_status;
 
 /* A short English name of a status, for logs ("RMK_E_INDEX: ..."). Never NULL. */

@@ -166,8 +166,42 @@ static void test_check_finds_broken_free_lists(rmk_test *t)
     RMK_CHECK_INT(t, rmk_mesh2_check(&mesh, NULL), RMK_OK);
 }
 
+/* A hexagon fan imported validly, then its ring stretched to 120-degree
+ * steps: every triangle still turns counter-clockwise, the adjacency is
+ * intact, but the fan winds around the centre twice. */
+static void test_check_finds_a_fan_winding_twice(rmk_test *t)
+{
+    static const rmk_real hex[7][2] = { { 0, 0 }, { 2, 0 }, { 1, RMK_R(1.7320508075688772) },
+                                        { -1, RMK_R(1.7320508075688772) }, { -2, 0 },
+                                        { -1, RMK_R(-1.7320508075688772) }, { 1, RMK_R(-1.7320508075688772) } };
+    static const rmk_real c120[6][2] = { { 1, 0 }, { RMK_R(-1.0), RMK_R(1.7320508075688772) },
+                                         { RMK_R(-0.5), RMK_R(-0.8660254037844386) }, { 2, 0 },
+                                         { RMK_R(-0.5), RMK_R(0.8660254037844386) },
+                                         { RMK_R(-1.0), RMK_R(-1.7320508075688772) } };
+    size_t i;
+    fx_a.nv = 7u;
+    fx_a.nt = 6u;
+    for (i = 0u; i < 7u; i++) {
+        fx_a.xy[2u * i] = hex[i][0];
+        fx_a.xy[2u * i + 1u] = hex[i][1];
+    }
+    for (i = 0u; i < 6u; i++) {
+        fx_a.tri[3u * i] = 0u;
+        fx_a.tri[3u * i + 1u] = (rmk_index)(1u + i);
+        fx_a.tri[3u * i + 2u] = (rmk_index)(1u + (i + 1u) % 6u);
+    }
+    if (!RMK_CHECK_INT(t, fx_mesh_from(&arena, &mesh, &fx_a, 7u, 6u), RMK_OK)) return;
+    RMK_CHECK_INT(t, rmk_mesh2_check(&mesh, NULL), RMK_OK);
+    for (i = 0u; i < 6u; i++) {
+        mesh.xy[2u * (i + 1u)] = c120[i][0];
+        mesh.xy[2u * (i + 1u) + 1u] = c120[i][1];
+    }
+    expect_fault(t, RMK_MF_WINDING, 0u);
+}
+
 void suite_mesh2_check(rmk_test *t)
 {
+    RMK_TEST_RUN(t, test_check_finds_a_fan_winding_twice);
     RMK_TEST_RUN(t, test_check_accepts_a_valid_mesh);
     RMK_TEST_RUN(t, test_check_finds_counts_above_capacity);
     RMK_TEST_RUN(t, test_check_finds_bad_and_repeated_corners);

@@ -228,6 +228,33 @@ static void test_import_refuses_each_malformed_input(rmk_test *t)
         for (i = 0u; i < 12u; i++) fx_a.tri[i] = tri[i];
     }
     expect_refusal(t, &m, &a, &fx_a, RMK_E_NONMANIFOLD_VERTEX, 2u, "bow tie");
+    /* Six triangles of 120 degrees each around vertex 0: every one turns
+     * counter-clockwise, every edge is shared correctly, but the fan winds
+     * around vertex 0 twice (the ring vertices alternate radius 1 and 2). */
+    {
+        /* cos/sin of k * 120 degrees, k = 0..5, radius 1, 2, 1, 2, 1, 2 */
+        static const rmk_real c120[6][2] = { { 1, 0 }, { RMK_R(-1.0), RMK_R(1.7320508075688772) },
+                                             { RMK_R(-0.5), RMK_R(-0.8660254037844386) }, { 2, 0 },
+                                             { RMK_R(-0.5), RMK_R(0.8660254037844386) },
+                                             { RMK_R(-1.0), RMK_R(-1.7320508075688772) } };
+        size_t i;
+        fx_a.nv = 7u;
+        fx_a.nt = 6u;
+        fx_a.xy[0] = 0;
+        fx_a.xy[1] = 0;
+        for (i = 0u; i < 6u; i++) {
+            fx_a.xy[2u * (i + 1u)] = c120[i][0];
+            fx_a.xy[2u * (i + 1u) + 1u] = c120[i][1];
+            fx_a.tri[3u * i] = 0u;
+            fx_a.tri[3u * i + 1u] = (rmk_index)(1u + i);
+            fx_a.tri[3u * i + 2u] = (rmk_index)(1u + (i + 1u) % 6u);
+        }
+        for (i = 0u; i < 6u; i++) { /* the premise: each triangle is counter-clockwise */
+            RMK_CHECK_INT(t, rmk_orient2d(&fx_a.xy[0], &fx_a.xy[2u * fx_a.tri[3u * i + 1u]],
+                                          &fx_a.xy[2u * fx_a.tri[3u * i + 2u]]), 1);
+        }
+    }
+    expect_refusal(t, &m, &a, &fx_a, RMK_E_FOLDED_VERTEX, 0u, "fan winding twice");
     fx_grid(&fx_a, 4u, 4u);
     fx_a.xy[2u * fx_a.nv] = RMK_R(9.0);
     fx_a.xy[2u * fx_a.nv + 1u] = RMK_R(9.0);
