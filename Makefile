@@ -126,3 +126,4 @@ clean:
 
 include mk/targets.mk
 include mk/bench.mk
+include mk/fuzz.mk

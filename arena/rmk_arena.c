@@ -13,8 +13,10 @@ int rmk_arena_init(rmk_arena *arena, void *base, size_t size)
     if (arena == NULL || base == NULL) {
         return RMK_E_ARG;
     }
+    /* cppcheck-suppress misra-c2012-11.6 ; the alignment of the caller's buffer can only be
+     * tested on its address */
     addr = (uintptr_t)base;
-    if ((addr & (uintptr_t)(RMK_ARENA_ALIGN - 1u)) != 0u) {
+    if ((addr & ((uintptr_t)RMK_ARENA_ALIGN - 1u)) != 0u) {
         return RMK_E_ALIGN;
     }
     if (size == 0u) {
@@ -52,6 +54,8 @@ void *rmk_arena_alloc(rmk_arena *arena, size_t size, size_t align)
         return NULL;
     }
     /* Padding that brings the next free byte to `align`. */
+    /* cppcheck-suppress misra-c2012-11.4 ; the padding to an alignment is computed on the
+     * address */
     start = (uintptr_t)arena->base + (uintptr_t)arena->used;
     pad = (size_t)((align - (size_t)(start & (uintptr_t)(align - 1u))) & (align - 1u));
     /* Round the length up without overflow: size <= SIZE_MAX - 7 is needed. */
@@ -65,6 +69,8 @@ void *rmk_arena_alloc(rmk_arena *arena, size_t size, size_t align)
         count_failure(arena);
         return NULL;
     }
+    /* cppcheck-suppress misra-c2012-18.4 ; the bump pointer: base + used + pad stays inside the
+     * caller's buffer (checked just above) */
     block = arena->base + arena->used + pad;
     arena->used += pad + rounded;
     if (arena->used > arena->peak) {

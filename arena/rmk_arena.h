@@ -26,7 +26,7 @@
 /* Bytes an array of n elements of size s takes in an arena, rounded up to
  * RMK_ARENA_ALIGN (every rmk allocation is a multiple of it). */
 #define RMK_ARENA_ROUND(bytes) \
-    ((((size_t)(bytes)) + (RMK_ARENA_ALIGN - 1u)) & ~(size_t)(RMK_ARENA_ALIGN - 1u))
+    ((((size_t)(bytes)) + ((size_t)RMK_ARENA_ALIGN - 1u)) & ~((size_t)RMK_ARENA_ALIGN - 1u))
 #define RMK_ARENA_ARRAY_BYTES(n, s) RMK_ARENA_ROUND((size_t)(n) * (size_t)(s))
 
 typedef struct rmk_arena {

@@ -64,7 +64,8 @@ static void outward_normal(const rmk_real *a, const rmk_real *b, rmk_real n[2])
         n[0] = ey / len;
         n[1] = -ex / len;
     } else {
-        n[0] = n[1] = R0;
+        n[0] = R0;
+        n[1] = R0;
     }
 }
 
@@ -157,8 +158,10 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
         b.prev[nk] = (rmk_index)k;
     }
     /* 3. Pseudo-normals, bounding box, lengths. */
-    b.box[0] = b.box[2] = b.xy[0];
-    b.box[1] = b.box[3] = b.xy[1];
+    b.box[0] = b.xy[0];
+    b.box[2] = b.xy[0];
+    b.box[1] = b.xy[1];
+    b.box[3] = b.xy[1];
     for (k = 0u; k < ne; k++) { /* ne segments */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
@@ -189,7 +192,8 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     if (!(b.cs > R0)) {
         b.cs = rmk_max(rmk_max(w, h), RMK_R(1.0));
     }
-    b.nx = b.ny = 1u;
+    b.nx = 1u;
+    b.ny = 1u;
     for (grow = 0u; grow < 64u; grow++) { /* at most 64 growths by 1.25 */
         rmk_real fx = w / b.cs;
         rmk_real fy = h / b.cs;
@@ -205,7 +209,8 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
         b.cs *= RMK_R(1.25);
     }
     if (grow == 64u) {
-        b.nx = b.ny = 1u; /* one cell: every query scans all segments, still exact */
+        b.nx = 1u; /* one cell: every query scans all segments, still exact */
+        b.ny = 1u;
     }
     b.inv_cs = RMK_R(1.0) / b.cs;
     b.x0 = b.box[0];
@@ -318,18 +323,26 @@ int rmk_bsdf_query(const rmk_bsdf *b, const rmk_real p[2], rmk_bsdf_hit *hit)
             rmk_real lb = RMK_REAL_MAX;
             bool any = false;
             if (ci + k < b->nx) {
+                /* cppcheck-suppress misra-c2012-10.8 ; the cell index is summed exactly in
+                 * integers (ci + k < nx) and rounded once */
                 lb = rmk_min(lb, rmk_max(R0, b->x0 + (rmk_real)(ci + k) * b->cs - p[0]));
                 any = true;
             }
             if (ci >= k) {
+                /* cppcheck-suppress misra-c2012-10.8 ; the cell index is formed exactly in
+                 * integers (k <= ci) and rounded once */
                 lb = rmk_min(lb, rmk_max(R0, p[0] - (b->x0 + (rmk_real)(ci - k + 1u) * b->cs)));
                 any = true;
             }
             if (cj + k < b->ny) {
+                /* cppcheck-suppress misra-c2012-10.8 ; the cell index is summed exactly in
+                 * integers (cj + k < ny) and rounded once */
                 lb = rmk_min(lb, rmk_max(R0, b->y0 + (rmk_real)(cj + k) * b->cs - p[1]));
                 any = true;
             }
             if (cj >= k) {
+                /* cppcheck-suppress misra-c2012-10.8 ; the cell index is formed exactly in
+                 * integers (k <= cj) and rounded once */
                 lb = rmk_min(lb, rmk_max(R0, p[1] - (b->y0 + (rmk_real)(cj - k + 1u) * b->cs)));
                 any = true;
             }

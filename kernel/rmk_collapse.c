@@ -86,6 +86,8 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
     p->w = remove_org ? rmk_edge_dest(m, e) : rmk_edge_org(m, e);
     p->et[0] = e;
     p->et[1] = o;
+    /* cppcheck-suppress misra-c2012-10.6 ; two unsigned constants; the addon types them as
+     * unsigned char */
     p->n_tri = (o == RMK_NONE) ? 1u : 2u;
 
     /* 1. Vertices that never go. */
@@ -115,6 +117,9 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
         }
     } else if (m->adj[rmk_edge_next(e)] == RMK_NONE && m->adj[rmk_edge_prev(e)] == RMK_NONE) {
         return rmk_slots_result(why, RMK_WHY_LINK, RMK_E_REFUSED);
+    } else {
+        /* an interior edge with distinct opposite vertices, or a boundary edge with a neighbour on
+         * one side: no link failure */
     }
     /* 4. The fans, bounded. */
     if (!walk_fan(m, p->u, p->fan_u, &p->nu, &p->open_u) ||
@@ -156,10 +161,12 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
 
 static void apply(rmk_mesh2 *m, const collapse_plan *p)
 {
-    rmk_index out_n[2];
-    rmk_index out_p[2];
-    rmk_index xs[2];
-    rmk_index tris[2];
+    /* Initialised although the first loop writes every k < n_tri <= 2, so
+     * that no path reads an indeterminate index (cppcheck uninitvar). */
+    rmk_index out_n[2] = {RMK_NONE, RMK_NONE};
+    rmk_index out_p[2] = {RMK_NONE, RMK_NONE};
+    rmk_index xs[2] = {0u, 0u};
+    rmk_index tris[2] = {RMK_NONE, RMK_NONE};
     rmk_index link = RMK_NONE;
     bool wb = (m->vflag[p->w] & RMK_VF_BOUNDARY) != 0u;
     unsigned k;

@@ -45,6 +45,8 @@ typedef float rmk_real;
 #define RMK_REAL_MAX FLT_MAX
 #define RMK_REAL_MIN FLT_MIN
 #define RMK_REAL_NAME "float"
+/* cppcheck-suppress misra-c2012-20.10 ; pastes the f suffix so that literals are float in the
+ * float configuration (-Wdouble-promotion) */
 #define RMK_R(x) (x##f)
 #else
 #error "RMK_REAL_DOUBLE must be 0 (float) or 1 (double)"

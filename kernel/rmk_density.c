@@ -12,6 +12,9 @@
 #include "rmk_density.h"
 #include "rmk_math.h"
 
+/* cppcheck-suppress [misra-c2012-2.4, misra-c2012-5.7] ; an enum without a tag; the addon takes
+ * all untagged enums of the program for one (unused) tag. A whole-program finding: listed in
+ * tools/cppcheck/misra-deviations.txt too (cppcheck 2.10 ignores this mark for those). */
 enum { PHASE_SPLIT = 0, PHASE_COLLAPSE = 1, PHASE_DONE = 2 };
 
 static bool options_ok(const rmk_density_options *opt)
@@ -126,6 +129,8 @@ static int build_list(rmk_density *d, bool split)
     for (pass = 0; pass < 2; pass++) {
         if (pass == 1) {
             size_t at = 0u;
+            /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter:
+             * exactly RMK_DENSITY_BINS iterations */
             for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* RMK_DENSITY_BINS steps */
                 size_t room = d->cap - at;
                 pos[k] = at;
@@ -159,6 +164,9 @@ static int build_list(rmk_density *d, bool split)
                 d->pairs[2u * pos[bin]] = m->tri[he];
                 d->pairs[2u * pos[bin] + 1u] = m->tri[rmk_edge_next(he)];
                 pos[bin]++;
+            } else {
+                /* not reached: pass 1 meets exactly the candidates pass 0 counted; the test only
+                 * keeps the writes inside the bin */
             }
         }
     }
@@ -611,6 +619,8 @@ int rmk_density_measure(const rmk_mesh2 *mesh, const rmk_density_options *opt,
             stats->short_edges++;
         } else if (q > sa * sa) {
             stats->long_edges++;
+        } else {
+            /* neither short nor long */
         }
         if (first || r < stats->min_ratio) {
             stats->min_ratio = r;

@@ -31,6 +31,7 @@
  *   the scaling by 2^n is exact for normal results, and for subnormal ones
  *   a single rounding of the already rounded value (so within 1 ulp).
  */
+#include <stdbool.h>
 #include <stdint.h>
 #include "rmk_elem.h"
 
@@ -305,6 +306,8 @@ static const rmk_real elem_exp2_tab[32][2] = {
 
 static rmk_real elem_from_bits(elem_bits u)
 {
+    /* cppcheck-suppress misra-c2012-19.2 ; IEEE-754 bit access; reading another member is
+     * defined in C99 (6.5.2.3, TC3) and needs no memcpy (freestanding) */
     union { elem_bits u; rmk_real f; } v;
     v.u = u;
     return v.f;
@@ -312,6 +315,8 @@ static rmk_real elem_from_bits(elem_bits u)
 
 static elem_bits elem_to_bits(rmk_real f)
 {
+    /* cppcheck-suppress misra-c2012-19.2 ; IEEE-754 bit access; reading another member is
+     * defined in C99 (6.5.2.3, TC3) and needs no memcpy (freestanding) */
     union { elem_bits u; rmk_real f; } v;
     v.f = f;
     return v.u;
@@ -320,6 +325,8 @@ static elem_bits elem_to_bits(rmk_real f)
 /* 2^n for ELEM_MIN_EXP <= n <= ELEM_MAX_EXP, exact. */
 static rmk_real elem_pow2i(int n)
 {
+    /* cppcheck-suppress misra-c2012-10.8 ; n + ELEM_BIAS is a biased exponent in [1, 2
+     * ELEM_BIAS]: positive and exact in elem_bits */
     return elem_from_bits((elem_bits)(n + ELEM_BIAS) << ELEM_MANT);
 }
 
@@ -373,15 +380,22 @@ static void elem_log2_dw(rmk_real x, rmk_real *hi, rmk_real *lo)
     rmk_real m, c, f, d_hi, d_lo, s_hi, s_lo, p, pe, r, z, tail, a, b;
     rmk_real ln_hi, ln_lo, l_hi, l_lo, s1, e1, s2, e2, rest;
     if (((u >> ELEM_MANT) & ELEM_EXP_MASK) == 0u) { /* subnormal: scale into the normals */
+        /* cppcheck-suppress misra-c2012-17.8 ; a subnormal x is rescaled in place; the unscaled
+         * value is not used again */
         x = x * elem_pow2i(ELEM_SUB_SCALE);
         u = elem_to_bits(x);
         e = -ELEM_SUB_SCALE;
     }
+    /* cppcheck-suppress misra-c2012-10.8 ; the exponent field (at most ELEM_EXP_MASK = 0x7FF) is
+     * exact in int */
     e += (int)((u >> ELEM_MANT) & ELEM_EXP_MASK) - ELEM_BIAS;
     frac = u & ELEM_FRAC_MASK;
     /* M - 1 = frac / 2^MANT rounded to the nearest multiple of 1/64. */
+    /* cppcheck-suppress misra-c2012-10.1 ; shift counts ELEM_MANT - 7 and - 6 are positive int
+     * constants below the width */
     idx = (unsigned)((frac + ((elem_bits)1u << (ELEM_MANT - 7))) >> (ELEM_MANT - 6));
     m = elem_from_bits(((elem_bits)ELEM_BIAS << ELEM_MANT) | frac);
+    /* cppcheck-suppress misra-c2012-10.8 ; 64 + idx <= 128 is exact in rmk_real */
     c = (rmk_real)(64u + idx) * RMK_R(0.015625);
     f = m - c;                               /* exact: |m - c| <= 1/128, both in [1, 2] */
     two_sum(m, c, &d_hi, &d_lo);             /* m + c */
@@ -445,8 +459,11 @@ static rmk_real elem_exp2_dw(rmk_real hi, rmk_real lo)
     kf = (v + ELEM_SHIFTER) - ELEM_SHIFTER;  /* nearest integer, |v| < 2^16 */
     u = (v - kf) * RMK_R(0.03125) + lo;      /* v - kf and the scaling are exact */
     k = (int32_t)kf;
+    /* cppcheck-suppress misra-c2012-10.8 ; |k| < 2^16 (|v| < 2^16 above), so k + 2^17 is
+     * positive and fits */
     kk = (uint32_t)(k + 32 * 4096);          /* positive, so / and % floor */
     j = (unsigned)(kk % 32u);
+    /* cppcheck-suppress misra-c2012-10.8 ; kk < 2^18, so kk / 32 < 2^13 fits int */
     n = (int)(kk / 32u) - 4096;
 #if RMK_REAL_DOUBLE
     q = u * (ELEM_EXP2_C1 + u * (ELEM_EXP2_C2 + u * (ELEM_EXP2_C3 + u * (ELEM_EXP2_C4 +
@@ -488,6 +505,8 @@ rmk_real rmk_exp2(rmk_real t)
 static int elem_int_kind(rmk_real y)
 {
     elem_bits u = elem_to_bits(y);
+    /* cppcheck-suppress misra-c2012-10.8 ; the exponent field (at most ELEM_EXP_MASK = 0x7FF) is
+     * exact in int */
     int ex = (int)((u >> ELEM_MANT) & ELEM_EXP_MASK) - ELEM_BIAS;
     elem_bits frac = u & ELEM_FRAC_MASK;
     elem_bits below;
@@ -500,11 +519,15 @@ static int elem_int_kind(rmk_real y)
     if (ex == 0) {
         return frac == 0u ? 1 : 0;
     }
-    below = ((elem_bits)1u << (ELEM_MANT - ex)) - 1u;
+    /* cppcheck-suppress [misra-c2012-10.1, misra-c2012-10.7] ; the shift count ELEM_MANT - ex
+     * is an int in [0, ELEM_MANT): 0 < ex <= ELEM_MANT checked above */
+    below = ((elem_bits)1u << (ELEM_MANT - ex)) - (elem_bits)1u;
     if ((frac & below) != 0u) {
         return 0;
     }
-    return (((frac | ((elem_bits)1u << ELEM_MANT)) >> (ELEM_MANT - ex)) & 1u) != 0u ? 1 : 2;
+    /* cppcheck-suppress [misra-c2012-10.1, misra-c2012-10.7] ; the shift count ELEM_MANT - ex
+     * is an int in [0, ELEM_MANT): 0 < ex <= ELEM_MANT checked above */
+    return (((frac | ((elem_bits)1u << ELEM_MANT)) >> (ELEM_MANT - ex)) & (elem_bits)1u) != 0u ? 1 : 2;
 }
 
 rmk_real rmk_pow(rmk_real x, rmk_real y)
@@ -512,7 +535,7 @@ rmk_real rmk_pow(rmk_real x, rmk_real y)
     rmk_real ax = x;
     rmk_real l_hi, l_lo, t, p, pe, t_hi, t_lo, r;
     elem_bits xs = elem_to_bits(x) & ELEM_SIGN;
-    int odd = 0;
+    bool odd = false;
     const rmk_real inf = elem_from_bits(ELEM_INF_BITS);
     if (y == RMK_R(0.0) || x == RMK_R(1.0)) {
         return RMK_R(1.0);

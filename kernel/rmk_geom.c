@@ -600,6 +600,8 @@ static rmk_real phi_polygon(const rmk_geom_polygon *pg, const rmk_real p[2])
             if (rmk_orient2d(a, b, p) < 0) {
                 inside = !inside;
             }
+        } else {
+            /* the edge does not cross the horizontal line through p */
         }
     }
     best = rmk_sqrt(best);
@@ -722,8 +724,10 @@ static void rotated_extent(rmk_real hx, rmk_real hy, rmk_real c, rmk_real s, rmk
 static void points_box(const rmk_real *xy, size_t n, rmk_real grow, rmk_real box[4])
 {
     size_t i;
-    box[0] = box[2] = xy[0];
-    box[1] = box[3] = xy[1];
+    box[0] = xy[0];
+    box[2] = xy[0];
+    box[1] = xy[1];
+    box[3] = xy[1];
     for (i = 1u; i < n; i++) { /* n points */
         box[0] = rmk_min(box[0], xy[2u * i]);
         box[2] = rmk_max(box[2], xy[2u * i]);
@@ -746,7 +750,8 @@ static void node_box(const rmk_geom_node *nd, rmk_real box[4])
     case RMK_GEOM_CIRCLE:
         cx = nd->u.circle.cx;
         cy = nd->u.circle.cy;
-        ex = ey = nd->u.circle.r;
+        ex = nd->u.circle.r;
+        ey = nd->u.circle.r;
         break;
     case RMK_GEOM_ELLIPSE: {
         const rmk_geom_ellipse *e = &nd->u.ellipse;
@@ -822,7 +827,9 @@ int rmk_geom_bbox(const rmk_geom *g, rmk_real box[4])
                 a[1] = rmk_max(a[1], b[1]);
                 a[2] = rmk_min(a[2], b[2]);
                 a[3] = rmk_min(a[3], b[3]);
-            } /* difference: the left operand's box */
+            } else {
+                /* difference: the left operand's box */
+            }
         } else {
             if (sp >= RMK_GEOM_MAX_DEPTH) {
                 return RMK_E_GEOM_TREE;

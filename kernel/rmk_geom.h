@@ -102,6 +102,8 @@ typedef struct rmk_geom_naca4 { rmk_real x0, y0, chord, t, c, s; } rmk_geom_naca
 
 typedef struct rmk_geom_node {
     rmk_geom_kind kind;
+    /* cppcheck-suppress misra-c2012-19.2 ; a tagged union: the members are the parameters of the
+     * node kind, selected by kind, never punned */
     union {
         rmk_geom_circle circle;
         rmk_geom_ellipse ellipse;
@@ -109,6 +111,7 @@ typedef struct rmk_geom_node {
         rmk_geom_polygon polygon;
         rmk_geom_capsule capsule;
         rmk_geom_naca4 naca4;
+    /* cppcheck-suppress misra-c2012-19.2 ; see the union above */
     } u; /* unused for the operators */
 } rmk_geom_node;
 
@@ -166,7 +169,7 @@ int rmk_geom_finish(rmk_geom *g, size_t *bad_node);
 rmk_real rmk_geom_phi(const rmk_real p[2], void *ctx);
 rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2]);
 /* phi of one primitive node (RMK_REAL_MAX for an operator). */
-rmk_real rmk_geom_node_phi(const rmk_geom_node *node, const rmk_real p[2]);
+rmk_real rmk_geom_node_phi(const rmk_geom_node *nd, const rmk_real p[2]);
 
 /* sdf = { rmk_geom_phi, g }. Errors: RMK_E_ARG (NULL), RMK_E_GEOM_TREE
  * (not finished). */

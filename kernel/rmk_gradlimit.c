@@ -90,6 +90,8 @@ static void gl_sift_up(gl_state *s, size_t i, rmk_index v)
             break;
         }
         gl_place(s, i, pv);
+        /* cppcheck-suppress misra-c2012-17.8 ; i is the sift position, moved up in place; the
+         * caller passes it by value */
         i = parent;
     }
     gl_place(s, i, v);
@@ -184,6 +186,8 @@ typedef uint64_t gl_bits;
 typedef uint32_t gl_bits;
 #endif
 
+/* cppcheck-suppress misra-c2012-19.2 ; IEEE-754 bit access for the radix sort keys; defined in
+ * C99 (6.5.2.3, TC3), no memcpy (freestanding) */
 typedef union gl_pun {
     rmk_real r;
     gl_bits u;
@@ -191,6 +195,7 @@ typedef union gl_pun {
 
 static size_t gl_digit(rmk_real x, unsigned shift, gl_bits mask)
 {
+    /* cppcheck-suppress misra-c2012-19.2 ; see gl_pun */
     gl_pun p;
     p.r = x;
     return (size_t)((p.u >> shift) & mask);
@@ -353,6 +358,8 @@ static void gl_pair_add(gl_pair *b, rmk_real c, rmk_index sv)
     } else if (sv != b->s1 && c < b->c2) {
         b->c2 = c;
         b->s2 = sv;
+    } else {
+        /* c improves neither of the two best candidates */
     }
 }
 
@@ -374,6 +381,8 @@ static void gl_offer(gl_state *s, rmk_index i, const gl_pair *b)
         s->reopened++;
     } else if (!(b->c1 < hi) && !(b->c1 < s->h2[i] || b->c2 < s->h2[i])) {
         return;
+    } else {
+        /* a trial vertex whose best or second best value drops: update it */
     }
     cur.c1 = hi;
     cur.s1 = s->src[i];
@@ -391,6 +400,8 @@ static void gl_offer(gl_state *s, rmk_index i, const gl_pair *b)
         gl_push(s, i); /* re-opened, or lowered for the first time */
     } else if (cur.c1 < hi) {
         gl_sift_up(s, s->pos[i], i);
+    } else {
+        /* a trial vertex that did not drop keeps its heap position */
     }
 }
 
@@ -652,6 +663,8 @@ static void gl_relax(gl_state *s, const gl_popped *P, gl_nb *ni, gl_nb *nk, rmk_
                gl_tri_update_nb(s, P, nk, xi, xk, &c, &t) && c < b.c1) {
         b.c1 = c;
         b.s1 = t < RMK_R(0.5) ? s->src[j] : s->src[k];
+    } else {
+        /* no better candidate from this neighbour: b stays */
     }
     gl_offer(s, i, &b);
 }
@@ -702,6 +715,8 @@ static int gl_relax_fan(gl_state *s, rmk_index v)
         } else if (prev != 0u && nb[prev].i == a) {
             ia = prev;
         } else {
+            /* cppcheck-suppress misra-c2012-10.6 ; two unsigned constants; the addon types them
+             * as unsigned char */
             ia = prev == 1u ? 2u : 1u;
             gl_nb_reset(&nb[ia], a);
         }
@@ -710,6 +725,8 @@ static int gl_relax_fan(gl_state *s, rmk_index v)
         if (ia != 0u && nb[0].i == b) {
             ib = 0u;
         } else {
+            /* cppcheck-suppress misra-c2012-10.6 ; two unsigned constants; the addon types them
+             * as unsigned char */
             ib = ia == 1u ? 2u : 1u;
             gl_nb_reset(&nb[ib], b);
         }

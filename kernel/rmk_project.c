@@ -30,15 +30,15 @@ static int project(const rmk_sdf *sdf, const rmk_real p[2], const rmk_project_pa
     }
     while (steps < prm->max_iter && rmk_abs(d) > prm->tol) { /* at most max_iter steps */
         rmk_real q[2];
-        rmk_real fp;
-        rmk_real fm;
-        rmk_real span;
         rmk_real g[2];
         rmk_real g2;
         unsigned axis;
         for (axis = 0u; axis < 2u; axis++) { /* central differences in x and y */
             rmk_real hi;
             rmk_real lo;
+            rmk_real fp;
+            rmk_real fm;
+            rmk_real span;
             q[0] = x[0];
             q[1] = x[1];
             hi = x[axis] + delta;
@@ -136,7 +136,11 @@ int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_para
         return RMK_E_NOMEM;
     }
     delta = step_of(prm);
-    r.boundary_moved = r.boundary_on = r.interior_moved = r.skipped = r.not_converged = 0u;
+    r.boundary_moved = 0u;
+    r.boundary_on = 0u;
+    r.interior_moved = 0u;
+    r.skipped = 0u;
+    r.not_converged = 0u;
     r.evaluations = 0u;
     r.max_abs_phi = R0;
     /* 1. New positions into scratch. */

@@ -82,6 +82,8 @@ int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)
             stats->inverted++;
         } else if (turn == 0) {
             stats->degenerate++;
+        } else {
+            /* counter-clockwise: a valid triangle */
         }
         for (k = 0u; k < 3u; k++) {
             if (mesh->adj[3u * t + k] == RMK_NONE) {

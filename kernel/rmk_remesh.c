@@ -93,6 +93,126 @@ static int repair_edge(rmk_remesh *r, rmk_index e)
     return RMK_OK;
 }
 
+/* The size at the midpoint of (a, b); false for a bad size. */
+static bool bfix_size(const rmk_remesh *r, rmk_index a, rmk_index b, rmk_real *h)
+{
+    const rmk_mesh2 *m = r->mesh;
+    rmk_real v;
+    if (r->prm.size.fn == NULL) {
+        v = (m->h[a] + m->h[b]) * RMK_R(0.5);
+    } else {
+        rmk_real p[2];
+        p[0] = (m->xy[2u * (size_t)a] + m->xy[2u * (size_t)b]) * RMK_R(0.5);
+        p[1] = (m->xy[2u * (size_t)a + 1u] + m->xy[2u * (size_t)b + 1u]) * RMK_R(0.5);
+        v = r->prm.size.fn(p, r->prm.size.ctx);
+    }
+    *h = v;
+    return rmk_isfinite(v) && v > R0;
+}
+
+/* l / h of half-edge e; < 0 for a bad size. */
+static rmk_real bfix_ratio(const rmk_remesh *r, rmk_index e)
+{
+    const rmk_mesh2 *m = r->mesh;
+    rmk_index a = rmk_edge_org(m, e);
+    rmk_index b = rmk_edge_dest(m, e);
+    rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
+    rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
+    rmk_real h;
+    if (!bfix_size(r, a, b, &h)) {
+        return RMK_R(-1.0);
+    }
+    return rmk_sqrt(dx * dx + dy * dy) / h;
+}
+
+/* Boundary count correction (once, when the density phase has ended):
+ * rho = the mean l / h of the interior edges; the boundary would want
+ * n* = sum over the boundary edges of l / (rho h) vertices; if it has
+ * more than RMK_REMESH_BFIX_EXCESS n*, a share (1 - n* / nb) of its
+ * removable vertices (not fixed, not corner) goes, spread by an
+ * accumulator over the boundary half-edges in slot order: vertex b of the
+ * boundary edge a -> b -> c is collapsed into a when the accumulator
+ * reaches 1 and neither edge is already longer than
+ * RMK_REMESH_BFIX_LONG rho h (a neighbour has gone). The springs then
+ * spread the rest along the boundary. Two sweeps over the half-edges
+ * (charged 6 nt units), at most one collapse per boundary half-edge. */
+static void boundary_fix(rmk_remesh *r)
+{
+    rmk_mesh2 *m = r->mesh;
+    size_t n = 3u * (size_t)m->nt;
+    size_t e;
+    rmk_real sum_i = R0;
+    rmk_real sum_b = R0;
+    size_t ni = 0u;
+    size_t nb = 0u;
+    rmk_real rho;
+    rmk_real share;
+    rmk_real acc = R0;
+    for (e = 0u; e < n; e++) { /* 3 nt half-edge slots */
+        rmk_index he = (rmk_index)e;
+        rmk_real q;
+        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he))) {
+            continue;
+        }
+        if (m->adj[he] != RMK_NONE && he > m->adj[he]) {
+            continue;
+        }
+        q = bfix_ratio(r, he);
+        if (q < R0) {
+            return; /* a bad size: leave it to the springs to report */
+        }
+        if (m->adj[he] == RMK_NONE) {
+            sum_b += q;
+            nb++;
+        } else {
+            sum_i += q;
+            ni++;
+        }
+    }
+    if (ni == 0u || nb == 0u) {
+        return;
+    }
+    rho = sum_i / (rmk_real)ni;
+    if (!(rho > R0) || !((rmk_real)nb > RMK_REMESH_BFIX_EXCESS * (sum_b / rho))) {
+        return;
+    }
+    share = RMK_R(1.0) - (sum_b / rho) / (rmk_real)nb;
+    for (e = 0u; e < n; e++) { /* 3 nt half-edge slots, one collapse each at most */
+        rmk_index he = (rmk_index)e;
+        rmk_index b;
+        rmk_index out;
+        rmk_index kept = RMK_NONE;
+        rmk_real q1;
+        rmk_real q2;
+        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) || m->adj[he] != RMK_NONE) {
+            continue;
+        }
+        b = rmk_edge_dest(m, he);
+        if ((m->vflag[b] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        acc += share;
+        if (acc < RMK_R(1.0)) {
+            continue;
+        }
+        out = m->vtri[b];
+        q1 = bfix_ratio(r, he);
+        q2 = bfix_ratio(r, out);
+        if (q1 < R0 || q2 < R0 || q1 > RMK_REMESH_BFIX_LONG * rho ||
+            q2 > RMK_REMESH_BFIX_LONG * rho) {
+            continue;
+        }
+        if (rmk_mesh2_collapse(m, he, RMK_COLLAPSE_DEST, &kept, NULL) == RMK_OK ||
+            rmk_mesh2_collapse(m, out, RMK_COLLAPSE_ORG, &kept, NULL) == RMK_OK) {
+            bool moved = false;
+            (void)rmk_smooth_vertex_opt(m, r->prm.sdf, kept, &moved);
+            r->report.collapses++;
+            r->report.repairs++;
+            acc -= RMK_R(1.0);
+        }
+    }
+}
+
 /* Polish clean-up of vertex v: an interior vertex (not fixed) with only
  * three triangles is collapsed into one of its neighbours (the three
  * triangles become one); the first of its edges whose collapse the
@@ -149,7 +269,7 @@ int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
     prm->density_every = 4u;
     prm->density_until = 40u;
     prm->alpha = RMK_DENSITY_ALPHA;
-    prm->beta = RMK_DENSITY_BETA;
+    prm->beta = RMK_REMESH_BETA;
     prm->flip_passes = 8u;
     prm->flip_rule = RMK_FLIP_DELAUNAY;
     prm->flip_margin = RMK_R(0.01);
@@ -282,6 +402,11 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.halvings = prm->halvings;
     r->prm.polish_rounds = prm->polish_rounds;
     r->polish_round = 0u;
+    r->moved_acc = RMK_REMESH_FLIP_TTOL; /* the first iteration sweeps */
+    r->stall_q = RMK_R(-1.0);
+    r->stop_why = RMK_REMESH_RUNNING;
+    r->stall_min = R0;
+    r->bfix_done = false;
     r->sum_q = R0;
     r->nq = 0u;
     r->stage = ST_ITER;
@@ -310,33 +435,63 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     return RMK_OK;
 }
 
+/* Starts a spring iteration (lagged: no edge changed since the last one).
+ * q is measured only when something reads it: a quality goal, the stall
+ * check (every RMK_REMESH_STALL_EVERY iterations) or the last iteration. */
+static int smooth_start(rmk_remesh *r, bool lagged)
+{
+    size_t next = r->report.iterations + 1u;
+    int st = lagged ? rmk_smooth_restart_lagged(&r->smooth) : rmk_smooth_restart(&r->smooth);
+    if (st == RMK_OK && !(r->prm.q_min_goal > R0) && !(r->prm.q_mean_goal > R0) &&
+        next % RMK_REMESH_STALL_EVERY != 0u && next < r->prm.max_iter) {
+        st = rmk_smooth_skip_quality(&r->smooth);
+    }
+    r->stage = ST_SMOOTH;
+    return st;
+}
+
 /* The driver has stopped: polish, if asked for, then done. */
 static void stop_now(rmk_remesh *r)
 {
     r->flip_cursor = 0u;
     r->polish_round = 0u;
-    r->stage = r->prm.polish_rounds > 0u ? ST_PTOPO : ST_DONE;
+    r->sum_q = R0;
+    r->nq = 0u;
+    r->stage = r->prm.polish_rounds > 0u ? ST_PTOPO : ST_PQ; /* PQ: q of the result */
 }
 
 /* The decision after a completed spring iteration. */
 static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
 {
     rmk_remesh_report *rep = &r->report;
+    bool stalled = false;
     rep->iterations++;
     rep->held += sr->held;
     rep->shortened += sr->shortened;
     rep->max_move = sr->max_move;
-    rep->min_q = sr->min_q;
-    rep->mean_q = sr->mean_q;
+    if (sr->triangles > 0u) {
+        rep->min_q = sr->min_q;
+        rep->mean_q = sr->mean_q;
+    }
+    r->moved_acc += sr->max_moved + sr->max_boundary;
     if (rep->iterations >= r->prm.density_until) {
         r->density_on = false;
     }
-    if (!r->density_on && sr->max_move < r->prm.dptol && sr->max_boundary < r->prm.dptol) {
-        bool good = sr->min_q >= r->prm.q_min_goal && sr->mean_q >= r->prm.q_mean_goal;
-        rep->stop = good ? RMK_REMESH_CONVERGED : RMK_REMESH_SETTLED;
+    if (!r->density_on && rep->iterations % RMK_REMESH_STALL_EVERY == 0u &&
+        rep->iterations + RMK_REMESH_STALL_EVERY >= RMK_REMESH_STALL_FROM) {
+        stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < RMK_REMESH_STALL_GAIN &&
+                  sr->min_q - r->stall_min < RMK_REMESH_STALL_MIN_GAIN;
+        r->stall_q = sr->mean_q;
+        r->stall_min = sr->min_q;
+    }
+    if (!r->density_on && (stalled || (sr->max_move < r->prm.dptol &&
+                                       sr->max_boundary < r->prm.dptol))) {
+        /* with a goal, q is measured every iteration (smooth_start) */
+        bool good = rep->min_q >= r->prm.q_min_goal && rep->mean_q >= r->prm.q_mean_goal;
+        r->stop_why = good ? RMK_REMESH_CONVERGED : RMK_REMESH_SETTLED;
         stop_now(r);
     } else if (rep->iterations >= r->prm.max_iter) {
-        rep->stop = RMK_REMESH_ITER_CAP;
+        r->stop_why = RMK_REMESH_ITER_CAP;
         stop_now(r);
     } else {
         r->stage = ST_ITER;
@@ -390,6 +545,13 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->dens_active = true;
                 used += 6u * (size_t)m->nt; /* the candidate listing */
                 r->stage = ST_DENSITY;
+            } else if (!r->density_on && !r->bfix_done) {
+                r->bfix_done = true;
+                boundary_fix(r);
+                used += 6u * (size_t)m->nt;
+                r->moved_acc = RMK_REMESH_FLIP_TTOL; /* sweep the flips now */
+            } else if (r->moved_acc < RMK_REMESH_FLIP_TTOL) {
+                st = smooth_start(r, true); /* no edge has changed since the last one */
             } else {
                 r->stage = ST_FLIP;
                 r->flip_cursor = 0u;
@@ -417,6 +579,9 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             break;
         }
         case ST_FLIP:
+            if (r->flip_cursor == 0u) {
+                r->moved_acc = R0;
+            }
             if (r->flip_cursor < 3u * (size_t)m->nt) {
                 rmk_index e = (rmk_index)r->flip_cursor;
                 bool flipped = false;
@@ -452,8 +617,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     st = repair_edge(r, e);
                 }
             } else {
-                st = rmk_smooth_restart(&r->smooth);
-                r->stage = ST_SMOOTH;
+                st = smooth_start(r, false);
             }
             break;
         case ST_SMOOTH: {
@@ -550,6 +714,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 if (r->nq > 0u) {
                     r->report.mean_q = r->sum_q / (rmk_real)r->nq;
                 }
+                r->report.stop = r->stop_why; /* published when all is done */
                 r->stage = ST_DONE;
             }
             break;

@@ -20,9 +20,18 @@
  *      collapsing c into m, so c's place becomes a boundary vertex (what
  *      DistMesh's re-triangulation does); a refused collapse undoes the
  *      split when it can;
+ *   (steps 2 and 2b are skipped in an iteration without a density pass
+ *   while the moves since the last sweep sum to less than
+ *   RMK_REMESH_FLIP_TTOL h; that spring iteration then reuses the scale of
+ *   the last one, rmk_smooth_restart_lagged);
+ *   2c. once, at the first iteration after the density phase: the
+ *   boundary count correction (boundary_fix in rmk_remesh.c, see
+ *   RMK_REMESH_BFIX_*), charged 6 nt units;
  *   3. one spring iteration (rmk_smooth_*), which also measures q.
  * Stop (report.stop): after an iteration with no density phase left and
- * the largest wanted interior move below dptol * h:
+ * either the largest wanted interior move below dptol * h, or (from
+ * iteration RMK_REMESH_STALL_FROM on, checked every RMK_REMESH_STALL_EVERY)
+ * a stalled q (see RMK_REMESH_STALL_GAIN):
  *   RMK_REMESH_CONVERGED  and min q >= q_min_goal, mean q >= q_mean_goal;
  *   RMK_REMESH_SETTLED    but the quality goal is missed (more iterations
  *                         would not move the nodes, so the driver stops);
@@ -70,6 +79,34 @@
  * vertex is interior and whose q is below this is repaired (see step 2b). */
 #define RMK_REMESH_REPAIR_Q RMK_R(0.3)
 
+/* The driver's default collapse threshold (rmk_density beta): 0.65
+ * rather than the density module's 0.5, which left graded meshes at mean
+ * l/h 0.86-0.89 (too many nodes); see docs/remesh.md. */
+#define RMK_REMESH_BETA RMK_R(0.65)
+
+/* Flip / repair sweeps are skipped in an iteration without a density pass
+ * while the vertices have moved less than this (relative to h, summed over
+ * the iterations since the last sweep: the largest interior plus the
+ * largest boundary move of each) - DistMesh's ttol retriangulation rule. */
+#define RMK_REMESH_FLIP_TTOL RMK_R(0.1)
+
+/* Stall stop: with no density phase left, every RMK_REMESH_STALL_EVERY
+ * iterations the mean q is compared with its value that many iterations
+ * before, the min q too; a mean gain below RMK_REMESH_STALL_GAIN with a
+ * min gain below RMK_REMESH_STALL_MIN_GAIN stops the driver as settled
+ * (large meshes relax by diffusion: the largest move falls below dptol
+ * only after O(sqrt nv) or more iterations while q no longer changes). */
+#define RMK_REMESH_STALL_EVERY 10u
+
+/* Boundary count correction (rmk_remesh.c boundary_fix): runs when the
+ * boundary has more than EXCESS times the vertices the interior spacing
+ * wants; skips a vertex next to an edge longer than LONG rho h. */
+#define RMK_REMESH_BFIX_EXCESS RMK_R(1.05)
+#define RMK_REMESH_BFIX_LONG RMK_R(1.3)
+#define RMK_REMESH_STALL_GAIN RMK_R(1e-4)
+#define RMK_REMESH_STALL_MIN_GAIN RMK_R(1e-3)
+#define RMK_REMESH_STALL_FROM 100u
+
 /* Bytes the driver needs from the arena (see above). f16: 8 B per vertex
  * slot (forces) + 1 B per vertex slot + 4 B per triangle slot (density). */
 #define RMK_REMESH_BYTES(max_v, max_t) \
@@ -90,7 +127,7 @@ typedef struct rmk_remesh_params {
     rmk_real dptol;           /* settled when max interior move < dptol h; 1e-3 */
     unsigned density_every;   /* density pass every k iterations, >= 1; 4 */
     size_t density_until;     /* no density pass from this iteration on; 40 */
-    rmk_real alpha, beta;     /* density thresholds (rmk_density_options) */
+    rmk_real alpha, beta;     /* density thresholds (rmk_density_options); 1.5, 0.65 */
     unsigned flip_passes;     /* flip sweeps per iteration, cap; 8 */
     rmk_flip_rule flip_rule;  /* RMK_FLIP_DELAUNAY */
     rmk_real flip_margin;     /* for RMK_FLIP_QUALITY; 0.01 */
@@ -103,7 +140,7 @@ typedef struct rmk_remesh_params {
 } rmk_remesh_params;
 
 typedef struct rmk_remesh_report {
-    rmk_remesh_stop stop;
+    rmk_remesh_stop stop;     /* RUNNING until the polish and the final q sweep are done */
     size_t iterations;        /* spring iterations completed */
     size_t density_passes;
     size_t splits, collapses, flips;
@@ -135,6 +172,11 @@ typedef struct rmk_remesh {
     unsigned flip_pass;
     size_t flips_in_pass;
     unsigned polish_round;
+    rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
+    rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */
+    rmk_real stall_min;       /* min q at the last stall check */
+    bool bfix_done;           /* the boundary count correction has run */
+    rmk_remesh_stop stop_why; /* the stop, published in report.stop after the polish */
     rmk_real sum_q;
     size_t nq;
     rmk_remesh_report report;

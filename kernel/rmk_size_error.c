@@ -87,6 +87,10 @@ static rmk_real se_eta(const se_ctx *c, size_t t)
         e = c->eta_tri[t];
     } else {
         const rmk_index *tri = &c->m->tri[3u * t];
+        /* eta_vertex is not NULL here: both entry points set exactly one of
+         * eta_tri and eta_vertex (and reject NULL); the analyzer, starting
+         * at se_validate, cannot know. */
+        /* NOLINTNEXTLINE(clang-analyzer-core.NullDereference) */
         e = c->eta_vertex[tri[0]] / RMK_R(3.0) + c->eta_vertex[tri[1]] / RMK_R(3.0) +
             c->eta_vertex[tri[2]] / RMK_R(3.0);
     }
@@ -247,7 +251,7 @@ static rmk_size_tol_result se_find_tol(const se_ctx *c, rmk_real target, unsigne
     width_ref = tau_hi - tau_lo;
     for (it = 0u; it < max_iter; it++) {      /* at most max_iter passes */
         rmk_real a, b, f, cand, next;
-        int bisect;
+        bool bisect;
         f = se_eval(c, &s, tau, &a, &b);
         *iterations = it + 1u;
         if (f == RMK_R(1.0)) {
@@ -329,9 +333,10 @@ static int se_check_eta(rmk_real e, rmk_real floor)
 static int se_validate(const se_ctx *c, size_t *where, size_t *live)
 {
     const rmk_mesh2 *m = c->m;
-    size_t t, v;
+    size_t t;
     *live = 0u;
     if (c->eta_vertex != NULL) {
+        size_t v;
         for (v = 0u; v < (size_t)m->nv; v++) { /* nv passes */
             int st;
             if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
@@ -412,6 +417,9 @@ static rmk_real se_vertex_mean(const se_ctx *c, rmk_index v, rmk_real tol, const
 static int se_run(se_ctx *c, const rmk_size_error_params *p, rmk_real *h_tri_out,
                   rmk_real *h_vertex_out, rmk_size_error_report *rep)
 {
+    /* cppcheck-suppress ctuuninitvar ; both callers set m, eta_tri, eta_vertex and h_old; se_run
+     * sets every other field before se_validate reads it. A whole-program finding: listed in
+     * tools/cppcheck/misra-deviations.txt too (cppcheck 2.10 ignores this mark for those). */
     const rmk_mesh2 *m = c->m;
     rmk_size_error_report r;
     rmk_real tol;
@@ -501,7 +509,7 @@ static int se_run(se_ctx *c, const rmk_size_error_params *p, rmk_real *h_tri_out
                 continue;
             }
             h = se_vertex_mean(c, (rmk_index)v, tol, h_tri_out, &ok);
-            if (ok) {
+            if (ok != 0) {
                 h_vertex_out[v] = h;
             }
         }

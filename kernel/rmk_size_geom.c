@@ -271,7 +271,7 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
         }
         for (i = 0u; i < 3u; i++) {
             size_t a = (size_t)m->tri[3u * t + i];
-            size_t b = (size_t)m->tri[3u * t + (i + 1u) % 3u];
+            size_t b = (size_t)m->tri[3u * t + ((size_t)i + 1u) % 3u];
             rmk_real dx = m->xy[2u * b] - m->xy[2u * a];
             rmk_real dy = m->xy[2u * b + 1u] - m->xy[2u * a + 1u];
             rmk_real l2 = dx * dx + dy * dy;
@@ -353,6 +353,8 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
                 if (hcurv <= p->hmax) {
                     hc[v] = hcurv;
                 }
+            } else {
+                /* curvature below the noise level: no curvature limit */
             }
         }
     }

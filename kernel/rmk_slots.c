@@ -69,14 +69,6 @@ bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e)
     return (size_t)e < 3u * (size_t)m->nt && rmk_mesh2_triangle_live(m, rmk_edge_tri(e));
 }
 
-int rmk_slots_result(rmk_op_why *out, rmk_op_why why, int status)
-{
-    if (out != NULL) {
-        *out = why;
-    }
-    return status;
-}
-
 const char *rmk_op_why_str(rmk_op_why why)
 {
     switch (why) {

@@ -34,7 +34,15 @@ void rmk_slots_release_triangle(rmk_mesh2 *m, rmk_index t);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 
-/* Stores `why` when the pointer is not NULL and returns `status`. */
-int rmk_slots_result(rmk_op_why *out, rmk_op_why why, int status);
+/* Stores `why` when the pointer is not NULL and returns `status`. Inline,
+ * so that the path-sensitive analysis (clang-analyzer) sees that a refusal
+ * returns its status and never RMK_OK. */
+static inline int rmk_slots_result(rmk_op_why *out, rmk_op_why why, int status)
+{
+    if (out != NULL) {
+        *out = why;
+    }
+    return status;
+}
 
 #endif /* RMK_SLOTS_H */

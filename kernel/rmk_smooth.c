@@ -124,6 +124,68 @@ static bool edge_rep(const rmk_mesh2 *m, rmk_index e)
     return rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && (tw == RMK_NONE || e < tw);
 }
 
+/* The position of vertex x when vertex v is tried at q. */
+static const rmk_real *pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v, const rmk_real q[2])
+{
+    return x == v ? q : &m->xy[2u * (size_t)x];
+}
+
+/* Does the fan of w wind around it exactly once (interior) or at most once
+ * (boundary) with v at q? The corners covering +x from w are counted with
+ * comparisons only, as the checker does (RMK_MF_WINDING): every triangle
+ * turning counter-clockwise does not rule out a fan that wraps twice. At
+ * most nt steps. */
+static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[w];
+    rmk_index e = e0;
+    const rmk_real *pw = pos_with(m, w, v, q);
+    unsigned wraps = 0u;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
+        const rmk_real *a = pos_with(m, rmk_edge_dest(m, e), v, q);
+        const rmk_real *b = pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
+        wraps += (a[1] <= pw[1] && b[1] > pw[1]) ? 1u : 0u;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            return wraps <= 1u;
+        }
+        if (e == e0) {
+            return wraps == 1u;
+        }
+    }
+    return false;
+}
+
+/* With v at q: v's fan and the fan of each neighbour of v wind once. A
+ * move can fold a fan at the boundary (or jump far enough to wrap one)
+ * while every triangle stays counter-clockwise. At most deg(v) + 1 fan
+ * walks of at most nt steps each. */
+static bool windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    if (!winds_once(m, v, v, q)) {
+        return false;
+    }
+    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
+        rmk_index next;
+        if (!winds_once(m, rmk_edge_dest(m, e), v, q)) {
+            return false;
+        }
+        next = rmk_edge_turn_ccw(m, e);
+        if (next == e0) {
+            return true;
+        }
+        if (next == RMK_NONE) { /* a boundary fan: its last neighbour too */
+            return winds_once(m, m->tri[rmk_edge_prev(e)], v, q);
+        }
+        e = next;
+    }
+    return false;
+}
+
 /* Would every triangle around v stay strictly counter-clockwise with v at q?
  * The walk starts at vtri[v] (the boundary half-edge of a boundary vertex)
  * and turns counter-clockwise; a fan has at most nt triangles. */
@@ -140,7 +202,7 @@ static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
         }
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
-            return true;
+            return windings_ok(m, v, q);
         }
     }
     return false;
@@ -151,11 +213,31 @@ static bool coord_ok(rmk_real x)
     return rmk_isfinite(x) && rmk_abs(x) <= RMK_MESH2_COORD_MAX;
 }
 
+int rmk_smooth_restart_lagged(rmk_smooth *s)
+{
+    int st = rmk_smooth_restart(s);
+    if (st == RMK_OK && s->next_scale > R0) {
+        s->lagged = true;
+    }
+    return st;
+}
+
+int rmk_smooth_skip_quality(rmk_smooth *s)
+{
+    if (s == NULL || s->mesh == NULL || s->force == NULL) {
+        return RMK_E_ARG;
+    }
+    s->no_quality = true;
+    return RMK_OK;
+}
+
 int rmk_smooth_restart(rmk_smooth *s)
 {
     if (s == NULL || s->mesh == NULL || s->force == NULL) {
         return RMK_E_ARG;
     }
+    s->lagged = false;
+    s->no_quality = false;
     s->phase = PH_CLEAR;
     s->cursor = 0u;
     s->sum_l2 = R0;
@@ -191,6 +273,7 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.sdf = prm->sdf;
     s->force = f;
     s->arena_mark = mark;
+    s->next_scale = R0;
     return rmk_smooth_restart(s);
 }
 
@@ -307,10 +390,11 @@ static size_t phase_len(const rmk_smooth *s)
     case PH_MOVE:
         return (size_t)s->mesh->nv;
     case PH_SUMS:
+        return s->lagged ? 0u : 3u * (size_t)s->mesh->nt;
     case PH_FORCES:
         return 3u * (size_t)s->mesh->nt;
     case PH_QUALITY:
-        return (size_t)s->mesh->nt;
+        return s->no_quality ? 0u : (size_t)s->mesh->nt;
     default:
         return 0u;
     }
@@ -336,41 +420,55 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
         case PH_CLEAR:
             n = (size_t)m->nv;
             if (s->cursor < n) {
-                s->force[2u * s->cursor] = R0;
-                s->force[2u * s->cursor + 1u] = R0;
-                s->cursor++;
-                used++;
+                /* a tight loop over the slots this budget allows */
+                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
+                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
+                    s->force[2u * s->cursor] = R0;
+                    s->force[2u * s->cursor + 1u] = R0;
+                    s->cursor++;
+                    used++;
+                }
             } else {
                 s->phase = PH_SUMS;
                 s->cursor = 0u;
             }
             break;
         case PH_SUMS:
-            n = 3u * (size_t)m->nt;
+            n = s->lagged ? 0u : 3u * (size_t)m->nt;
             if (s->cursor < n) {
-                rmk_index e = (rmk_index)s->cursor;
-                s->cursor++;
-                used++;
-                if (edge_rep(m, e)) {
-                    rmk_index a = rmk_edge_org(m, e);
-                    rmk_index b = rmk_edge_dest(m, e);
-                    rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
-                    rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
-                    rmk_real h;
-                    st = size_mid(m, &s->prm.size, a, b, &h);
-                    if (st != RMK_OK) {
-                        s->report.index = (size_t)e;
-                        s->phase = PH_DONE;
-                        break;
+                /* a tight loop over the slots this budget allows */
+                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
+                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
+                    rmk_index e = (rmk_index)s->cursor;
+                    s->cursor++;
+                    used++;
+                    if (edge_rep(m, e)) {
+                        rmk_index a = rmk_edge_org(m, e);
+                        rmk_index b = rmk_edge_dest(m, e);
+                        rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
+                        rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
+                        rmk_real h;
+                        st = size_mid(m, &s->prm.size, a, b, &h);
+                        if (st != RMK_OK) {
+                            s->report.index = (size_t)e;
+                            s->phase = PH_DONE;
+                            break;
+                        }
+                        s->sum_l2 += dx * dx + dy * dy;
+                        s->sum_h2 += h * h;
+                        s->report.edges++;
                     }
-                    s->sum_l2 += dx * dx + dy * dy;
-                    s->sum_h2 += h * h;
-                    s->report.edges++;
                 }
             } else {
-                s->report.scale = s->sum_h2 > R0
-                                      ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
-                                      : R0;
+                if (s->lagged) {
+                    s->report.scale = s->next_scale;
+                } else {
+                    s->report.scale = s->sum_h2 > R0
+                                          ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
+                                          : R0;
+                }
+                s->sum_l2 = R0;
+                s->sum_h2 = R0;
                 s->phase = PH_FORCES;
                 s->cursor = 0u;
             }
@@ -378,36 +476,49 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
         case PH_FORCES:
             n = 3u * (size_t)m->nt;
             if (s->cursor < n) {
-                rmk_index e = (rmk_index)s->cursor;
-                s->cursor++;
-                used++;
-                if (edge_rep(m, e)) {
-                    rmk_index a = rmk_edge_org(m, e);
-                    rmk_index b = rmk_edge_dest(m, e);
-                    rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
-                    rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
-                    rmk_real l = rmk_sqrt(dx * dx + dy * dy);
-                    rmk_real h;
-                    rmk_real l0;
-                    st = size_mid(m, &s->prm.size, a, b, &h);
-                    if (st != RMK_OK) {
-                        s->report.index = (size_t)e;
-                        s->phase = PH_DONE;
-                        break;
+                /* a tight loop over the slots this budget allows */
+                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
+                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
+                    rmk_index e = (rmk_index)s->cursor;
+                    s->cursor++;
+                    used++;
+                    if (edge_rep(m, e)) {
+                        rmk_index a = rmk_edge_org(m, e);
+                        rmk_index b = rmk_edge_dest(m, e);
+                        rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
+                        rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
+                        rmk_real l = rmk_sqrt(dx * dx + dy * dy);
+                        rmk_real h;
+                        rmk_real l0;
+                        st = size_mid(m, &s->prm.size, a, b, &h);
+                        if (st != RMK_OK) {
+                            s->report.index = (size_t)e;
+                            s->phase = PH_DONE;
+                            break;
+                        }
+                        s->sum_l2 += dx * dx + dy * dy;
+                    s->sum_h2 += h * h;
+                    if (s->lagged) {
+                        s->report.edges++;
                     }
                     l0 = s->report.scale * h;
-                    if (l < l0 && l > R0) {
-                        rmk_real c = (l0 - l) / l; /* force (l0 - l) along the unit vector */
-                        rmk_real gx = c * dx;
-                        rmk_real gy = c * dy;
-                        s->force[2u * (size_t)b] += gx;
-                        s->force[2u * (size_t)b + 1u] += gy;
-                        s->force[2u * (size_t)a] -= gx;
-                        s->force[2u * (size_t)a + 1u] -= gy;
-                        s->report.pushing++;
+                        if (l < l0 && l > R0) {
+                            rmk_real c = (l0 - l) / l; /* force (l0 - l) along the unit vector */
+                            rmk_real gx = c * dx;
+                            rmk_real gy = c * dy;
+                            s->force[2u * (size_t)b] += gx;
+                            s->force[2u * (size_t)b + 1u] += gy;
+                            s->force[2u * (size_t)a] -= gx;
+                            s->force[2u * (size_t)a + 1u] -= gy;
+                            s->report.pushing++;
+                        }
                     }
                 }
             } else {
+                /* the scale of these positions, for a lagged next iteration */
+                s->next_scale = s->sum_h2 > R0
+                                    ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
+                                    : R0;
                 s->phase = PH_MOVE;
                 s->cursor = 0u;
             }
@@ -415,12 +526,16 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
         case PH_MOVE:
             n = (size_t)m->nv;
             if (s->cursor < n) {
-                rmk_index v = (rmk_index)s->cursor;
-                s->cursor++;
-                used++;
-                st = move_vertex(s, v);
-                if (st != RMK_OK) {
-                    s->phase = PH_DONE;
+                /* a tight loop over the slots this budget allows */
+                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
+                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
+                    rmk_index v = (rmk_index)s->cursor;
+                    s->cursor++;
+                    used++;
+                    st = move_vertex(s, v);
+                    if (st != RMK_OK) {
+                        s->phase = PH_DONE;
+                    }
                 }
             } else {
                 s->phase = PH_QUALITY;
@@ -428,21 +543,25 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
             }
             break;
         case PH_QUALITY:
-            n = (size_t)m->nt;
+            n = s->no_quality ? 0u : (size_t)m->nt;
             if (s->cursor < n) {
-                size_t t = s->cursor;
-                s->cursor++;
-                used++;
-                if (m->tri[3u * t] != RMK_NONE) {
-                    const rmk_index *c = &m->tri[3u * t];
-                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
-                                                 &m->xy[2u * (size_t)c[1]],
-                                                 &m->xy[2u * (size_t)c[2]]);
-                    if (s->report.triangles == 0u || q < s->report.min_q) {
-                        s->report.min_q = q;
+                /* a tight loop over the slots this budget allows */
+                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
+                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
+                    size_t t = s->cursor;
+                    s->cursor++;
+                    used++;
+                    if (m->tri[3u * t] != RMK_NONE) {
+                        const rmk_index *c = &m->tri[3u * t];
+                        rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
+                                                     &m->xy[2u * (size_t)c[1]],
+                                                     &m->xy[2u * (size_t)c[2]]);
+                        if (s->report.triangles == 0u || q < s->report.min_q) {
+                            s->report.min_q = q;
+                        }
+                        s->sum_q += q;
+                        s->report.triangles++;
                     }
-                    s->sum_q += q;
-                    s->report.triangles++;
                 }
             } else {
                 if (s->report.triangles > 0u) {
@@ -514,7 +633,7 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
         if (e == RMK_NONE || e == e0) {
             *qmin = lo;
             *qsum = sum;
-            return true;
+            return windings_ok(m, v, p);
         }
     }
     return false;

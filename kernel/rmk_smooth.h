@@ -7,7 +7,8 @@
  * h_mid at their midpoints:
  *   1. scale = fscale * sqrt(sum l^2 / sum h_mid^2) over all live edges
  *      (each interior edge once: half-edges e with adj[e] == RMK_NONE or
- *      e < adj[e]);
+ *      e < adj[e]); after rmk_smooth_restart_lagged the sums of the
+ *      previous iteration's force sweep (its positions before the move);
  *   2. every edge with l < l0 = scale * h_mid pushes its two ends apart
  *      with force (l0 - l) (k = 1; longer edges pull nothing); the forces
  *      are summed at the nodes (Jacobi: all from the positions at step 1);
@@ -46,7 +47,8 @@
  * project_steps phi evaluations for a boundary vertex, 1 + halvings for an
  * interior one, 1 + halvings fan walks of <= deg exact orientations, 1
  * size evaluation), a triangle slot in the quality sweep.
- * One whole iteration is nv + 3 nt + 3 nt + nv + nt units; the changes
+ * One whole iteration is nv + 3 nt + 3 nt + nv + nt units (nv + 3 nt +
+ * nv + nt after rmk_smooth_restart_lagged: no sums sweep); the changes
  * of phase cost nothing, so a call that spends its last unit on the last
  * slot completes the iteration. With vertex sizes every h is checked in
  * the sums sweep, before anything moves.
@@ -117,6 +119,9 @@ typedef struct rmk_smooth {
     size_t cursor;
     int phase;               /* 0 clear, 1 sums, 2 forces, 3 move, 4 quality, 5 done */
     rmk_real sum_l2, sum_h2;
+    rmk_real next_scale;     /* scale of the positions at the last force sweep (0: none) */
+    bool lagged;             /* this iteration takes next_scale, no sums sweep */
+    bool no_quality;         /* this iteration skips the quality sweep */
     rmk_real sum_q;
     rmk_smooth_report report;
 } rmk_smooth;
@@ -137,6 +142,20 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
 /* Starts a new iteration with the same buffer (the mesh may have been
  * changed by the operators since the last one). Errors: RMK_E_ARG. */
 int rmk_smooth_restart(rmk_smooth *s);
+
+/* As rmk_smooth_restart, but step 1 takes the scale of the positions the
+ * previous iteration's force sweep saw (summed there) instead of a sums
+ * sweep of its own (0 slots): one iteration is then nv + 3 nt + nv + nt
+ * units. For a caller that has not changed the mesh's edges since (the
+ * driver after an iteration without flips, repairs or density pass); the
+ * scale then lags one Euler step. Without a previous force sweep it is
+ * rmk_smooth_restart. Errors: RMK_E_ARG. */
+int rmk_smooth_restart_lagged(rmk_smooth *s);
+
+/* After a restart: this iteration skips the quality sweep (0 slots; the
+ * report's min_q, mean_q and triangles stay 0). For a caller that needs q
+ * only now and then (the driver). Errors: RMK_E_ARG. */
+int rmk_smooth_skip_quality(rmk_smooth *s);
 
 /* Goes on for at most `budget` units (see above; budget 0 does no unit
  * but may finish an iteration whose slots are all done). Returns RMK_OK when the

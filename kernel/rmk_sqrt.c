@@ -20,14 +20,20 @@ static uint64_t root_digits(uint64_t m, unsigned s, unsigned n, int *round_up)
     uint64_t q = 0u;
     uint64_t r = 0u;
     unsigned i;
+    /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter: exactly n
+     * iterations, i = n-1 .. 0 */
     for (i = n; i-- > 0u;) {
         /* Bits 2i+1 and 2i of M = m << s. */
         unsigned j = 2u * i;
         uint64_t pair = 0u;
         if (j + 1u >= s) {
+            /* cppcheck-suppress misra-c2012-10.7 ; one bit of the uint64_t m, masked and
+             * shifted: no value is lost */
             pair |= ((m >> (j + 1u - s)) & 1u) << 1;
         }
         if (j >= s) {
+            /* cppcheck-suppress misra-c2012-10.7 ; one bit of the uint64_t m, masked: no value
+             * is lost */
             pair |= (m >> (j - s)) & 1u;
         }
         r = (r << 2) | pair;
@@ -44,6 +50,8 @@ static uint64_t root_digits(uint64_t m, unsigned s, unsigned n, int *round_up)
 
 float rmk_sqrtf_soft(float x)
 {
+    /* cppcheck-suppress misra-c2012-19.2 ; IEEE-754 bit access; reading another member is
+     * defined in C99 (6.5.2.3, TC3) and needs no memcpy (freestanding) */
     union { float f; uint32_t u; } v;
     uint32_t exp_bits;
     uint64_t m;
@@ -80,23 +88,29 @@ float rmk_sqrtf_soft(float x)
         e = (int)exp_bits - 127 - 23;
     }
     /* e - s must be even; s = 23 or 24 gives M of 47 or 48 bits. */
+    /* cppcheck-suppress misra-c2012-10.6 ; two unsigned constants; the addon types them as
+     * unsigned char */
     s = ((e - 23) % 2 == 0) ? 23u : 24u;
     q = root_digits(m, s, 24u, &up);
     k = (e - (int)s) / 2;
-    if (up) {
+    if (up != 0) {
         q++;
-        if (q == (1u << 24)) {         /* carried into a new bit */
+        if (q == ((uint64_t)1u << 24)) {         /* carried into a new bit */
             q >>= 1;
             k++;
         }
     }
     /* q in [2^23, 2^24): value q * 2^k; sqrt of a positive float is normal. */
+    /* cppcheck-suppress misra-c2012-10.8 ; k + 23 + 127 is the biased exponent of a normal float
+     * result, in [1, 254] */
     v.u = ((uint32_t)(k + 23 + 127) << 23) | ((uint32_t)q & 0x007FFFFFu);
     return v.f;
 }
 
 double rmk_sqrtd_soft(double x)
 {
+    /* cppcheck-suppress misra-c2012-19.2 ; IEEE-754 bit access; reading another member is
+     * defined in C99 (6.5.2.3, TC3) and needs no memcpy (freestanding) */
     union { double f; uint64_t u; } v;
     uint64_t exp_bits;
     uint64_t m;
@@ -135,16 +149,20 @@ double rmk_sqrtd_soft(double x)
         m |= implicit;
         e = (int)exp_bits - 1023 - 52;
     }
+    /* cppcheck-suppress misra-c2012-10.6 ; two unsigned constants; the addon types them as
+     * unsigned char */
     s = ((e - 52) % 2 == 0) ? 52u : 53u;
     q = root_digits(m, s, 53u, &up);
     k = (e - (int)s) / 2;
-    if (up) {
+    if (up != 0) {
         q++;
         if (q == ((uint64_t)1u << 53)) {
             q >>= 1;
             k++;
         }
     }
+    /* cppcheck-suppress misra-c2012-10.8 ; k + 52 + 1023 is the biased exponent of a normal
+     * double result, in [1, 2046] */
     v.u = ((uint64_t)(k + 52 + 1023) << 52) | (q & frac_mask);
     return v.f;
 }

@@ -8,6 +8,8 @@
 #ifndef RMK_STATUS_H
 #define RMK_STATUS_H
 
+/* cppcheck-suppress misra-c2012-2.4 ; the tag is API: callers may write enum rmk_status.
+ * A whole-program finding: listed in tools/cppcheck/misra-deviations.txt too. */
 typedef enum rmk_status {
     RMK_OK = 0,
     RMK_E_ARG = -1,          /* NULL pointer or an argument out of its range */

@@ -63,6 +63,9 @@ part valgrind bash scripts/valgrind-tests.sh ./build/host/f16/tests ./build/host
 part freestanding "$MAKE" freestanding
 part stack-bound "$MAKE" stack
 part cmake bash scripts/check-cmake.sh
+part static-analysis bash scripts/static-analysis.sh
+part fuzz-tools bash scripts/ensure-fuzz-tools.sh
+part fuzz "$MAKE" fuzz-check
 
 # The four QEMU targets, two at a time (two cores).
 part ensure-tools bash scripts/ensure-tools.sh

@@ -18,6 +18,7 @@ the given objects (port hooks, libgcc helpers) cannot be bounded here: they
 are flagged in the table and counted as 0 bytes. Exit 0 otherwise.
 """
 import re
+import os
 import sys
 
 NODE_RE = re.compile(r'node:\s*\{\s*title:\s*"((?:[^"\\]|\\.)*)"\s*label:\s*"((?:[^"\\]|\\.)*)"')
@@ -122,6 +123,14 @@ def main(argv):
                         if f == "indirect-call" or f.startswith("calls:")})
     if unbounded:
         print("not bounded here (counted as 0): " + ", ".join(unbounded))
+    # The budget, set from measurement (docs/footprint.md): the largest public
+    # call measured 1560 bytes on the day it was set; 2048 leaves room for
+    # growth and still fits the smallest stack a firmware would reserve.
+    budget = int(os.environ.get("RMK_STACK_BUDGET", "2048"))
+    over = [t for t in public if worst[t][0] > budget]
+    for t in over:
+        errors.append("%s needs %d bytes of stack, over the budget of %d" % (t, worst[t][0], budget))
+    print("stack budget: %d bytes, %s" % (budget, "exceeded" if over else "kept"))
     for e in errors:
         print("stack-report: ERROR: " + e, file=sys.stderr)
     return 1 if errors else 0

@@ -21,6 +21,8 @@ void suite_bsdf(rmk_test *t);
 void suite_density(rmk_test *t);
 void suite_smooth(rmk_test *t);
 void suite_remesh(rmk_test *t);
+void suite_faults(rmk_test *t);
+void suite_bad_inputs(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -51,6 +53,8 @@ int rmk_tests_run(int quick)
     suite_density(&t);
     suite_smooth(&t);
     suite_remesh(&t);
+    suite_faults(&t);
+    suite_bad_inputs(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

@@ -182,12 +182,13 @@ static void test_unit_disc_from_nothing_meets_the_distmesh_bars(rmk_test *t)
     RMK_CHECK(t, ms.max_phi <= 1e-5);
     RMK_CHECK_INT(t, ms.stats.inverted + ms.stats.degenerate, 0);
     /* CASES.md: DistMesh 0.730 / 0.962, Gmsh 0.882 / 0.974. rmk reaches
-     * 0.851 / 0.970 with the polish (docs/remesh.md): above DistMesh on
-     * both, below Gmsh; asserted with a small margin until the Gmsh bar is
-     * reached. */
-    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.84));
+     * 0.852-0.858 / 0.9775 with the polish and the boundary count
+     * correction (docs/remesh.md): above DistMesh on both, above Gmsh's
+     * mean, below its min; asserted with a small margin. */
+    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.845));
     RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.730));
-    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.968));
+    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.975));
+    RMK_CHECK(t, rr.repairs >= 1u); /* the boundary count correction removed some */
     RMK_CHECK(t, ms.mean_lh >= 0.9 && ms.mean_lh <= 1.1);
     RMK_CHECK(t, ms.stats.vertices >= 88u && ms.stats.vertices <= 130u);
     rmk_test_bits("remesh_circle", fx_mesh_hash(&tr_mesh));

@@ -172,6 +172,60 @@ static void test_budget_slices_give_the_same_bits_as_one_call(rmk_test *t)
     rmk_test_bits("smooth_grid6", h_one);
 }
 
+/* rmk_smooth_restart_lagged: without a previous force sweep it is a plain
+ * restart; after one, the iteration skips the sums sweep (nv + 3 nt + nv +
+ * nt units), takes the scale of the positions that force sweep saw, and
+ * keeps the mesh valid. */
+static void test_lagged_restart_skips_the_sums_sweep(rmk_test *t)
+{
+    unsigned n = 6u;
+    rmk_real side = (rmk_real)n;
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth s;
+    rmk_smooth_report rep;
+    rmk_smooth_report rep2;
+    size_t e;
+    rmk_real sl = RMK_R(0.0);
+    rmk_real sh = RMK_R(0.0);
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    rmk_smooth_defaults(&prm);
+    prm.sdf = &sdf;
+    if (!RMK_CHECK_INT(t, ts_setup(n, 9u, 0.14), RMK_OK)) {
+        return;
+    }
+    if (!RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_smooth_restart_lagged(&s), RMK_OK); /* none yet: plain */
+    /* the sums of the positions before the first move */
+    for (e = 0u; e < 3u * (size_t)ts_mesh.nt; e++) { /* 3 nt half-edges */
+        rmk_index he = (rmk_index)e;
+        rmk_index tw = ts_mesh.adj[he];
+        if (tw == RMK_NONE || he < tw) {
+            rmk_index a = rmk_edge_org(&ts_mesh, he);
+            rmk_index b = rmk_edge_dest(&ts_mesh, he);
+            rmk_real dx = ts_mesh.xy[2u * (size_t)b] - ts_mesh.xy[2u * (size_t)a];
+            rmk_real dy = ts_mesh.xy[2u * (size_t)b + 1u] - ts_mesh.xy[2u * (size_t)a + 1u];
+            rmk_real h = (ts_mesh.h[a] + ts_mesh.h[b]) * RMK_R(0.5);
+            sl += dx * dx + dy * dy;
+            sh += h * h;
+        }
+    }
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep), RMK_OK);
+    RMK_CHECK_INT(t, rep.units, 2u * ts_mesh.nv + 7u * ts_mesh.nt);
+    RMK_CHECK_INT(t, rmk_smooth_restart_lagged(&s), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep2), RMK_OK);
+    RMK_CHECK_INT(t, rep2.units, 2u * ts_mesh.nv + 4u * ts_mesh.nt);
+    RMK_CHECK_INT(t, rep2.edges, rep.edges);
+    RMK_CHECK(t, rep.scale > RMK_R(0.0) && rep2.scale == rep.scale);
+    RMK_CHECK(t, rmk_abs(rep.scale - prm.fscale * rmk_sqrt(sl / sh)) <=
+                     RMK_R(64.0) * RMK_REAL_EPSILON * rep.scale);
+    RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
+}
+
 static void test_bad_input_is_refused_and_changes_nothing(rmk_test *t)
 {
     rmk_smooth_params prm;
@@ -286,6 +340,7 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_spring_iterations_never_invert_a_triangle);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
+    RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_changes_nothing);
     RMK_TEST_RUN(t, test_forces_take_the_documented_bytes);
 }
