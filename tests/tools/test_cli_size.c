@@ -11,35 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct runv {
-    int rc;
-    char out[4096];
-    char err[4096];
-} runv;
-
-static runv *cliv(const char **args)
-{
-    static runv r;
-    char *argv[32];
-    int argc = 0;
-    FILE *o = tmpfile(), *e = tmpfile();
-    size_t got;
-    argv[argc++] = (char *)"rmk";
-    while (args[argc - 1] != NULL && argc < 31) {
-        argv[argc] = (char *)args[argc - 1];
-        argc++;
-    }
-    r.rc = rmk_cli(argc, argv, o, e);
-    rewind(o);
-    got = fread(r.out, 1, sizeof r.out - 1, o);
-    r.out[got] = '\0';
-    rewind(e);
-    got = fread(r.err, 1, sizeof r.err - 1, e);
-    r.err[got] = '\0';
-    fclose(o);
-    fclose(e);
-    return &r;
-}
+typedef tt_run runv;
+#define cliv tt_cli
 
 #define N 24 /* cells per side of the test mesh */
 

@@ -13,36 +13,8 @@
 #define DATA "tests/tools/data/"
 #define SAMPLE "data/square_hole.msh"
 
-typedef struct svg_run {
-    int rc;
-    char out[4096];
-    char err[4096];
-} svg_run;
-
-/* Runs `rmk ARGS...` (NULL-terminated). */
-static svg_run *svg_cli(const char **args)
-{
-    static svg_run r;
-    char *argv[16];
-    int argc = 0;
-    FILE *o = tmpfile(), *e = tmpfile();
-    size_t got;
-    argv[argc++] = (char *)"rmk";
-    while (args[argc - 1] != NULL && argc < 15) {
-        argv[argc] = (char *)args[argc - 1];
-        argc++;
-    }
-    r.rc = rmk_cli(argc, argv, o, e);
-    rewind(o);
-    got = fread(r.out, 1, sizeof r.out - 1, o);
-    r.out[got] = '\0';
-    rewind(e);
-    got = fread(r.err, 1, sizeof r.err - 1, e);
-    r.err[got] = '\0';
-    fclose(o);
-    fclose(e);
-    return &r;
-}
+typedef tt_run svg_run;
+#define svg_cli tt_cli
 
 /* Three separate triangles, each with one value at its three corners:
  * 1, 10 and 100 (field "s"), and a field "z" with a 0 on the last one. */

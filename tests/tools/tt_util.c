@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #endif
 #include "tt_util.h"
+#include "rmk_cli.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -166,4 +167,28 @@ const char *tt_tmp(const char *name)
     mkdir("build/tmp", 0777);
     snprintf(b, sizeof bufs[0], "build/tmp/%s", name);
     return b;
+}
+
+tt_run *tt_cli(const char **args)
+{
+    static tt_run r;
+    char *argv[32];
+    int argc = 0;
+    FILE *o = tmpfile(), *e = tmpfile();
+    size_t got;
+    argv[argc++] = (char *)"rmk";
+    while (args[argc - 1] != NULL && argc < 31) {
+        argv[argc] = (char *)args[argc - 1];
+        argc++;
+    }
+    r.rc = rmk_cli(argc, argv, o, e);
+    rewind(o);
+    got = fread(r.out, 1, sizeof r.out - 1, o);
+    r.out[got] = '\0';
+    rewind(e);
+    got = fread(r.err, 1, sizeof r.err - 1, e);
+    r.err[got] = '\0';
+    fclose(o);
+    fclose(e);
+    return &r;
 }

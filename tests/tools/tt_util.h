@@ -34,4 +34,15 @@ size_t tt_count(const char *hay, const char *needle);
  * (one of 4 rotating). */
 const char *tt_tmp(const char *name);
 
+/* What one in-process run of the rmk command line printed. */
+typedef struct tt_run {
+    int rc;
+    char out[4096];
+    char err[4096];
+} tt_run;
+
+/* Runs `rmk ARGS...` (NULL-terminated, at most 30 arguments) through
+ * rmk_cli with its output captured; the result lives until the next call. */
+tt_run *tt_cli(const char **args);
+
 #endif
