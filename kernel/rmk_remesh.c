@@ -347,8 +347,12 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
           prm->alpha >= RMK_R(2.0) * prm->beta)) {
         return RMK_E_ARG;
     }
-    if (rmk_mesh2_check(mesh, NULL) != RMK_OK) {
-        return RMK_E_INVALID;
+    {
+        rmk_mesh2_check_report crep;
+        if (rmk_mesh2_check(mesh, &crep) != RMK_OK) {
+            /* A NaN or infinite size or coordinate is bad input, not a broken mesh. */
+            return crep.fault == RMK_MF_NONFINITE ? RMK_E_NONFINITE : RMK_E_INVALID;
+        }
     }
     if (prm->size.fn == NULL) {
         for (v = 0u; v < (size_t)mesh->nv; v++) { /* nv vertex slots */

@@ -367,15 +367,12 @@ static void test_bad_remesh_parameters_and_sizes_are_refused(rmk_test *t)
             rmk_test_puts("\n");
         }
     }
-    /* A vertex size NaN / +inf (0 and < 0: test_bad_input_is_refused_and_takes_nothing).
-     * rmk_mesh2_check counts a non-finite h as a broken invariant
-     * (RMK_MF_NONFINITE) and init runs it first, so the status is
-     * RMK_E_INVALID, not the RMK_E_NONFINITE the header lists (see
-     * docs/bad_inputs.md, findings). */
+    /* A vertex size NaN / +inf (0 and < 0: test_bad_input_is_refused_and_takes_nothing)
+     * gets RMK_E_NONFINITE, as the header lists. */
     for (k = 0u; k < 2u; k++) {
         bi_m.h[7] = k == 0u ? bi_nan() : bi_inf();
         h = fx_mesh_hash(&bi_m);
-        RMK_CHECK_INT(t, rmk_remesh_init(&r, &bi_m, &bi_a, &rp), RMK_E_INVALID);
+        RMK_CHECK_INT(t, rmk_remesh_init(&r, &bi_m, &bi_a, &rp), RMK_E_NONFINITE);
         RMK_CHECK(t, fx_mesh_hash(&bi_m) == h);
         RMK_CHECK_INT(t, rmk_arena_used(&bi_a), used);
     }
