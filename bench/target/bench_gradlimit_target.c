@@ -37,56 +37,6 @@ static uint64_t bench_gl_buf[(BENCH_GL_ARENA + 7u) / 8u];
 
 /* A jitter in [-0.25, 0.25) from a 32-bit LCG: 16 bits of it, exact in
  * every real type. */
-static rmk_real bench_gl_jitter(uint32_t *seed)
-{
-    *seed = *seed * 1103515245u + 12345u;
-    return ((rmk_real)((*seed >> 8) & 0xffffu) / RMK_R(65536.0) * RMK_R(2.0) - RMK_R(1.0)) *
-           RMK_R(0.25);
-}
-
-static void bench_gl_grid(uint32_t n)
-{
-    uint32_t i, j, t = 0u;
-    uint32_t seed = 12345u;
-    for (j = 0u; j <= n; j++) {
-        for (i = 0u; i <= n; i++) {
-            uint32_t v = j * (n + 1u) + i;
-            rmk_real x = (rmk_real)i;
-            rmk_real y = (rmk_real)j;
-            if (i > 0u && i < n && j > 0u && j < n) {
-                x += bench_gl_jitter(&seed);
-                y += bench_gl_jitter(&seed);
-            }
-            bench_gl_xy[2u * v] = x / (rmk_real)n;
-            bench_gl_xy[2u * v + 1u] = y / (rmk_real)n;
-        }
-    }
-    for (j = 0u; j < n; j++) {
-        for (i = 0u; i < n; i++) {
-            rmk_index a = (rmk_index)(j * (n + 1u) + i), b = (rmk_index)(a + 1u);
-            rmk_index c = (rmk_index)(a + n + 1u), d = (rmk_index)(c + 1u);
-            if (((i + j) & 1u) == 0u) {
-                bench_gl_tri[3u * t] = a;
-                bench_gl_tri[3u * t + 1u] = b;
-                bench_gl_tri[3u * t + 2u] = d;
-                t++;
-                bench_gl_tri[3u * t] = a;
-                bench_gl_tri[3u * t + 1u] = d;
-                bench_gl_tri[3u * t + 2u] = c;
-                t++;
-            } else {
-                bench_gl_tri[3u * t] = a;
-                bench_gl_tri[3u * t + 1u] = b;
-                bench_gl_tri[3u * t + 2u] = c;
-                t++;
-                bench_gl_tri[3u * t] = b;
-                bench_gl_tri[3u * t + 1u] = d;
-                bench_gl_tri[3u * t + 2u] = c;
-                t++;
-            }
-        }
-    }
-}
 
 static void bench_gl_field(const rmk_mesh2 *m, int band)
 {
@@ -137,7 +87,7 @@ static void bench_gl_one(uint32_t n, int band)
     rmk_gradlimit_report rep;
     int rc;
 
-    bench_gl_grid(n);
+    bench_jittered_grid(n, 12345u, bench_gl_xy, bench_gl_tri);
     if (rmk_arena_init(&arena, bench_gl_buf, bytes) != RMK_OK ||
         rmk_mesh2_init(&mesh, &arena, nv, nt) != RMK_OK ||
         rmk_mesh2_import(&mesh, &arena, bench_gl_xy, nv, bench_gl_tri, nt, NULL) != RMK_OK) {

@@ -126,57 +126,6 @@ static size_t bench_rm_generate_capacity(void)
 
 /* A jitter in [-0.25, 0.25) from a 32-bit LCG (16 bits, exact in every
  * real type), as bench_gradlimit_target.c. */
-static rmk_real bench_rm_jitter(uint32_t *seed)
-{
-    *seed = *seed * 1103515245u + 12345u;
-    return ((rmk_real)((*seed >> 8) & 0xffffu) / RMK_R(65536.0) * RMK_R(2.0) - RMK_R(1.0)) *
-           RMK_R(0.25);
-}
-
-static void bench_rm_grid(rmk_real *xy, rmk_index *tri)
-{
-    const uint32_t n = BENCH_RM_GRID;
-    uint32_t i, j, t = 0u;
-    uint32_t seed = 4242u;
-    for (j = 0u; j <= n; j++) {
-        for (i = 0u; i <= n; i++) {
-            uint32_t v = j * (n + 1u) + i;
-            rmk_real x = (rmk_real)i;
-            rmk_real y = (rmk_real)j;
-            if (i > 0u && i < n && j > 0u && j < n) {
-                x += bench_rm_jitter(&seed);
-                y += bench_rm_jitter(&seed);
-            }
-            xy[2u * v] = x / (rmk_real)n;
-            xy[2u * v + 1u] = y / (rmk_real)n;
-        }
-    }
-    for (j = 0u; j < n; j++) {
-        for (i = 0u; i < n; i++) {
-            rmk_index a = (rmk_index)(j * (n + 1u) + i), b = (rmk_index)(a + 1u);
-            rmk_index c = (rmk_index)(a + n + 1u), d = (rmk_index)(c + 1u);
-            if (((i + j) & 1u) == 0u) {
-                tri[3u * t] = a;
-                tri[3u * t + 1u] = b;
-                tri[3u * t + 2u] = d;
-                t++;
-                tri[3u * t] = a;
-                tri[3u * t + 1u] = d;
-                tri[3u * t + 2u] = c;
-                t++;
-            } else {
-                tri[3u * t] = a;
-                tri[3u * t + 1u] = b;
-                tri[3u * t + 2u] = c;
-                t++;
-                tri[3u * t] = b;
-                tri[3u * t + 1u] = d;
-                tri[3u * t + 2u] = c;
-                t++;
-            }
-        }
-    }
-}
 
 static uint32_t bench_rm_q(rmk_real q)
 {
@@ -226,7 +175,7 @@ void bench_remesh(void)
         bench_fail("remesh", "no room for the input");
         return;
     }
-    bench_rm_grid(in_xy, in_tri);
+    bench_jittered_grid(BENCH_RM_GRID, 4242u, in_xy, in_tri);
     bench_start();
     rc = rmk_mesh2_import(m, &bench_rm_arena, in_xy, BENCH_RM_NV0, in_tri, BENCH_RM_NT0, NULL);
     t_import = bench_stop();

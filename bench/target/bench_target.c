@@ -406,3 +406,43 @@ unsigned bench_failures(void)
 {
     return bench_nfail;
 }
+
+static rmk_real grid_jitter(uint32_t *seed)
+{
+    *seed = *seed * 1103515245u + 12345u;
+    return ((rmk_real)((*seed >> 8) & 0xffffu) / RMK_R(65536.0) * RMK_R(2.0) - RMK_R(1.0)) *
+           RMK_R(0.25);
+}
+
+void bench_jittered_grid(uint32_t n, uint32_t seed, rmk_real *xy, rmk_index *tri)
+{
+    uint32_t i, j, t = 0u;
+    for (j = 0u; j <= n; j++) { /* (n+1)^2 vertices */
+        for (i = 0u; i <= n; i++) {
+            uint32_t v = j * (n + 1u) + i;
+            rmk_real x = (rmk_real)i;
+            rmk_real y = (rmk_real)j;
+            if (i > 0u && i < n && j > 0u && j < n) {
+                x += grid_jitter(&seed);
+                y += grid_jitter(&seed);
+            }
+            xy[2u * v] = x / (rmk_real)n;
+            xy[2u * v + 1u] = y / (rmk_real)n;
+        }
+    }
+    for (j = 0u; j < n; j++) { /* n^2 cells, two triangles each */
+        for (i = 0u; i < n; i++) {
+            rmk_index a = (rmk_index)(j * (n + 1u) + i), b = (rmk_index)(a + 1u);
+            rmk_index c = (rmk_index)(a + n + 1u), d = (rmk_index)(c + 1u);
+            rmk_index *p = &tri[3u * t];
+            if (((i + j) & 1u) == 0u) {
+                p[0] = a; p[1] = b; p[2] = d;
+                p[3] = a; p[4] = d; p[5] = c;
+            } else {
+                p[0] = a; p[1] = b; p[2] = c;
+                p[3] = b; p[4] = d; p[5] = c;
+            }
+            t += 2u;
+        }
+    }
+}

@@ -26,6 +26,7 @@
 #define RMK_BENCH_TARGET_H
 
 #include <stdint.h>
+#include "rmk_config.h"
 
 /* The target's name, set per target by mk/bench.mk. */
 #ifndef BENCH_TARGET
@@ -71,5 +72,11 @@ unsigned bench_failures(void);
 
 /* A loop of exactly 2 * n + 1 instructions (n >= 1), for self-checks. */
 void bench_spin(uint32_t n);
+
+/* A jittered (n+1)^2 grid of the unit square, 2 n^2 counter-clockwise
+ * triangles with alternating diagonals; interior vertices moved by up to
+ * 0.25 cells by an LCG started at `seed` (the same bits on every target).
+ * xy needs 2 (n+1)^2 reals, tri 6 n^2 indices. */
+void bench_jittered_grid(uint32_t n, uint32_t seed, rmk_real *xy, rmk_index *tri);
 
 #endif /* RMK_BENCH_TARGET_H */
