@@ -1,5 +1,6 @@
 /* rmk_generate.c - a mesh from nothing (see rmk_generate.h). */
 #include "rmk_generate.h"
+#include "rmk_slots.h"
 #include "rmk_math.h"
 #include "rmk_predicates.h"
 #include "rmk_smooth.h"
@@ -264,25 +265,6 @@ static size_t one_fan(const lattice *L, uint8_t *keep, size_t j, size_t i)
     return dropped;
 }
 
-static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
-{
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* a fan has at most nt triangles */
-        rmk_index b = rmk_edge_dest(m, e);
-        rmk_index c = m->tri[rmk_edge_prev(e)];
-        if (rmk_orient2d(q, &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]) <= 0) {
-            return false;
-        }
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE || e == e0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
                       rmk_generate_info *info, size_t first)
 {
@@ -315,7 +297,7 @@ static int snap_fixed(rmk_mesh2 *m, const rmk_generate_params *gp, rmk_real s,
             dy = m->xy[2u * v + 1u] - q[1];
             d2 = dx * dx + dy * dy;
             /* the nearest vertex whose snap inverts nothing */
-            if ((best == RMK_NONE || d2 < best_d2) && fan_ok(m, (rmk_index)v, q)) {
+            if ((best == RMK_NONE || d2 < best_d2) && rmk_slots_fan_ccw_at(m, (rmk_index)v, q)) {
                 best = (rmk_index)v;
                 best_d2 = d2;
             }

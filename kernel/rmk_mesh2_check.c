@@ -11,6 +11,7 @@
 #include "rmk_mesh2.h"
 #include "rmk_math.h"
 #include "rmk_predicates.h"
+#include "rmk_slots.h"
 
 static int report(rmk_mesh2_check_report *r, rmk_mesh2_fault fault, size_t where)
 {
@@ -24,15 +25,6 @@ static int report(rmk_mesh2_check_report *r, rmk_mesh2_fault fault, size_t where
 static bool edge_live(const rmk_mesh2 *m, rmk_index e)
 {
     return (size_t)e < 3u * (size_t)m->nt && rmk_mesh2_triangle_live(m, rmk_edge_tri(e));
-}
-
-/* Does the corner of triangle (v, a, b) at v, a counter-clockwise sector
- * of less than pi, contain the direction +x? Exactly when a lies on or
- * below v's horizontal and b strictly above it: a counter-clockwise turn of
- * less than pi from below to above passes +x. Comparisons only, so exact. */
-static unsigned crosses_east(const rmk_real *v, const rmk_real *a, const rmk_real *b)
-{
-    return (a[1] <= v[1] && b[1] > v[1]) ? 1u : 0u;
 }
 
 /* Walks the fan of v from vtri[v]. Returns the number of half-edges seen and
@@ -55,7 +47,7 @@ static size_t fan_walk(const rmk_mesh2 *m, rmk_index v, size_t cap, bool *at_bou
         if (e == target) {
             *found = true;
         }
-        *wraps += crosses_east(pv, &m->xy[2u * (size_t)m->tri[rmk_edge_next(e)]],
+        *wraps += rmk_slots_corner_east(pv, &m->xy[2u * (size_t)m->tri[rmk_edge_next(e)]],
                                &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
         steps++;
         e = rmk_edge_turn_ccw(m, e);

@@ -19,6 +19,7 @@
 #include "rmk_mesh2.h"
 #include "rmk_math.h"
 #include "rmk_predicates.h"
+#include "rmk_slots.h"
 
 /* Scratch vertex bits. */
 #define SV_USED 0x01u
@@ -248,11 +249,8 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
         e = start;
         wraps = 0u;
         do {
-            /* The corner (v, dest, third) covers the direction +x iff dest is
-             * on or below v and the third vertex above (see the checker). */
-            const rmk_real *pa = &xy[2u * (size_t)s.tri[rmk_edge_next(e)]];
-            const rmk_real *pb = &xy[2u * (size_t)s.tri[rmk_edge_prev(e)]];
-            wraps += (pa[1] <= xy[2u * i + 1u] && pb[1] > xy[2u * i + 1u]) ? 1u : 0u;
+            wraps += rmk_slots_corner_east(&xy[2u * i], &xy[2u * (size_t)s.tri[rmk_edge_next(e)]],
+                                           &xy[2u * (size_t)s.tri[rmk_edge_prev(e)]]);
             steps++;
             e = s.adj[rmk_edge_prev(e)];
         } while (e != RMK_NONE && e != start && steps <= s.count[i]);

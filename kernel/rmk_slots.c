@@ -3,6 +3,7 @@
  * (see rmk_slots.h), and the names of the operators' reasons.
  */
 #include "rmk_slots.h"
+#include "rmk_predicates.h"
 
 bool rmk_slots_vertex_available(const rmk_mesh2 *m)
 {
@@ -91,4 +92,23 @@ const char *rmk_op_why_str(rmk_op_why why)
     case RMK_WHY_NOT_WANTED: return "flip not wanted by the rule";
     default: return "unknown reason";
     }
+}
+
+bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* a fan has at most nt triangles */
+        rmk_index b = rmk_edge_dest(m, e);
+        rmk_index c = m->tri[rmk_edge_prev(e)];
+        if (rmk_orient2d(q, &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]) <= 0) {
+            return false;
+        }
+        e = rmk_edge_turn_ccw(m, e);
+        if ((e == RMK_NONE) || (e == e0)) {
+            return true;
+        }
+    }
+    return false;
 }

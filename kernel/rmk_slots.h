@@ -1,7 +1,8 @@
 /*
  * rmk_slots.h - internal to the local operators (not part of the API):
  * taking and releasing vertex and triangle slots through the free lists,
- * and the checks every operator starts with.
+ * the checks every operator starts with, and the fan tests shared by the
+ * code that moves vertices (springs, generation) and by the checker.
  *
  * Free lists (the conventions of rmk_mesh2.h, verified by rmk_mesh2_check):
  *   - a dead vertex has vflag == RMK_VF_DELETED and links the next free
@@ -30,6 +31,21 @@ rmk_index rmk_slots_take_triangle(rmk_mesh2 *m);
 /* Put a live slot on its free list (marks it dead). */
 void rmk_slots_release_vertex(rmk_mesh2 *m, rmk_index v);
 void rmk_slots_release_triangle(rmk_mesh2 *m, rmk_index t);
+
+/* Does the corner (v, a, b) of a counter-clockwise triangle, a sector of
+ * less than pi at v, cover the direction +x? Exactly when a lies on or below
+ * v's horizontal and b strictly above it. Comparisons only, so exact;
+ * summed over a fan it counts how often the fan winds around v (one for an
+ * embedded interior vertex, at most one on the boundary). */
+static inline unsigned rmk_slots_corner_east(const rmk_real *v, const rmk_real *a, const rmk_real *b)
+{
+    return (a[1] <= v[1] && b[1] > v[1]) ? 1u : 0u;
+}
+
+/* Would every triangle around v stay strictly counter-clockwise (exact
+ * rmk_orient2d) with v at q? Walks from vtri[v] counter-clockwise; at most
+ * nt steps. Reads only. */
+bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
 
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);

@@ -1,5 +1,6 @@
 /* rmk_smooth.c - one spring iteration (see rmk_smooth.h). */
 #include "rmk_smooth.h"
+#include "rmk_slots.h"
 #include "rmk_math.h"
 #include "rmk_predicates.h"
 #include "rmk_project.h"
@@ -145,7 +146,7 @@ static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_r
     for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
         const rmk_real *a = pos_with(m, rmk_edge_dest(m, e), v, q);
         const rmk_real *b = pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
-        wraps += (a[1] <= pw[1] && b[1] > pw[1]) ? 1u : 0u;
+        wraps += rmk_slots_corner_east(pw, a, b);
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE) {
             return wraps <= 1u;
@@ -186,26 +187,11 @@ static bool windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
     return false;
 }
 
-/* Would every triangle around v stay strictly counter-clockwise with v at q?
- * The walk starts at vtri[v] (the boundary half-edge of a boundary vertex)
- * and turns counter-clockwise; a fan has at most nt triangles. */
+/* Would every triangle around v stay strictly counter-clockwise with v at q,
+ * and no fan near v wind twice? */
 static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
 {
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
-        rmk_index b = rmk_edge_dest(m, e);
-        rmk_index c = m->tri[rmk_edge_prev(e)];
-        if (rmk_orient2d(q, &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]) <= 0) {
-            return false;
-        }
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE || e == e0) {
-            return windings_ok(m, v, q);
-        }
-    }
-    return false;
+    return rmk_slots_fan_ccw_at(m, v, q) && windings_ok(m, v, q);
 }
 
 static bool coord_ok(rmk_real x)
