@@ -53,7 +53,8 @@ $(1)/$(2)/obj/%.o: %.c
 	$$(CC) $$(HOST_OPT) $$(COMMON_FLAGS) $$(cfg_flags_$(2)) $(3) $$(INCLUDES) \
 	  $$(if $$(filter kernel/% arena/%,$$<),$$(KERNEL_WARN),$$(TEST_WARN)) -MMD -MP -c $$< -o $$@
 
-$(1)/$(2)/tests: $$(patsubst %.c,$(1)/$(2)/obj/%.o,$$(KERNEL_SRCS) $$(TEST_SRCS) tests/host_main.c)
+$(1)/$(2)/tests: $$(patsubst %.c,$(1)/$(2)/obj/%.o,$$(KERNEL_SRCS) $$(TEST_SRCS) tests/host_main.c \
+    port/host/rmk_port_host.c)
 	$$(CC) $(3) $$^ -o $$@
 
 -include $$(patsubst %.c,$(1)/$(2)/obj/%.d,$$(KERNEL_SRCS) $$(TEST_SRCS) tests/host_main.c)

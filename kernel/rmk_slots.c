@@ -112,3 +112,59 @@ bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
     }
     return false;
 }
+
+/* The position of vertex x when vertex v is tried at q. */
+static const rmk_real *slots_pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v,
+                                      const rmk_real q[2])
+{
+    return x == v ? q : &m->xy[2u * (size_t)x];
+}
+
+/* Does the fan of w wind once (interior) or at most once (boundary) with
+ * v at q? */
+static bool slots_winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[w];
+    rmk_index e = e0;
+    const rmk_real *pw = slots_pos_with(m, w, v, q);
+    unsigned wraps = 0u;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
+        const rmk_real *a = slots_pos_with(m, rmk_edge_dest(m, e), v, q);
+        const rmk_real *b = slots_pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
+        wraps += rmk_slots_corner_east(pw, a, b);
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            return wraps <= 1u;
+        }
+        if (e == e0) {
+            return wraps == 1u;
+        }
+    }
+    return false;
+}
+
+bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    size_t k;
+    if (!rmk_slots_fan_ccw_at(m, v, q) || !slots_winds_once(m, v, v, q)) {
+        return false;
+    }
+    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
+        rmk_index next;
+        if (!slots_winds_once(m, rmk_edge_dest(m, e), v, q)) {
+            return false;
+        }
+        next = rmk_edge_turn_ccw(m, e);
+        if (next == e0) {
+            return true;
+        }
+        if (next == RMK_NONE) { /* a boundary fan: its last neighbour too */
+            return slots_winds_once(m, m->tri[rmk_edge_prev(e)], v, q);
+        }
+        e = next;
+    }
+    return false;
+}

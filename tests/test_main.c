@@ -23,6 +23,7 @@ void suite_smooth(rmk_test *t);
 void suite_remesh(rmk_test *t);
 void suite_faults(rmk_test *t);
 void suite_bad_inputs(rmk_test *t);
+void suite_move(rmk_test *t);
 
 int rmk_tests_run(int quick)
 {
@@ -55,6 +56,7 @@ int rmk_tests_run(int quick)
     suite_remesh(&t);
     suite_faults(&t);
     suite_bad_inputs(&t);
+    suite_move(&t);
     rmk_test_write("checks: ");
     rmk_test_putu(t.checks);
     rmk_test_write("\n");

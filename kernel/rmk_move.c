@@ -1,0 +1,1018 @@
+/*
+ * rmk_move.c - the mover: one bounded call per control period (see
+ * rmk_move.h for the method, the work bound and the guarantees).
+ */
+#include "rmk_move.h"
+#include "rmk_math.h"
+#include "rmk_port.h"
+#include "rmk_slots.h"
+
+#define R0 RMK_R(0.0)
+#define R1 RMK_R(1.0)
+
+/* The stages of a cycle (rmk_move.h). */
+#define ST_SAVE 0
+#define ST_CORNERS 1
+#define ST_CARRY 2
+#define ST_SWEEP 3
+#define ST_SPRING_START 4
+#define ST_SPRINGS 5
+#define ST_CHECK 6
+#define ST_MOTION 7
+
+/* How a stage ended. */
+#define RUN_DONE 0
+#define RUN_CUT 1
+
+/* The state of one call. */
+typedef struct {
+    rmk_mover *m;
+    size_t budget;
+    size_t used;
+    uint32_t t0;
+    rmk_mover_report r;
+    size_t ops;          /* splits + collapses of this call */
+    size_t flips;        /* flips of this call */
+} move_call;
+
+static bool real_ok(rmk_real x)
+{
+    return rmk_isfinite(x);
+}
+
+static bool coord_ok(rmk_real x)
+{
+    return rmk_isfinite(x) && rmk_abs(x) <= RMK_MESH2_COORD_MAX;
+}
+
+static int size_status(rmk_real h)
+{
+    if (!rmk_isfinite(h)) {
+        return RMK_E_NONFINITE;
+    }
+    return h > R0 ? RMK_OK : RMK_E_HRANGE;
+}
+
+static int size_at(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index v, rmk_real *h)
+{
+    *h = sz->fn == NULL ? mesh->h[v] : sz->fn(&mesh->xy[2u * (size_t)v], sz->ctx);
+    return size_status(*h);
+}
+
+static int size_mid(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index a, rmk_index b,
+                    rmk_real *h)
+{
+    if (sz->fn == NULL) {
+        *h = RMK_R(0.5) * (mesh->h[a] + mesh->h[b]); /* the split operator's formula */
+    } else {
+        rmk_real p[2];
+        p[0] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a] + mesh->xy[2u * (size_t)b]);
+        p[1] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a + 1u] + mesh->xy[2u * (size_t)b + 1u]);
+        *h = sz->fn(p, sz->ctx);
+    }
+    return size_status(*h);
+}
+
+static rmk_real dist2(const rmk_mesh2 *mesh, rmk_index a, rmk_index b)
+{
+    rmk_real dx = mesh->xy[2u * (size_t)a] - mesh->xy[2u * (size_t)b];
+    rmk_real dy = mesh->xy[2u * (size_t)a + 1u] - mesh->xy[2u * (size_t)b + 1u];
+    return dx * dx + dy * dy;
+}
+
+/* Saturating arithmetic for the work bound. */
+static size_t sat_add(size_t a, size_t b)
+{
+    return a > (size_t)-1 - b ? (size_t)-1 : a + b;
+}
+
+static size_t sat_mul(size_t a, size_t b)
+{
+    if (a != 0u && b > (size_t)-1 / a) {
+        return (size_t)-1;
+    }
+    return a * b;
+}
+
+size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, size_t nt)
+{
+    size_t w;
+    size_t sub;
+    size_t total;
+    if (prm == NULL) {
+        return 0u;
+    }
+    w = sat_add(sat_mul(2u, nv), sat_mul(7u, nt));
+    sub = sat_add(nc, sat_mul((size_t)prm->spring_iters, w));
+    total = sat_mul((size_t)prm->max_substeps, sub);
+    total = sat_add(total, sat_add(nt, sat_mul(3u, nv)));
+    return sat_add(total, sat_mul(2u * (size_t)RMK_MOVE_OP_UNITS, (size_t)prm->max_ops));
+}
+
+int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
+{
+    if (prm == NULL) {
+        return RMK_E_ARG;
+    }
+    prm->sdf = sdf;
+    prm->size.fn = NULL;
+    prm->size.ctx = NULL;
+    prm->corner = NULL;
+    prm->corner_ctx = NULL;
+    prm->corner_radius = RMK_R(4.0);
+    prm->carry = RMK_R(0.9);
+    prm->max_substeps = 4u;
+    prm->spring_iters = 1u;
+    prm->max_step = RMK_R(0.25);
+    prm->alpha = RMK_R(1.5);
+    prm->beta = RMK_R(0.6);
+    prm->flip_q = RMK_R(0.8);
+    prm->polish_q = RMK_R(0.5);
+    prm->max_ops = 8u;
+    prm->fscale = RMK_SMOOTH_FSCALE;
+    prm->dt = RMK_SMOOTH_DT;
+    prm->halvings = RMK_SMOOTH_HALVINGS;
+    prm->project_steps = 2u;
+    prm->deadline = 0u;
+    return RMK_OK;
+}
+
+static bool params_ok(const rmk_mover_params *p)
+{
+    return p->sdf != NULL && p->sdf->phi != NULL && p->max_substeps >= 1u &&
+           p->max_substeps <= RMK_MOVE_MAX_SUBSTEPS && p->spring_iters >= 1u &&
+           p->spring_iters <= RMK_MOVE_MAX_ITERS && real_ok(p->max_step) && p->max_step > R0 &&
+           real_ok(p->corner_radius) && p->corner_radius > R0 && real_ok(p->carry) &&
+           p->carry >= R0 && p->carry <= R1 && real_ok(p->alpha) &&
+           real_ok(p->beta) && p->beta > R0 && p->alpha >= RMK_R(2.0) * p->beta &&
+           real_ok(p->flip_q) && p->flip_q >= R0 && p->flip_q <= R1 && real_ok(p->polish_q) &&
+           p->polish_q >= R0 && p->polish_q <= p->flip_q &&
+           p->max_ops <= RMK_OPS_MAX_DEGREE * 64u && real_ok(p->fscale) && p->fscale > R1 &&
+           real_ok(p->dt) && p->dt > R0 && p->dt <= R1;
+}
+
+static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
+{
+    (void)rmk_smooth_defaults(sp);
+    sp->fscale = p->fscale;
+    sp->dt = p->dt;
+    sp->halvings = p->halvings;
+    sp->project_steps = p->project_steps;
+    sp->size = p->size;
+    sp->sdf = p->sdf;
+}
+
+int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
+{
+    rmk_smooth_params sp;
+    size_t mark;
+    size_t nc = 0u;
+    size_t v;
+    int st;
+    if (m == NULL || mesh == NULL || arena == NULL || prm == NULL || !params_ok(prm)) {
+        return RMK_E_ARG;
+    }
+    if (mesh->nv > mesh->max_vertices || mesh->xy == NULL || mesh->h == NULL ||
+        mesh->vflag == NULL) {
+        return RMK_E_INVALID;
+    }
+    for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertex slots */
+        if (!rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
+            continue;
+        }
+        if (prm->size.fn == NULL) {
+            st = size_status(mesh->h[v]);
+            if (st != RMK_OK) {
+                return st;
+            }
+        }
+        if ((mesh->vflag[v] & RMK_VF_CORNER) != 0u) {
+            nc++;
+        }
+    }
+    if (rmk_mesh2_check(mesh, NULL) != RMK_OK) {
+        return RMK_E_INVALID;
+    }
+    smooth_params(prm, &sp);
+    mark = rmk_arena_mark(arena);
+    m->corners = (rmk_index *)rmk_arena_alloc(arena, (nc > 0u ? nc : 1u) * sizeof(rmk_index),
+                                              sizeof(rmk_index));
+    m->vel = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
+                                         sizeof(rmk_real));
+    m->prev = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
+                                          sizeof(rmk_real));
+    if (m->corners == NULL || m->vel == NULL || m->prev == NULL) {
+        (void)rmk_arena_rollback(arena, mark);
+        return RMK_E_NOMEM;
+    }
+    for (v = 0u; v < 2u * (size_t)mesh->max_vertices; v++) { /* bound: 2 max_vertices */
+        m->vel[v] = R0;
+        m->prev[v] = v < 2u * (size_t)mesh->nv ? mesh->xy[v] : R0;
+    }
+    st = rmk_smooth_begin(&m->smooth, mesh, arena, &sp);
+    if (st != RMK_OK) {
+        (void)rmk_arena_rollback(arena, mark);
+        return st;
+    }
+    m->ncorners = 0u;
+    for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertex slots */
+        if (rmk_mesh2_vertex_live(mesh, (rmk_index)v) && (mesh->vflag[v] & RMK_VF_CORNER) != 0u) {
+            m->corners[m->ncorners] = (rmk_index)v;
+            m->ncorners++;
+        }
+    }
+    m->mesh = mesh;
+    m->arena = arena;
+    m->arena_mark = mark;
+    m->prm = *prm;
+    m->sweep_cursor = 0u;
+    m->sweep_n = 0u;
+    m->stage = ST_SAVE;
+    m->cursor = 0u;
+    m->sub = 0u;
+    m->iter = 0u;
+    m->lagging = 0u;
+    m->caught_up = false;
+    m->max_boundary = R0;
+    m->smooth_started = true;
+    m->chunk_cycles = 0u;
+    m->periods = 0u;
+    m->error = RMK_OK;
+    return RMK_OK;
+}
+
+int rmk_mover_end(rmk_mover *m)
+{
+    int st;
+    if (m == NULL || m->mesh == NULL || m->arena == NULL) {
+        return RMK_E_ARG;
+    }
+    st = rmk_arena_rollback(m->arena, m->arena_mark);
+    m->mesh = NULL;
+    m->smooth_started = false;
+    return st;
+}
+
+/* May the call start a chunk of work? Reads the cycle counter when there
+ * is a deadline: not when the cycles spent plus the longest chunk so far
+ * would pass it. */
+static bool may_start(move_call *c)
+{
+    uint32_t spent;
+    if (c->used >= c->budget) {
+        c->r.budget_out = true;
+        return false;
+    }
+    if (c->m->prm.deadline == 0u) {
+        return true;
+    }
+    spent = rmk_port_cycles() - c->t0;
+    if (spent >= c->m->prm.deadline || c->m->prm.deadline - spent <= c->m->chunk_cycles) {
+        c->r.deadline_out = true;
+        return false;
+    }
+    return true;
+}
+
+/* Records how long a chunk took (deadline only). */
+static void chunk_took(move_call *c, uint32_t start)
+{
+    if (c->m->prm.deadline != 0u) {
+        uint32_t took = rmk_port_cycles() - start;
+        if (took > c->m->chunk_cycles) {
+            c->m->chunk_cycles = took;
+        }
+    }
+}
+
+static uint32_t chunk_start(const move_call *c)
+{
+    return c->m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
+}
+
+/* Goes on with the current spring iteration until it is complete or the
+ * budget / deadline cuts it. */
+static int run_springs(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    rmk_smooth_report sr;
+    size_t k;
+    /* bound: each pass spends at least one unit or completes the iteration,
+     * and one iteration is at most 2 nv + 7 nt units; the count cap is that
+     * plus one for the pass that only changes phase. */
+    for (k = 0u; k <= 2u * (size_t)m->mesh->nv + 7u * (size_t)m->mesh->nt + 1u; k++) {
+        size_t before = m->smooth.report.units;
+        size_t chunk;
+        uint32_t t;
+        int st;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return RMK_OK;
+        }
+        chunk = c->budget - c->used;
+        if (m->prm.deadline != 0u && chunk > RMK_MOVE_CHUNK) {
+            chunk = RMK_MOVE_CHUNK;
+        }
+        t = chunk_start(c);
+        st = rmk_smooth_step(&m->smooth, chunk, &sr);
+        chunk_took(c, t);
+        c->used += m->smooth.report.units - before;
+        if (st == RMK_OK) {
+            c->r.spring_iterations++;
+            c->r.held = sr.held;
+            c->r.max_boundary = sr.max_boundary;
+            m->max_boundary = sr.max_boundary;
+            if (sr.triangles > 0u) {
+                c->r.min_q = sr.min_q;
+                c->r.mean_q = sr.mean_q;
+                c->r.q_measured = true;
+            }
+            *how = RUN_DONE;
+            return RMK_OK;
+        }
+        if (st != RMK_E_BUDGET) {
+            c->r.index = sr.index;
+            return st;
+        }
+    }
+    return RMK_E_INVALID; /* not reached: the iteration ends within its units */
+}
+
+/* One corner towards its place, by at most max_step h. Sets *lagging when
+ * it is not there after the move. */
+static int move_corner(move_call *c, rmk_index v, bool *lagging)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    rmk_real h;
+    rmk_real out[2];
+    rmk_real dx;
+    rmk_real dy;
+    rmk_real dist;
+    rmk_real lim;
+    bool found = false;
+    bool full = true;
+    unsigned k;
+    int st = size_at(mesh, &m->prm.size, v, &h);
+    *lagging = false;
+    if (st != RMK_OK) {
+        c->r.index = (size_t)v;
+        return st;
+    }
+    st = m->prm.corner(p, m->prm.corner_radius * h, out, &found, m->prm.corner_ctx);
+    if (st != RMK_OK) {
+        return st;
+    }
+    if (!found) {
+        return RMK_OK;
+    }
+    if (!coord_ok(out[0]) || !coord_ok(out[1])) {
+        c->r.index = (size_t)v;
+        return RMK_E_NONFINITE;
+    }
+    dx = out[0] - p[0];
+    dy = out[1] - p[1];
+    if (dx == R0 && dy == R0) {
+        return RMK_OK;
+    }
+    dist = rmk_sqrt(dx * dx + dy * dy);
+    lim = m->prm.max_step * h;
+    if (dist > lim) {
+        dx *= lim / dist;
+        dy *= lim / dist;
+        full = false;
+    }
+    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
+        rmk_real q[2];
+        q[0] = (full && k == 0u) ? out[0] : p[0] + dx;
+        q[1] = (full && k == 0u) ? out[1] : p[1] + dy;
+        if (rmk_slots_move_ok(mesh, v, q)) {
+            p[0] = q[0];
+            p[1] = q[1];
+            *lagging = !(full && k == 0u);
+            return RMK_OK;
+        }
+        dx *= RMK_R(0.5);
+        dy *= RMK_R(0.5);
+    }
+    *lagging = true;
+    return RMK_OK;
+}
+
+static int run_corners(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    if (m->prm.corner == NULL) {
+        *how = RUN_DONE;
+        return RMK_OK;
+    }
+    /* bound: the corners listed at init, from the cursor on */
+    while (m->cursor < m->ncorners) {
+        bool lagging;
+        int st;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return RMK_OK;
+        }
+        c->used++;
+        st = move_corner(c, m->corners[m->cursor], &lagging);
+        if (st != RMK_OK) {
+            return st;
+        }
+        m->cursor++;
+        if (lagging) {
+            m->lagging++;
+        }
+    }
+    *how = RUN_DONE;
+    return RMK_OK;
+}
+
+/* Would removing u into w (half-edge e of the edge) give an edge longer
+ * than alpha h? The opposite vertices of e's triangles are already joined
+ * to w. bound: the fan of u, at most RMK_OPS_MAX_DEGREE triangles; a
+ * longer fan counts as too long (the operator refuses it anyway). */
+static int makes_long_edge(const move_call *c, rmk_index e, rmk_index u, rmk_index w,
+                           bool *too_long)
+{
+    const rmk_mesh2 *mesh = c->m->mesh;
+    rmk_index cc = mesh->tri[rmk_edge_prev(e)];
+    rmk_index o = mesh->adj[e];
+    rmk_index dd = (o == RMK_NONE) ? RMK_NONE : mesh->tri[rmk_edge_prev(o)];
+    rmk_index f = mesh->vtri[u];
+    rmk_index start = f;
+    unsigned k;
+    *too_long = true;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index x[2];
+        rmk_index pv = rmk_edge_prev(f);
+        rmk_index next = mesh->adj[pv];
+        unsigned n = 1u;
+        unsigned i;
+        x[0] = mesh->tri[rmk_edge_next(f)];
+        if (next == RMK_NONE) {
+            x[1] = mesh->tri[pv];
+            n = 2u;
+        }
+        for (i = 0u; i < n; i++) { /* bound: 2 */
+            rmk_real h;
+            rmk_real s;
+            int st;
+            if (x[i] == w || x[i] == cc || x[i] == dd) {
+                continue;
+            }
+            st = size_mid(mesh, &c->m->prm.size, w, x[i], &h);
+            if (st != RMK_OK) {
+                return st;
+            }
+            s = c->m->prm.alpha * h;
+            if (dist2(mesh, w, x[i]) > s * s) {
+                return RMK_OK;
+            }
+        }
+        if (next == RMK_NONE || next == start) {
+            *too_long = false;
+            return RMK_OK;
+        }
+        f = next;
+    }
+    return RMK_OK;
+}
+
+/* Collapses the short edge of e if one of its ends may go (u into w)
+ * without making a long edge. *done says whether it did. */
+static int try_collapse(move_call *c, rmk_index e, bool *done)
+{
+    rmk_mesh2 *mesh = c->m->mesh;
+    unsigned side;
+    *done = false;
+    for (side = 0u; side < 2u; side++) { /* bound: the two ends */
+        rmk_collapse_dir dir = side == 0u ? RMK_COLLAPSE_ORG : RMK_COLLAPSE_DEST;
+        rmk_index u = side == 0u ? rmk_edge_org(mesh, e) : rmk_edge_dest(mesh, e);
+        rmk_index w = side == 0u ? rmk_edge_dest(mesh, e) : rmk_edge_org(mesh, e);
+        bool too_long;
+        int st = rmk_mesh2_collapse_check(mesh, e, dir, NULL, NULL);
+        if (st == RMK_E_REFUSED) {
+            continue;
+        }
+        if (st != RMK_OK) {
+            return st;
+        }
+        st = makes_long_edge(c, e, u, w, &too_long);
+        if (st != RMK_OK) {
+            return st;
+        }
+        if (too_long) {
+            continue;
+        }
+        st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
+        if (st == RMK_OK) {
+            *done = true;
+            c->r.collapses++;
+            return RMK_OK;
+        }
+        if (st != RMK_E_REFUSED) {
+            return st;
+        }
+    }
+    return RMK_OK;
+}
+
+/* After a split at v: the Delaunay flips of the edges opposite v (the
+ * usual clean-up after an insertion), then v to a better place. bound:
+ * at most RMK_MOVE_LEGALIZE flips, each followed by a new walk of v's fan
+ * (at most RMK_OPS_MAX_DEGREE triangles). */
+static int legalize(move_call *c, rmk_index v)
+{
+    rmk_mesh2 *mesh = c->m->mesh;
+    unsigned flips = 0u;
+    unsigned k;
+    bool moved = false;
+    for (k = 0u; k < RMK_MOVE_LEGALIZE * RMK_OPS_MAX_DEGREE && flips < RMK_MOVE_LEGALIZE; k++) {
+        rmk_index e0 = mesh->vtri[v];
+        rmk_index e = e0;
+        bool flipped = false;
+        unsigned j;
+        for (j = 0u; j < RMK_OPS_MAX_DEGREE; j++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+            rmk_index link = rmk_edge_next(e);
+            if (mesh->adj[link] != RMK_NONE) {
+                int st = rmk_mesh2_flip_if(mesh, link, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
+                if (st != RMK_OK) {
+                    return st;
+                }
+                if (flipped) {
+                    flips++;
+                    c->r.flips++;
+                    break;
+                }
+            }
+            e = rmk_edge_turn_ccw(mesh, e);
+            if (e == RMK_NONE || e == e0) {
+                break;
+            }
+        }
+        if (!flipped) {
+            break;
+        }
+    }
+    return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
+}
+
+/* Splits the long edge of e (size h at its midpoint). */
+static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
+{
+    rmk_mover *m = c->m;
+    rmk_index v = RMK_NONE;
+    int st = rmk_mesh2_split(m->mesh, e, m->prm.sdf, &v, NULL);
+    *done = false;
+    if (st == RMK_OK) {
+        if (m->prm.size.fn != NULL) {
+            m->mesh->h[v] = h;
+        }
+        m->vel[2u * (size_t)v] = R0;
+        m->vel[2u * (size_t)v + 1u] = R0;
+        m->prev[2u * (size_t)v] = m->mesh->xy[2u * (size_t)v];
+        m->prev[2u * (size_t)v + 1u] = m->mesh->xy[2u * (size_t)v + 1u];
+        c->r.splits++;
+        *done = true;
+        return legalize(c, v);
+    }
+    if (st == RMK_E_CAPACITY) {
+        c->r.capacity_full = true;
+        return RMK_OK;
+    }
+    if (st == RMK_E_REFUSED || st == RMK_E_NONFINITE || st == RMK_E_RANGE) {
+        return RMK_OK;
+    }
+    return st;
+}
+
+/* Density control on the edges of triangle t: at most one operation.
+ * *changed says whether t changed (then its other edges wait). */
+static int sweep_density(move_call *c, rmk_index t, bool *changed)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    unsigned i;
+    *changed = false;
+    for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
+        rmk_index e = (rmk_index)(3u * (size_t)t + i);
+        rmk_index tw = mesh->adj[e];
+        rmk_index a = mesh->tri[e];
+        rmk_index b = rmk_edge_dest(mesh, e);
+        rmk_real h;
+        rmk_real l2;
+        rmk_real s;
+        int st;
+        if (tw != RMK_NONE && tw < e) {
+            continue; /* the twin's triangle names this edge */
+        }
+        st = size_mid(mesh, &m->prm.size, a, b, &h);
+        if (st != RMK_OK) {
+            c->r.index = (size_t)e;
+            return st;
+        }
+        l2 = dist2(mesh, a, b);
+        s = m->prm.alpha * h;
+        if (l2 > s * s) {
+            if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+                return RMK_OK;
+            }
+            c->used += RMK_MOVE_OP_UNITS;
+            c->ops++;
+            st = try_split(c, e, h, changed);
+        } else {
+            s = m->prm.beta * h;
+            if (l2 >= s * s) {
+                continue;
+            }
+            if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+                return RMK_OK;
+            }
+            c->used += RMK_MOVE_OP_UNITS;
+            c->ops++;
+            st = try_collapse(c, e, changed);
+        }
+        if (st != RMK_OK || *changed || c->ops >= m->prm.max_ops) {
+            return st;
+        }
+    }
+    return RMK_OK;
+}
+
+/* Delaunay flips on the edges of a poor triangle t: at most one. */
+static int sweep_flip(move_call *c, rmk_index t)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    const rmk_real *p0 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t]];
+    const rmk_real *p1 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t + 1u]];
+    const rmk_real *p2 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t + 2u]];
+    unsigned i;
+    if (rmk_tri_quality(p0, p1, p2) >= m->prm.flip_q) {
+        return RMK_OK;
+    }
+    for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
+        rmk_index e = (rmk_index)(3u * (size_t)t + i);
+        bool flipped = false;
+        int st;
+        if (mesh->adj[e] == RMK_NONE) {
+            continue;
+        }
+        if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+            return RMK_OK;
+        }
+        st = rmk_mesh2_flip_if(mesh, e, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
+        if (st != RMK_OK) {
+            return st;
+        }
+        if (flipped) {
+            c->used += RMK_MOVE_OP_UNITS;
+            c->flips++;
+            c->r.flips++;
+            return RMK_OK;
+        }
+    }
+    if (rmk_tri_quality(p0, p1, p2) >= m->prm.polish_q) {
+        return RMK_OK;
+    }
+    /* No flip helps: move the corners of t to better places (quality-
+     * guarded, rmk_smooth_vertex_opt). */
+    for (i = 0u; i < 3u && c->flips < m->prm.max_ops; i++) { /* bound: 3 corners */
+        bool moved = false;
+        int st;
+        if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+            return RMK_OK;
+        }
+        c->used += RMK_MOVE_OP_UNITS;
+        c->flips++;
+        st = rmk_smooth_vertex_opt(mesh, m->prm.sdf, mesh->tri[3u * (size_t)t + i], &moved);
+        if (st != RMK_OK) {
+            return st;
+        }
+        if (moved) {
+            c->r.polished++;
+        }
+    }
+    return RMK_OK;
+}
+
+/* The rolling sweep: the nt slots there were at its start, from the
+ * rolling cursor on (m->cursor counts the slots visited). */
+static int run_sweep(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    /* bound: sweep_n slots (nt at the start of the sweep) */
+    while (m->cursor < m->sweep_n) {
+        rmk_index t;
+        bool changed = false;
+        int st;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return RMK_OK;
+        }
+        if (m->sweep_cursor >= (size_t)mesh->nt) {
+            m->sweep_cursor = 0u;
+        }
+        t = (rmk_index)m->sweep_cursor;
+        m->sweep_cursor++;
+        m->cursor++;
+        c->used++;
+        if (!rmk_mesh2_triangle_live(mesh, t)) {
+            continue;
+        }
+        if (c->ops < m->prm.max_ops) {
+            st = sweep_density(c, t, &changed);
+            if (st != RMK_OK) {
+                return st;
+            }
+        }
+        if (!changed && c->flips < m->prm.max_ops && rmk_mesh2_triangle_live(mesh, t)) {
+            st = sweep_flip(c, t);
+            if (st != RMK_OK) {
+                return st;
+            }
+        }
+    }
+    *how = RUN_DONE;
+    return RMK_OK;
+}
+
+static void report_clear(rmk_mover_report *r)
+{
+    r->period = 0u;
+    r->work = 0u;
+    r->substeps = 0u;
+    r->spring_iterations = 0u;
+    r->splits = 0u;
+    r->collapses = 0u;
+    r->flips = 0u;
+    r->polished = 0u;
+    r->corners_lagging = 0u;
+    r->held = 0u;
+    r->caught_up = false;
+    r->capacity_full = false;
+    r->budget_out = false;
+    r->deadline_out = false;
+    r->q_measured = false;
+    r->min_q = R0;
+    r->mean_q = R0;
+    r->max_boundary = R0;
+    r->index = 0u;
+}
+
+/* The positions at the start of the cycle (for the motion of the
+ * boundary): one unit per vertex slot. */
+static void run_save(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
+        size_t v = m->cursor;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        m->prev[2u * v] = mesh->xy[2u * v];
+        m->prev[2u * v + 1u] = mesh->xy[2u * v + 1u];
+        m->cursor++;
+    }
+    *how = RUN_DONE;
+}
+
+/* The motion of the cycle for the boundary vertices (what the geometry
+ * and the springs did to them); one unit per vertex slot. Interior
+ * motions come from run_carry. */
+static void run_motion(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
+        size_t v = m->cursor;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY)) == RMK_VF_BOUNDARY) {
+            m->vel[2u * v] = mesh->xy[2u * v] - m->prev[2u * v];
+            m->vel[2u * v + 1u] = mesh->xy[2u * v + 1u] - m->prev[2u * v + 1u];
+        }
+        m->cursor++;
+    }
+    *how = RUN_DONE;
+}
+
+/* One interior vertex takes carry times the mean motion of its
+ * neighbours, moved with the guard (halved up to `halvings` times). */
+static void carry_vertex(rmk_mover *m, rmk_index v)
+{
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_index e0 = mesh->vtri[v];
+    rmk_index e = e0;
+    rmk_real sx = R0;
+    rmk_real sy = R0;
+    rmk_real dx;
+    rmk_real dy;
+    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    unsigned n = 0u;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index w = rmk_edge_dest(mesh, e);
+        sx += m->vel[2u * (size_t)w];
+        sy += m->vel[2u * (size_t)w + 1u];
+        n++;
+        e = rmk_edge_turn_ccw(mesh, e);
+        if (e == RMK_NONE || e == e0) {
+            break;
+        }
+    }
+    dx = m->prm.carry * sx / (rmk_real)n;
+    dy = m->prm.carry * sy / (rmk_real)n;
+    m->vel[2u * (size_t)v] = dx;
+    m->vel[2u * (size_t)v + 1u] = dy;
+    if (dx == R0 && dy == R0) {
+        return;
+    }
+    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
+        rmk_real q[2];
+        q[0] = p[0] + dx;
+        q[1] = p[1] + dy;
+        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
+            p[0] = q[0];
+            p[1] = q[1];
+            return;
+        }
+        dx *= RMK_R(0.5);
+        dy *= RMK_R(0.5);
+    }
+}
+
+/* The motion of the boundary carried into the mesh: Gauss-Seidel in slot
+ * order, so it spreads at least one ring per cycle, towards the harmonic
+ * extension of the boundary's motion. One unit per vertex slot. */
+static void run_carry(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    if (m->prm.carry == R0) {
+        *how = RUN_DONE;
+        return;
+    }
+    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
+        size_t v = m->cursor;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        m->cursor++;
+        if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) ==
+            0u) {
+            carry_vertex(m, (rmk_index)v);
+        }
+    }
+    *how = RUN_DONE;
+}
+
+/* Goes on with the cycle from the stage where the last call stopped, until
+ * the cycle is complete (RUN_DONE) or the budget / deadline cuts it.
+ * bound: each pass finishes a stage or returns; a cycle has at most
+ * 4 + max_substeps (2 + 2 spring_iters) stages. */
+static int run_cycle(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    size_t k;
+    size_t cap = 8u + (size_t)m->prm.max_substeps * (3u + 2u * (size_t)m->prm.spring_iters);
+    for (k = 0u; k < cap; k++) {
+        int st = RMK_OK;
+        switch (m->stage) {
+        case ST_SAVE:
+            run_save(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_CORNERS;
+            m->cursor = 0u;
+            m->sub = 0u;
+            m->lagging = 0u;
+            break;
+        case ST_CORNERS:
+            st = run_corners(c, how);
+            if (st != RMK_OK || *how == RUN_CUT) {
+                return st;
+            }
+            if (m->sub == 0u) {
+                m->stage = ST_CARRY;
+            } else {
+                m->stage = ST_SPRING_START;
+            }
+            m->cursor = 0u;
+            m->iter = 0u;
+            break;
+        case ST_CARRY:
+            run_carry(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_SWEEP;
+            m->cursor = 0u;
+            m->sweep_n = (size_t)m->mesh->nt;
+            break;
+        case ST_SWEEP:
+            st = run_sweep(c, how);
+            if (st != RMK_OK || *how == RUN_CUT) {
+                return st;
+            }
+            m->stage = ST_SPRING_START;
+            break;
+        case ST_SPRING_START:
+            st = rmk_smooth_restart(&m->smooth);
+            if (st == RMK_OK && m->iter + 1u < m->prm.spring_iters) {
+                st = rmk_smooth_skip_quality(&m->smooth);
+            }
+            if (st != RMK_OK) {
+                return st;
+            }
+            m->stage = ST_SPRINGS;
+            break;
+        case ST_SPRINGS:
+            st = run_springs(c, how);
+            if (st != RMK_OK || *how == RUN_CUT) {
+                return st;
+            }
+            m->iter++;
+            if (m->iter < m->prm.spring_iters) {
+                m->stage = ST_SPRING_START;
+            } else {
+                m->stage = ST_CHECK;
+            }
+            break;
+        case ST_CHECK:
+            m->caught_up = m->lagging == 0u &&
+                           !(m->max_boundary > RMK_R(0.5) * m->prm.max_step);
+            c->r.substeps++;
+            m->sub++;
+            m->cursor = 0u;
+            if (m->caught_up || m->sub >= m->prm.max_substeps) {
+                m->stage = ST_MOTION;
+            } else {
+                m->stage = ST_CORNERS;
+                m->lagging = 0u;
+            }
+            break;
+        case ST_MOTION:
+            run_motion(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_SAVE;
+            m->cursor = 0u;
+            *how = RUN_DONE;
+            return RMK_OK;
+        default:
+            return RMK_E_INVALID; /* not reached: stage is one of the above */
+        }
+    }
+    return RMK_E_INVALID; /* not reached: a cycle has fewer stages than cap */
+}
+
+int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
+{
+    move_call c;
+    int how = RUN_DONE;
+    int st = RMK_OK;
+    if (m == NULL || m->mesh == NULL || !m->smooth_started) {
+        return RMK_E_ARG;
+    }
+    c.m = m;
+    c.budget = budget;
+    c.used = 0u;
+    c.ops = 0u;
+    c.flips = 0u;
+    report_clear(&c.r);
+    m->periods++;
+    c.r.period = m->periods;
+    c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
+    if (m->error != RMK_OK) {
+        st = m->error;
+    } else {
+        st = run_cycle(&c, &how);
+        if (st != RMK_OK) {
+            m->error = st;
+        }
+    }
+    c.r.work = c.used;
+    c.r.corners_lagging = m->lagging;
+    c.r.caught_up = st == RMK_OK && how == RUN_DONE && m->caught_up;
+    if (report != NULL) {
+        *report = c.r;
+    }
+    if (st != RMK_OK) {
+        return st;
+    }
+    return how == RUN_CUT ? RMK_E_BUDGET : RMK_OK;
+}

@@ -1,0 +1,227 @@
+/*
+ * rmk_move.h - moving meshes under a deadline: one call per control period
+ * keeps a mesh of a moving domain valid and good, in bounded work.
+ *
+ * The geometry is the caller's: an rmk_sdf whose parameters the caller
+ * changes between calls (an rmk_geom description whose nodes it edits, or
+ * a callback reading a time in its context). Corners that move with the
+ * geometry (the ends of a piston face) are placed by an optional corner
+ * function (rmk_corner_fn; rmk_geom_corner_fn finds the nearest corner of
+ * an rmk_geom). The mesh's previous state is the start of the next period.
+ *
+ * The work of a period is one cycle of stages; a call goes on with the
+ * cycle from where the last call stopped and returns when the cycle is
+ * complete (RMK_OK) or when the budget or the deadline would be passed
+ * (RMK_E_BUDGET; the next call goes on from there, so a budget below one
+ * cycle spreads the cycle over several calls and the mesh follows late
+ * but stays valid). The stages:
+ *   1. save: the positions at the start of the cycle;
+ *   then up to max_substeps sub-steps, each:
+ *   2. corners: every RMK_VF_CORNER vertex is moved towards the place the
+ *      corner function gives for it, by at most max_step h per sub-step,
+ *      only if its fan stays counter-clockwise and winds once (else the
+ *      move is halved up to `halvings` times, else it waits);
+ *   3. (first sub-step only) carry: each interior vertex takes carry times
+ *      the mean motion of its neighbours in the last cycle (the boundary
+ *      vertices' motion is what the geometry did to them), Gauss-Seidel in
+ *      slot order, with the same guard. The boundary's motion so spreads
+ *      into the mesh, towards its harmonic extension (a piston compresses
+ *      the whole channel evenly, not only the first layer of triangles);
+ *   4. (first sub-step only) sweep: the triangle slots, continuing where
+ *      the last sweep stopped (a rolling cursor): an edge longer than
+ *      alpha h is split (then the edges opposite the new vertex get their
+ *      Delaunay flips, at most RMK_MOVE_LEGALIZE, and the vertex a better
+ *      place, rmk_smooth_vertex_opt), one shorter than beta h collapsed
+ *      unless that makes an edge longer than alpha h (local density
+ *      control where the motion stretched or squeezed the mesh); the edges
+ *      of a triangle with q < flip_q are flipped when the Delaunay rule
+ *      wants it, and when none is and q < polish_q its corners are moved to
+ *      better places (rmk_smooth_vertex_opt); at most max_ops splits and
+ *      collapses and at most max_ops flips and moves per cycle;
+ *   5. spring_iters spring iterations (rmk_smooth): push-only springs,
+ *      forward Euler, boundary vertices projected onto the moved phi = 0,
+ *      the per-vertex guard that never inverts a triangle. The last one
+ *      measures min q and mean q of the result.
+ *   A new sub-step follows while the motion is not caught up: a corner is
+ *   still away from its place, or the last spring iteration moved a
+ *   boundary vertex by more than max_step / 2 h (the geometry still
+ *   moves fast). So a large motion is split into sub-steps of at most
+ *   max_step h for the corners, each followed by spring iterations that
+ *   make room; the guard halves what would still invert.
+ *   6. motion: the motion of each boundary vertex over the cycle, for the
+ *      next cycle's carry.
+ *
+ * Work units: a vertex slot in save, carry (one fan walk, at most
+ * halvings + 1 guarded tries) and motion; a corner (one corner function
+ * call, at most halvings + 1 guarded tries); a triangle slot of the sweep
+ * (three edges, at most 3 size evaluations, 3 flip tests); each split,
+ * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; and
+ * the units of rmk_smooth_step. Worst case of one call, with nc corners,
+ * nv vertex slots and nt triangle slots (after the call: slot counts
+ * only grow):
+ *   units <= budget, and
+ *   units <= RMK_MOVE_MAX_UNITS = 3 nv + nt + 2 RMK_MOVE_OP_UNITS max_ops
+ *                                 + S (nc + I W(nv, nt))
+ * with S = max_substeps, I = spring_iters and W = 2 nv + 7 nt the units
+ * of one spring iteration (rmk_smooth.h): a call never does more than
+ * the rest of one cycle, and never starts a unit it cannot pay for
+ * (rmk_mover_max_units computes the bound; tests/test_move.c checks both
+ * on every call).
+ *
+ * Deadline: with prm.deadline != 0 the call reads rmk_port_cycles() at its
+ * start and before every chunk of RMK_MOVE_CHUNK units, and does not start
+ * a chunk when the cycles spent plus the most one chunk has taken so far
+ * in this mover would pass the deadline. The result then depends on the
+ * machine's speed: for results that are the same on every target use the
+ * work budget alone (deadline 0).
+ *
+ * Validity: after every return the mesh passes rmk_mesh2_check (every
+ * change is an atomic operator or a guarded single-vertex move). The
+ * vertex count stays within the mesh's capacity: a split that finds no
+ * slot is refused and counted (report.capacity_full).
+ *
+ * Memory: RMK_MOVE_BYTES(mesh->max_vertices) from the arena at init, kept
+ * until rmk_mover_end: the spring forces, the corner list, the motion of
+ * the last cycle and the positions at the cycle's start (f16: 4 reals and
+ * one index per vertex slot, 18 bytes; d32: 36 bytes).
+ */
+#ifndef RMK_MOVE_H
+#define RMK_MOVE_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdbool.h>
+#include "rmk_config.h"
+#include "rmk_status.h"
+#include "rmk_arena.h"
+#include "rmk_mesh2.h"
+#include "rmk_sdf.h"
+#include "rmk_ops.h"
+#include "rmk_density.h"
+#include "rmk_smooth.h"
+
+#define RMK_MOVE_NO_BUDGET ((size_t)-1)
+/* Units charged for each split, collapse or flip of the sweep. */
+#define RMK_MOVE_OP_UNITS 8u
+/* Flips after a split at most (rmk_move.c legalize); charged in the
+ * split's RMK_MOVE_OP_UNITS. */
+#define RMK_MOVE_LEGALIZE 4u
+/* Units between two reads of the cycle counter (deadline). */
+#define RMK_MOVE_CHUNK 64u
+/* Largest max_substeps and spring_iters. */
+#define RMK_MOVE_MAX_SUBSTEPS 64u
+#define RMK_MOVE_MAX_ITERS 64u
+
+/* Where the corner at p has to be now: *found = true and out = the
+ * corner's place within `radius` of p, or *found = false (the corner
+ * stays). Must be pure and bounded. Return RMK_OK, or an error status
+ * (the call then stops with it). */
+typedef int (*rmk_corner_fn)(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                             void *ctx);
+
+typedef struct rmk_mover_params {
+    const rmk_sdf *sdf;        /* the domain now; required (read at every call) */
+    rmk_density_size size;     /* the wanted size (fn NULL: the vertex sizes mesh->h) */
+    rmk_corner_fn corner;      /* NULL: corners stay where they are */
+    void *corner_ctx;
+    rmk_real corner_radius;    /* search radius of the corner function, in h; 4 */
+    rmk_real carry;            /* motion an interior vertex takes from its neighbours'
+                                  mean motion of the last period, 0 .. 1; 0.9 */
+    unsigned max_substeps;     /* 1 .. RMK_MOVE_MAX_SUBSTEPS; 4 */
+    unsigned spring_iters;     /* per sub-step, 1 .. RMK_MOVE_MAX_ITERS; 1 */
+    rmk_real max_step;         /* largest corner move per sub-step, in h, > 0; 0.25 */
+    rmk_real alpha, beta;      /* split above alpha h, collapse below beta h; 1.5, 0.6 */
+    rmk_real flip_q;           /* flip test for triangles below this q, 0 .. 1; 0.8 */
+    rmk_real polish_q;         /* no flip and q below this: its corners get
+                                  rmk_smooth_vertex_opt, 0 .. flip_q; 0.5 */
+    unsigned max_ops;          /* splits + collapses (and flips) per call; 8 */
+    rmk_real fscale, dt;       /* springs: 1.2, 0.2 */
+    unsigned halvings;         /* guard halvings: 4 */
+    unsigned project_steps;    /* Newton steps of the boundary projection: 2 */
+    uint32_t deadline;         /* cycles of rmk_port_cycles() per call; 0 = none */
+} rmk_mover_params;
+
+typedef struct rmk_mover_report {
+    size_t period;             /* calls so far, this one included */
+    size_t work;               /* units spent by this call */
+    size_t substeps;           /* sub-steps started */
+    size_t spring_iterations;  /* spring iterations completed in this call */
+    size_t splits, collapses, flips;
+    size_t polished;           /* vertices moved by rmk_smooth_vertex_opt */
+    size_t corners_lagging;    /* corners not at their place after the call */
+    size_t held;               /* spring moves refused (last iteration) */
+    bool caught_up;            /* the geometry is followed: no corner lagging and
+                                  the last iteration moved the boundary by < max_step/2 h */
+    bool capacity_full;        /* a split found the mesh full */
+    bool budget_out;           /* stopped by the work budget */
+    bool deadline_out;         /* stopped by the deadline */
+    bool q_measured;           /* min_q / mean_q are of the mesh as it is now */
+    rmk_real min_q, mean_q;    /* of the last completed spring iteration's result */
+    rmk_real max_boundary;     /* largest boundary move of the last iteration, in h */
+    size_t index;              /* a bad size: where (rmk_smooth / sweep) */
+} rmk_mover_report;
+
+/* The mover's state; fields private. */
+typedef struct rmk_mover {
+    rmk_mesh2 *mesh;
+    rmk_arena *arena;
+    size_t arena_mark;
+    rmk_mover_params prm;
+    rmk_smooth smooth;
+    rmk_index *corners;        /* [ncorners] corner vertex slots */
+    rmk_real *vel;             /* [2 max_vertices] motion of the last period */
+    rmk_real *prev;            /* [2 max_vertices] positions at the call's start */
+    size_t ncorners;
+    size_t sweep_cursor;       /* next triangle slot of the rolling sweep */
+    size_t sweep_n;            /* slots the current sweep visits */
+    int stage;                 /* where the cycle stands (rmk_move.c) */
+    size_t cursor;             /* the stage's next slot */
+    unsigned sub;              /* sub-step of the cycle */
+    unsigned iter;             /* spring iteration of the sub-step */
+    size_t lagging;            /* corners not at their place in this sub-step */
+    bool caught_up;            /* of the last completed sub-step */
+    rmk_real max_boundary;     /* of the last completed spring iteration */
+    bool smooth_started;       /* rmk_smooth_begin has run */
+    uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
+    size_t periods;
+    int error;                 /* a failed call's status; the mover refuses to go on */
+} rmk_mover;
+
+/* Bytes rmk_mover_init takes. */
+#define RMK_MOVE_BYTES(max_v) \
+    (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
+     2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)))
+
+/* The largest number of units one call can spend (see above), for nc
+ * corners and the current slot counts; for the worst case over a run use
+ * the capacities. */
+size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, size_t nt);
+
+/* Defaults above for the domain sdf (vertex sizes, no corner function).
+ * Errors: RMK_E_ARG. */
+int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf);
+
+/* Checks the parameters and the mesh (rmk_mesh2_check; with vertex sizes
+ * every live h finite and > 0), takes RMK_MOVE_BYTES(mesh->max_vertices)
+ * and lists the corners. Errors (nothing taken): RMK_E_ARG, RMK_E_INVALID
+ * (mesh check), RMK_E_NONFINITE / RMK_E_HRANGE (a vertex size),
+ * RMK_E_NOMEM. Between init and end nothing else may allocate from the
+ * arena; the caller may change the mesh between calls only through rmk's
+ * operators (the corner list is kept: corners are never removed). */
+int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm);
+
+/* One control period (see above) within `budget` units and the deadline.
+ * Returns RMK_OK when the cycle is complete (report->caught_up says
+ * whether the geometry is followed), RMK_E_BUDGET when the budget or the
+ * deadline cut it (report->budget_out / deadline_out; the mesh is valid,
+ * the next call goes on with the cycle), RMK_E_ARG, or an error of the size field
+ * (RMK_E_NONFINITE, RMK_E_HRANGE; report->index), of the sdf
+ * (RMK_E_NONFINITE) or of the corner function; after an error the mover
+ * returns that error on every later call. report may be NULL. */
+int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report);
+
+/* Gives the bytes back (rolls the arena back to its level before init).
+ * Errors: RMK_E_ARG. */
+int rmk_mover_end(rmk_mover *m);
+
+#endif /* RMK_MOVE_H */

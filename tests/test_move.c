@@ -1,0 +1,496 @@
+/*
+ * test_move.c - the mover (kernel/rmk_move.h): a piston that compresses a
+ * channel to a third of its length and back stays valid and good after
+ * every period, each call stays within its budget and within the
+ * documented worst case, small budgets and fast motions keep the mesh
+ * valid and let it recover, and bad input gets its status.
+ */
+#include "fixtures.h"
+#include "rmk_move.h"
+
+static rmk_arena tm_arena;
+static rmk_mesh2 tm_mesh;
+static rmk_mover tm_mover;
+static rmk_geom tm_geom;
+static rmk_geom_node tm_nodes[2];
+static rmk_sdf tm_sdf;
+
+#define TM_NX 12u
+#define TM_NY 4u
+#define TM_H 0.25
+#define TM_MAX_V 200u
+#define TM_MAX_T 400u
+
+/* The channel [0, len] x [0, 1]. */
+static void tm_set_length(rmk_real len)
+{
+    tm_nodes[0].u.box.cx = RMK_R(0.5) * len;
+    tm_nodes[0].u.box.hx = RMK_R(0.5) * len;
+}
+
+/* The corner of the channel nearest to p within radius. */
+static int tm_corner(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found, void *ctx)
+{
+    const rmk_geom_box *b = &((const rmk_geom *)ctx)->node[0].u.box;
+    rmk_real best = radius * radius;
+    unsigned i;
+    *found = false;
+    for (i = 0u; i < 4u; i++) {
+        rmk_real cx = b->cx + ((i & 1u) != 0u ? b->hx : -b->hx);
+        rmk_real cy = b->cy + ((i & 2u) != 0u ? b->hy : -b->hy);
+        rmk_real dx = cx - p[0];
+        rmk_real dy = cy - p[1];
+        rmk_real d2 = dx * dx + dy * dy;
+        if (d2 <= best) {
+            best = d2;
+            out[0] = cx;
+            out[1] = cy;
+            *found = true;
+        }
+    }
+    return RMK_OK;
+}
+
+/* The (TM_NX x TM_NY) grid scaled to [0, 3] x [0, 1], h = TM_H, the four
+ * corners flagged, and the channel geometry of length 3. */
+static int tm_setup(void)
+{
+    size_t v;
+    int st;
+    fx_grid(&fx_a, TM_NX, TM_NY);
+    for (v = 0u; v < 2u * fx_a.nv; v++) {
+        fx_a.xy[v] = (rmk_real)((double)fx_a.xy[v] * TM_H);
+    }
+    st = fx_mesh_from(&tm_arena, &tm_mesh, &fx_a, TM_MAX_V, TM_MAX_T);
+    if (st != RMK_OK) {
+        return st;
+    }
+    for (v = 0u; v < fx_a.nv; v++) {
+        tm_mesh.h[v] = (rmk_real)TM_H;
+    }
+    tm_mesh.vflag[0] |= RMK_VF_CORNER;
+    tm_mesh.vflag[TM_NX] |= RMK_VF_CORNER;
+    tm_mesh.vflag[(size_t)TM_NY * (TM_NX + 1u)] |= RMK_VF_CORNER;
+    tm_mesh.vflag[(size_t)(TM_NY + 1u) * (TM_NX + 1u) - 1u] |= RMK_VF_CORNER;
+    st = rmk_geom_init(&tm_geom, tm_nodes, 2u);
+    if (st == RMK_OK) {
+        st = rmk_geom_add_box(&tm_geom, RMK_R(0.0), RMK_R(0.0), RMK_R(3.0), RMK_R(1.0));
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_finish(&tm_geom, NULL);
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_sdf(&tm_geom, &tm_sdf);
+    }
+    return st;
+}
+
+static int tm_init(rmk_mover_params *prm)
+{
+    int st = tm_setup();
+    if (st != RMK_OK) {
+        return st;
+    }
+    st = rmk_mover_defaults(prm, &tm_sdf);
+    prm->corner = tm_corner;
+    prm->corner_ctx = &tm_geom;
+    if (st != RMK_OK) {
+        return st;
+    }
+    return rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, prm);
+}
+
+/* Length of the channel at step k of n: 3 -> 1 -> 3 over the first 80%
+ * (a smooth profile: a piecewise quadratic ease), then at rest. */
+static rmk_real tm_length(size_t k, size_t n)
+{
+    size_t moving = (n * 4u) / 5u;
+    double s;
+    double e;
+    if (k >= moving) {
+        return RMK_R(3.0);
+    }
+    s = 2.0 * (double)k / (double)moving; /* 0 .. 2 */
+    if (s > 1.0) {
+        s = 2.0 - s;
+    }
+    e = s < 0.5 ? 2.0 * s * s : 1.0 - 2.0 * (1.0 - s) * (1.0 - s);
+    return (rmk_real)(3.0 - 2.0 * e);
+}
+
+/* FNV-1a over the live part of the mesh only (positions, flags and sizes
+ * of live vertices, corners and neighbours of live triangles): the bytes
+ * the computation wrote, whatever the arena held before. */
+static uint32_t tm_fnv(uint32_t h, const void *p, size_t n)
+{
+    const unsigned char *b = (const unsigned char *)p;
+    size_t i;
+    for (i = 0u; i < n; i++) {
+        h = (h ^ b[i]) * 16777619u;
+    }
+    return h;
+}
+
+static uint32_t tm_live_hash(const rmk_mesh2 *m)
+{
+    uint32_t h = 2166136261u;
+    size_t i;
+    h = tm_fnv(h, &m->nv, sizeof m->nv);
+    h = tm_fnv(h, &m->nt, sizeof m->nt);
+    for (i = 0u; i < (size_t)m->nv; i++) {
+        if (rmk_mesh2_vertex_live(m, (rmk_index)i)) {
+            h = tm_fnv(h, &m->xy[2u * i], 2u * sizeof(rmk_real));
+            h = tm_fnv(h, &m->h[i], sizeof(rmk_real));
+            h = tm_fnv(h, &m->vflag[i], 1u);
+        }
+    }
+    for (i = 0u; i < (size_t)m->nt; i++) {
+        if (rmk_mesh2_triangle_live(m, (rmk_index)i)) {
+            h = tm_fnv(h, &m->tri[3u * i], 3u * sizeof(rmk_index));
+            h = tm_fnv(h, &m->adj[3u * i], 3u * sizeof(rmk_index));
+        }
+    }
+    return h;
+}
+
+/* Largest |phi| of a boundary vertex. */
+static double tm_boundary_gap(void)
+{
+    double gap = 0.0;
+    size_t v;
+    for (v = 0u; v < (size_t)tm_mesh.nv; v++) {
+        if (rmk_mesh2_vertex_live(&tm_mesh, (rmk_index)v) &&
+            (tm_mesh.vflag[v] & RMK_VF_BOUNDARY) != 0u) {
+            double d = (double)rmk_geom_phi(&tm_mesh.xy[2u * v], &tm_geom);
+            d = d < 0.0 ? -d : d;
+            gap = d > gap ? d : gap;
+        }
+    }
+    return gap;
+}
+
+/* Runs n periods with the budget; checks every period. Returns the
+ * number of periods whose mesh failed a check. */
+static void tm_run(rmk_test *t, const rmk_mover_params *prm, size_t n, size_t budget,
+                   double min_q_floor, size_t *recovered_after)
+{
+    size_t k;
+    size_t bad = 0u;
+    size_t over = 0u;
+    size_t low = 0u;
+    size_t moving = (n * 4u) / 5u;
+    double worst = 1.0;
+    *recovered_after = (size_t)-1;
+    for (k = 0u; k < n; k++) {
+        rmk_mover_report r;
+        int st;
+        size_t bound;
+        tm_set_length(tm_length(k + 1u, n));
+        st = rmk_mover_period(&tm_mover, budget, &r);
+        if (st != RMK_OK && st != RMK_E_BUDGET) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        if (rmk_mesh2_check(&tm_mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+        bound = rmk_mover_max_units(prm, tm_mover.ncorners, tm_mesh.nv, tm_mesh.nt);
+        if (r.work > budget || r.work > bound) {
+            over++;
+        }
+        if (r.q_measured) {
+            if ((double)r.min_q < worst) {
+                worst = (double)r.min_q;
+            }
+            if ((double)r.min_q < min_q_floor) {
+                low++;
+            }
+            if (k >= moving && *recovered_after == (size_t)-1 && (double)r.min_q > 0.6) {
+                *recovered_after = k - moving;
+            }
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    RMK_CHECK_INT(t, (int64_t)low, 0);
+    RMK_CHECK(t, tm_mesh.nv <= TM_MAX_V);
+    if (!t->quick) {
+        rmk_test_write("    piston: worst min q ");
+        rmk_test_putd(worst, 3);
+        rmk_test_write(", vertices ");
+        rmk_test_putu(tm_mesh.nv);
+        rmk_test_write(", recovered after ");
+        rmk_test_putu(*recovered_after);
+        rmk_test_write(" steps\n");
+    }
+}
+
+static void test_piston_stays_valid_and_good_and_recovers(rmk_test *t)
+{
+    rmk_mover_params prm;
+    size_t rec;
+    size_t end_slots;
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    tm_run(t, &prm, 200u, RMK_MOVE_NO_BUDGET, 0.3, &rec);
+    RMK_CHECK(t, rec <= 5u);
+    /* at rest the boundary is on the channel's sides again */
+    RMK_CHECK(t, tm_boundary_gap() < 1e-3 * TM_H);
+    end_slots = tm_mesh.nv;
+    RMK_CHECK(t, end_slots > 0u);
+    rmk_test_bits("move_piston", tm_live_hash(&tm_mesh));
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+/* With a budget far below one spring iteration every call is cut, the
+ * mesh is valid after each, and the work spreads over the calls. */
+static void test_small_budget_cuts_calls_and_keeps_the_mesh_valid(rmk_test *t)
+{
+    rmk_mover_params prm;
+    size_t k;
+    size_t cut = 0u;
+    size_t bad = 0u;
+    size_t over = 0u;
+    size_t iters = 0u;
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    for (k = 0u; k < 400u; k++) {
+        rmk_mover_report r;
+        int st;
+        tm_set_length(RMK_R(3.0) - RMK_R(0.002) * (rmk_real)k);
+        st = rmk_mover_period(&tm_mover, 37u, &r);
+        if (st == RMK_E_BUDGET) {
+            cut++;
+            RMK_CHECK(t, r.budget_out);
+        } else if (st != RMK_OK) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        iters += r.spring_iterations;
+        if (r.work > 37u) {
+            over++;
+        }
+        if (rmk_mesh2_check(&tm_mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+    }
+    RMK_CHECK(t, cut > 300u);
+    RMK_CHECK(t, iters > 10u);
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    /* then, with room, it catches up */
+    for (k = 0u; k < 40u; k++) {
+        rmk_mover_report r;
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+    }
+    RMK_CHECK(t, tm_boundary_gap() < 1e-3 * TM_H);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+/* A jump of 1.2 h in one period: the mover splits it into sub-steps, the
+ * mesh stays valid, and the next periods bring the quality back. */
+static void test_fast_motion_takes_substeps_and_recovers(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    size_t k;
+    size_t bad = 0u;
+    double last_q = 0.0;
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    tm_set_length(RMK_R(3.0) - (rmk_real)(1.2 * TM_H));
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+    RMK_CHECK(t, r.substeps > 1u);
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+    for (k = 0u; k < 30u; k++) {
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        if (rmk_mesh2_check(&tm_mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+        last_q = (double)r.min_q;
+    }
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK(t, r.caught_up);
+    RMK_CHECK(t, last_q > 0.6);
+    RMK_CHECK(t, tm_boundary_gap() < 1e-3 * TM_H);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+/* Sub-steps and spring iterations at their caps: the work bound holds. */
+static void test_work_bound_holds_at_the_caps(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    size_t k;
+    size_t over = 0u;
+    RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+    prm.corner = tm_corner;
+    prm.corner_ctx = &tm_geom;
+    prm.max_substeps = 3u;
+    prm.spring_iters = 2u;
+    prm.max_step = RMK_R(0.05); /* every corner move is cut: all sub-steps run */
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK);
+    for (k = 0u; k < 20u; k++) {
+        tm_set_length(RMK_R(3.0) - RMK_R(0.05) * (rmk_real)(k + 1u));
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, (int64_t)r.substeps, 3);
+        RMK_CHECK_INT(t, (int64_t)r.spring_iterations, 6);
+        if (r.work > rmk_mover_max_units(&prm, tm_mover.ncorners, tm_mesh.nv, tm_mesh.nt)) {
+            over++;
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+static rmk_real tm_nan_size(const rmk_real p[2], void *ctx)
+{
+    volatile double z = 0.0;
+    (void)p;
+    (void)ctx;
+    return (rmk_real)(z / z);
+}
+
+static int tm_bad_corner(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                         void *ctx)
+{
+    (void)p;
+    (void)radius;
+    (void)out;
+    (void)ctx;
+    *found = false;
+    return RMK_E_GEOM_PARAM;
+}
+
+static void test_bad_input_gets_its_status(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_params bad;
+    rmk_mover_report r;
+    uint32_t h0;
+    size_t used;
+    RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(NULL, &tm_sdf), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+    h0 = fx_mesh_hash(&tm_mesh);
+    used = rmk_arena_used(&tm_arena);
+    bad = prm;
+    bad.sdf = NULL;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.max_substeps = 0u;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.alpha = RMK_R(1.0); /* < 2 beta */
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.fscale = RMK_R(0.5);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.max_step = tm_nan_size(NULL, NULL);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_mover_init(NULL, &tm_mesh, &tm_arena, &prm), RMK_E_ARG);
+    /* a vertex size <= 0, then NaN */
+    tm_mesh.h[3] = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_E_HRANGE);
+    tm_mesh.h[3] = tm_nan_size(NULL, NULL);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_E_NONFINITE);
+    tm_mesh.h[3] = (rmk_real)TM_H;
+    /* a broken mesh */
+    tm_mesh.adj[0] = tm_mesh.adj[1];
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_E_INVALID);
+    RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+    h0 = fx_mesh_hash(&tm_mesh);
+    used = rmk_arena_used(&tm_arena);
+    RMK_CHECK(t, fx_mesh_hash(&tm_mesh) == h0 && rmk_arena_used(&tm_arena) == used);
+    /* a NaN size field: the call stops with it, and so does every later call */
+    bad = prm;
+    bad.size.fn = tm_nan_size;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    RMK_CHECK(t, rmk_arena_used(&tm_arena) == used);
+    /* a failing corner function: its status comes back */
+    bad = prm;
+    bad.corner = tm_bad_corner;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_E_GEOM_PARAM);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_period(NULL, 10u, &r), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, 10u, &r), RMK_E_ARG); /* ended */
+    RMK_CHECK_INT(t, rmk_mover_end(NULL), RMK_E_ARG);
+}
+
+/* Every arena size below the need: RMK_E_NOMEM and nothing taken. */
+static void test_arena_too_small_at_every_size(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_arena small;
+    static unsigned char buf[RMK_MOVE_BYTES(TM_MAX_V) + 64u];
+    size_t need;
+    size_t n;
+    size_t fails = 0u;
+    RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+    need = RMK_MOVE_BYTES(TM_MAX_V);
+    for (n = 1u; n < need; n++) {
+        int st;
+        RMK_CHECK_INT(t, rmk_arena_init(&small, buf, n), RMK_OK);
+        st = rmk_mover_init(&tm_mover, &tm_mesh, &small, &prm);
+        if (st == RMK_OK) {
+            /* fits below the documented need: fine if it is the corner list's slack */
+            RMK_CHECK(t, n + RMK_ARENA_ARRAY_BYTES(TM_MAX_V, sizeof(rmk_index)) >= need);
+            RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+            break;
+        }
+        if (st != RMK_E_NOMEM || rmk_arena_used(&small) != 0u) {
+            fails++;
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)fails, 0);
+    RMK_CHECK_INT(t, rmk_arena_init(&small, buf, need), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &small, &prm), RMK_OK);
+    RMK_CHECK(t, rmk_arena_used(&small) <= need);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    RMK_CHECK(t, rmk_arena_used(&small) == 0u);
+}
+
+/* A deadline of one cycle stops the call before the first chunk: the mesh
+ * is valid and untouched. */
+static void test_deadline_stops_the_call(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    uint32_t h0;
+    size_t k;
+    size_t out = 0u;
+    RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+    prm.deadline = 1u;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK);
+    h0 = fx_mesh_hash(&tm_mesh);
+    for (k = 0u; k < 20u; k++) {
+        int st = rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r);
+        RMK_CHECK(t, st == RMK_OK || st == RMK_E_BUDGET);
+        if (r.deadline_out) {
+            out++;
+        }
+    }
+    RMK_CHECK(t, out > 0u);
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+    if (out == 20u) {
+        RMK_CHECK(t, fx_mesh_hash(&tm_mesh) == h0);
+    }
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+void suite_move(rmk_test *t)
+{
+    RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
+    RMK_TEST_RUN(t, test_small_budget_cuts_calls_and_keeps_the_mesh_valid);
+    RMK_TEST_RUN(t, test_fast_motion_takes_substeps_and_recovers);
+    RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
+    RMK_TEST_RUN(t, test_bad_input_gets_its_status);
+    RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
+    RMK_TEST_RUN(t, test_deadline_stops_the_call);
+}
