@@ -17,11 +17,14 @@ CC := gcc
 endif
 
 KERNEL_SRCS := $(sort $(wildcard kernel/*.c)) arena/rmk_arena.c
+# The portable demos (demo/): freestanding like the kernel, linked into the
+# tests, the tool and the target benchmarks.
+DEMO_SRCS := $(sort $(wildcard demo/*.c))
 TEST_SRCS := tests/harness/rmk_test.c tests/fixtures.c \
-             $(sort $(wildcard tests/test_*.c))
-TOOL_SRCS := $(sort $(wildcard tools/*.c))
+             $(sort $(wildcard tests/test_*.c)) $(DEMO_SRCS)
+TOOL_SRCS := $(sort $(wildcard tools/*.c)) $(DEMO_SRCS)
 TOOL_TEST_SRCS := $(sort $(wildcard tests/tools/*.c))
-INCLUDES := -Ikernel -Iarena -Iport -Itests/harness -Iconfig
+INCLUDES := -Ikernel -Iarena -Iport -Itests/harness -Iconfig -Idemo
 KERNEL_WARN := -std=c99 -Wall -Wextra -Wconversion -Wsign-conversion -Wdouble-promotion \
                -Wcast-align -Wshadow -Werror
 TEST_WARN := -std=c99 -Wall -Wextra -Wshadow -Werror
@@ -51,7 +54,7 @@ define host_build
 $(1)/$(2)/obj/%.o: %.c
 	@mkdir -p $$(dir $$@)
 	$$(CC) $$(HOST_OPT) $$(COMMON_FLAGS) $$(cfg_flags_$(2)) $(3) $$(INCLUDES) \
-	  $$(if $$(filter kernel/% arena/%,$$<),$$(KERNEL_WARN),$$(TEST_WARN)) -MMD -MP -c $$< -o $$@
+	  $$(if $$(filter kernel/% arena/% demo/%,$$<),$$(KERNEL_WARN),$$(TEST_WARN)) -MMD -MP -c $$< -o $$@
 
 $(1)/$(2)/tests: $$(patsubst %.c,$(1)/$(2)/obj/%.o,$$(KERNEL_SRCS) $$(TEST_SRCS) tests/host_main.c \
     port/host/rmk_port_host.c)
@@ -77,7 +80,7 @@ TOOL_LIB_OBJS := $(filter-out %/rmk_main.o,$(TOOL_MAIN_OBJS))
 $(BUILD)/host/tool/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(HOST_OPT) $(COMMON_FLAGS) $(cfg_flags_$(TOOL_CFG)) $(INCLUDES) -Itools \
-	  $(if $(filter kernel/% arena/%,$<),$(KERNEL_WARN),$(TEST_WARN) -D_POSIX_C_SOURCE=200809L) \
+	  $(if $(filter kernel/% arena/% demo/%,$<),$(KERNEL_WARN),$(TEST_WARN) -D_POSIX_C_SOURCE=200809L) \
 	  -MMD -MP -c $< -o $@
 
 $(BUILD)/host/rmk: $(TOOL_OBJS) $(TOOL_MAIN_OBJS)
@@ -103,6 +106,7 @@ bench: $(BENCH_BINS) $(BUILD)/host/rmk
 	@for b in $(BENCH_BINS); do ./$$b; done
 	@RMK=$(BUILD)/host/rmk bash bench/bench_cases.sh
 	@RMK=$(BUILD)/host/rmk bash bench/bench_remesh.sh
+	@RMK=$(BUILD)/host/rmk bash bench/bench_move.sh
 
 # ---------------------------------------------------------------- checks
 check-host: $(HOST_TEST_BINS)
@@ -113,6 +117,7 @@ check-asan: $(ASAN_TEST_BINS)
 
 check-tools: $(BUILD)/host/test_tools $(BUILD)/host/rmk
 	./$(BUILD)/host/test_tools
+
 
 # The whole suite; scripts/check-all.sh runs each part, keeps going after a
 # failure, and sums the "N passed, N failed" lines into one total.

@@ -19,6 +19,7 @@
 #define ST_SPRINGS 5
 #define ST_CHECK 6
 #define ST_MOTION 7
+#define ST_QUALITY 8
 
 /* How a stage ended. */
 #define RUN_DONE 0
@@ -33,6 +34,7 @@ typedef struct {
     rmk_mover_report r;
     size_t ops;          /* splits + collapses of this call */
     size_t flips;        /* flips of this call */
+    size_t polish;       /* rmk_smooth_vertex_opt calls of this call */
 } move_call;
 
 static bool real_ok(rmk_real x)
@@ -105,8 +107,8 @@ size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, si
     w = sat_add(sat_mul(2u, nv), sat_mul(7u, nt));
     sub = sat_add(nc, sat_mul((size_t)prm->spring_iters, w));
     total = sat_mul((size_t)prm->max_substeps, sub);
-    total = sat_add(total, sat_add(nt, sat_mul(3u, nv)));
-    return sat_add(total, sat_mul(2u * (size_t)RMK_MOVE_OP_UNITS, (size_t)prm->max_ops));
+    total = sat_add(total, sat_add(sat_mul(2u, nt), sat_mul(3u, nv)));
+    return sat_add(total, sat_mul(3u * (size_t)RMK_MOVE_OP_UNITS, (size_t)prm->max_ops));
 }
 
 int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
@@ -127,14 +129,65 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->alpha = RMK_R(1.5);
     prm->beta = RMK_R(0.6);
     prm->flip_q = RMK_R(0.8);
-    prm->polish_q = RMK_R(0.5);
+    prm->polish_q = RMK_R(0.65);
     prm->max_ops = 8u;
+    prm->sweep_slots = 0u;
     prm->fscale = RMK_SMOOTH_FSCALE;
     prm->dt = RMK_SMOOTH_DT;
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->project_steps = 2u;
     prm->deadline = 0u;
     return RMK_OK;
+}
+
+/* Field by field: a struct assignment may become a memcpy call, which
+ * the freestanding kernel must not make (scripts/check-freestanding.sh). */
+static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
+{
+    to->sdf = from->sdf;
+    to->size.fn = from->size.fn;
+    to->size.ctx = from->size.ctx;
+    to->corner = from->corner;
+    to->corner_ctx = from->corner_ctx;
+    to->corner_radius = from->corner_radius;
+    to->carry = from->carry;
+    to->max_substeps = from->max_substeps;
+    to->spring_iters = from->spring_iters;
+    to->max_step = from->max_step;
+    to->alpha = from->alpha;
+    to->beta = from->beta;
+    to->flip_q = from->flip_q;
+    to->polish_q = from->polish_q;
+    to->max_ops = from->max_ops;
+    to->sweep_slots = from->sweep_slots;
+    to->fscale = from->fscale;
+    to->dt = from->dt;
+    to->halvings = from->halvings;
+    to->project_steps = from->project_steps;
+    to->deadline = from->deadline;
+}
+
+static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
+{
+    to->period = from->period;
+    to->work = from->work;
+    to->substeps = from->substeps;
+    to->spring_iterations = from->spring_iterations;
+    to->splits = from->splits;
+    to->collapses = from->collapses;
+    to->flips = from->flips;
+    to->polished = from->polished;
+    to->corners_lagging = from->corners_lagging;
+    to->held = from->held;
+    to->caught_up = from->caught_up;
+    to->capacity_full = from->capacity_full;
+    to->budget_out = from->budget_out;
+    to->deadline_out = from->deadline_out;
+    to->q_measured = from->q_measured;
+    to->min_q = from->min_q;
+    to->mean_q = from->mean_q;
+    to->max_boundary = from->max_boundary;
+    to->index = from->index;
 }
 
 static bool params_ok(const rmk_mover_params *p)
@@ -224,7 +277,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->mesh = mesh;
     m->arena = arena;
     m->arena_mark = mark;
-    m->prm = *prm;
+    params_copy(&m->prm, prm);
     m->sweep_cursor = 0u;
     m->sweep_n = 0u;
     m->stage = ST_SAVE;
@@ -234,6 +287,9 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->lagging = 0u;
     m->caught_up = false;
     m->max_boundary = R0;
+    m->min_q = R1;
+    m->sum_q = R0;
+    m->nq = 0u;
     m->smooth_started = true;
     m->chunk_cycles = 0u;
     m->periods = 0u;
@@ -322,11 +378,6 @@ static int run_springs(move_call *c, int *how)
             c->r.held = sr.held;
             c->r.max_boundary = sr.max_boundary;
             m->max_boundary = sr.max_boundary;
-            if (sr.triangles > 0u) {
-                c->r.min_q = sr.min_q;
-                c->r.mean_q = sr.mean_q;
-                c->r.q_measured = true;
-            }
             *how = RUN_DONE;
             return RMK_OK;
         }
@@ -429,6 +480,47 @@ static int run_corners(move_call *c, int *how)
     return RMK_OK;
 }
 
+/* After a split at v (or a collapse into v): the Delaunay flips of the edges opposite v (the
+ * usual clean-up after an insertion), then v to a better place. bound:
+ * at most RMK_MOVE_LEGALIZE flips, each followed by a new walk of v's fan
+ * (at most RMK_OPS_MAX_DEGREE triangles). */
+static int legalize(move_call *c, rmk_index v)
+{
+    rmk_mesh2 *mesh = c->m->mesh;
+    unsigned flips = 0u;
+    unsigned k;
+    bool moved = false;
+    /* bound: RMK_MOVE_LEGALIZE * RMK_OPS_MAX_DEGREE fan walks */
+    for (k = 0u; k < RMK_MOVE_LEGALIZE * RMK_OPS_MAX_DEGREE && flips < RMK_MOVE_LEGALIZE; k++) {
+        rmk_index e0 = mesh->vtri[v];
+        rmk_index e = e0;
+        bool flipped = false;
+        unsigned j;
+        for (j = 0u; j < RMK_OPS_MAX_DEGREE; j++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+            rmk_index link = rmk_edge_next(e);
+            if (mesh->adj[link] != RMK_NONE) {
+                int st = rmk_mesh2_flip_if(mesh, link, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
+                if (st != RMK_OK) {
+                    return st;
+                }
+                if (flipped) {
+                    flips++;
+                    c->r.flips++;
+                    break;
+                }
+            }
+            e = rmk_edge_turn_ccw(mesh, e);
+            if (e == RMK_NONE || e == e0) {
+                break;
+            }
+        }
+        if (!flipped) {
+            break;
+        }
+    }
+    return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
+}
+
 /* Would removing u into w (half-edge e of the edge) give an edge longer
  * than alpha h? The opposite vertices of e's triangles are already joined
  * to w. bound: the fan of u, at most RMK_OPS_MAX_DEGREE triangles; a
@@ -510,7 +602,7 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         if (st == RMK_OK) {
             *done = true;
             c->r.collapses++;
-            return RMK_OK;
+            return legalize(c, w);
         }
         if (st != RMK_E_REFUSED) {
             return st;
@@ -519,52 +611,32 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
     return RMK_OK;
 }
 
-/* After a split at v: the Delaunay flips of the edges opposite v (the
- * usual clean-up after an insertion), then v to a better place. bound:
- * at most RMK_MOVE_LEGALIZE flips, each followed by a new walk of v's fan
- * (at most RMK_OPS_MAX_DEGREE triangles). */
-static int legalize(move_call *c, rmk_index v)
-{
-    rmk_mesh2 *mesh = c->m->mesh;
-    unsigned flips = 0u;
-    unsigned k;
-    bool moved = false;
-    for (k = 0u; k < RMK_MOVE_LEGALIZE * RMK_OPS_MAX_DEGREE && flips < RMK_MOVE_LEGALIZE; k++) {
-        rmk_index e0 = mesh->vtri[v];
-        rmk_index e = e0;
-        bool flipped = false;
-        unsigned j;
-        for (j = 0u; j < RMK_OPS_MAX_DEGREE; j++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-            rmk_index link = rmk_edge_next(e);
-            if (mesh->adj[link] != RMK_NONE) {
-                int st = rmk_mesh2_flip_if(mesh, link, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
-                if (st != RMK_OK) {
-                    return st;
-                }
-                if (flipped) {
-                    flips++;
-                    c->r.flips++;
-                    break;
-                }
-            }
-            e = rmk_edge_turn_ccw(mesh, e);
-            if (e == RMK_NONE || e == e0) {
-                break;
-            }
-        }
-        if (!flipped) {
-            break;
-        }
-    }
-    return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
-}
-
 /* Splits the long edge of e (size h at its midpoint). */
 static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
 {
     rmk_mover *m = c->m;
     rmk_index v = RMK_NONE;
-    int st = rmk_mesh2_split(m->mesh, e, m->prm.sdf, &v, NULL);
+    /* A boundary edge whose ends are on phi = 0 is split at the midpoint
+     * projected onto phi = 0 (the split refuses what would not stay
+     * counter-clockwise). While the ends lag behind the geometry the
+     * projection could land far from the mesh and fold a fan (found by
+     * `rmk move` with a small budget): then the midpoint itself, and the
+     * springs take the new vertex onto phi = 0 with their guard. */
+    const rmk_sdf *sdf = NULL;
+    int st;
+    if (m->mesh->adj[e] == RMK_NONE) {
+        rmk_real lag = RMK_MOVE_SPLIT_LAG * h;
+        rmk_real fa = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)m->mesh->tri[e]], m->prm.sdf->ctx);
+        rmk_real fb = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)rmk_edge_dest(m->mesh, e)],
+                                      m->prm.sdf->ctx);
+        if (!real_ok(fa) || !real_ok(fb)) {
+            return RMK_E_NONFINITE;
+        }
+        if (rmk_abs(fa) <= lag && rmk_abs(fb) <= lag) {
+            sdf = m->prm.sdf;
+        }
+    }
+    st = rmk_mesh2_split(m->mesh, e, sdf, &v, NULL);
     *done = false;
     if (st == RMK_OK) {
         if (m->prm.size.fn != NULL) {
@@ -586,6 +658,27 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
         return RMK_OK;
     }
     return st;
+}
+
+/* Is the boundary edge (a, b) a poor chord of the boundary: its midpoint
+ * farther than RMK_MOVE_CHORD l from phi = 0 (where the boundary bends
+ * more than the size field resolves, e.g. an ellipse's tip), and long
+ * enough that its halves stay above 2 beta h / 2? One phi call, only for
+ * edges longer than 2 beta h. */
+static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real l2, rmk_real h)
+{
+    const rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_real s = RMK_R(2.0) * m->prm.beta * h;
+    rmk_real p[2];
+    rmk_real f;
+    if (l2 <= s * s) {
+        return false;
+    }
+    p[0] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a] + mesh->xy[2u * (size_t)b]);
+    p[1] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a + 1u] + mesh->xy[2u * (size_t)b + 1u]);
+    f = m->prm.sdf->phi(p, m->prm.sdf->ctx);
+    return f * f > RMK_MOVE_CHORD * RMK_MOVE_CHORD * l2; /* false for NaN */
 }
 
 /* Density control on the edges of triangle t: at most one operation.
@@ -615,7 +708,7 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
         }
         l2 = dist2(mesh, a, b);
         s = m->prm.alpha * h;
-        if (l2 > s * s) {
+        if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
             if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
                 return RMK_OK;
             }
@@ -641,19 +734,21 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
     return RMK_OK;
 }
 
-/* Delaunay flips on the edges of a poor triangle t: at most one. */
+/* A poor triangle t: a Delaunay flip of one of its edges (at most one),
+ * and if t is still there and poor, its corners to better places. */
 static int sweep_flip(move_call *c, rmk_index t)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
-    const rmk_real *p0 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t]];
-    const rmk_real *p1 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t + 1u]];
-    const rmk_real *p2 = &mesh->xy[2u * (size_t)mesh->tri[3u * (size_t)t + 2u]];
+    rmk_index *corner = &mesh->tri[3u * (size_t)t];
+    rmk_real q = rmk_tri_quality(&mesh->xy[2u * (size_t)corner[0]],
+                                 &mesh->xy[2u * (size_t)corner[1]],
+                                 &mesh->xy[2u * (size_t)corner[2]]);
     unsigned i;
-    if (rmk_tri_quality(p0, p1, p2) >= m->prm.flip_q) {
+    if (q >= m->prm.flip_q) {
         return RMK_OK;
     }
-    for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
+    for (i = 0u; i < 3u && c->flips < m->prm.max_ops; i++) { /* bound: 3 edges */
         rmk_index e = (rmk_index)(3u * (size_t)t + i);
         bool flipped = false;
         int st;
@@ -671,23 +766,27 @@ static int sweep_flip(move_call *c, rmk_index t)
             c->used += RMK_MOVE_OP_UNITS;
             c->flips++;
             c->r.flips++;
-            return RMK_OK;
+            /* t now holds one of the two new triangles */
+            q = rmk_tri_quality(&mesh->xy[2u * (size_t)corner[0]],
+                                &mesh->xy[2u * (size_t)corner[1]],
+                                &mesh->xy[2u * (size_t)corner[2]]);
+            break;
         }
     }
-    if (rmk_tri_quality(p0, p1, p2) >= m->prm.polish_q) {
+    if (q >= m->prm.polish_q) {
         return RMK_OK;
     }
-    /* No flip helps: move the corners of t to better places (quality-
+    /* No flip made it good: move its corners to better places (quality-
      * guarded, rmk_smooth_vertex_opt). */
-    for (i = 0u; i < 3u && c->flips < m->prm.max_ops; i++) { /* bound: 3 corners */
+    for (i = 0u; i < 3u && c->polish < m->prm.max_ops; i++) { /* bound: 3 corners */
         bool moved = false;
         int st;
         if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
             return RMK_OK;
         }
         c->used += RMK_MOVE_OP_UNITS;
-        c->flips++;
-        st = rmk_smooth_vertex_opt(mesh, m->prm.sdf, mesh->tri[3u * (size_t)t + i], &moved);
+        c->polish++;
+        st = rmk_smooth_vertex_opt(mesh, m->prm.sdf, corner[i], &moved);
         if (st != RMK_OK) {
             return st;
         }
@@ -729,7 +828,7 @@ static int run_sweep(move_call *c, int *how)
                 return st;
             }
         }
-        if (!changed && c->flips < m->prm.max_ops && rmk_mesh2_triangle_live(mesh, t)) {
+        if (!changed && rmk_mesh2_triangle_live(mesh, t)) {
             st = sweep_flip(c, t);
             if (st != RMK_OK) {
                 return st;
@@ -783,6 +882,56 @@ static void run_save(move_call *c, int *how)
     *how = RUN_DONE;
 }
 
+/* The unit-free tangent (b - a) of boundary vertex v from its two boundary
+ * neighbours a and b; false when v has no second boundary neighbour
+ * within RMK_OPS_MAX_DEGREE triangles. bound: one walk of v's fan. */
+static bool boundary_tangent(const rmk_mesh2 *mesh, rmk_index v, rmk_index *a_out,
+                             rmk_index *b_out, rmk_real t[2])
+{
+    rmk_index e = mesh->vtri[v]; /* the boundary half-edge v -> b */
+    rmk_index b = rmk_edge_dest(mesh, e);
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index next = rmk_edge_turn_ccw(mesh, e);
+        if (next == RMK_NONE) {
+            rmk_index a = mesh->tri[rmk_edge_prev(e)]; /* the boundary half-edge a -> v */
+            t[0] = mesh->xy[2u * (size_t)b] - mesh->xy[2u * (size_t)a];
+            t[1] = mesh->xy[2u * (size_t)b + 1u] - mesh->xy[2u * (size_t)a + 1u];
+            *a_out = a;
+            *b_out = b;
+            return t[0] * t[0] + t[1] * t[1] > R0;
+        }
+        e = next;
+    }
+    return false;
+}
+
+/* The motion of boundary vertex v over the cycle, as the next cycle's
+ * carry sees it: a corner's whole motion; for the others the part across
+ * the boundary (the tangent from the two boundary neighbours) plus the
+ * slide run_carry gave it along the boundary, not the slide of the
+ * springs: that is not the geometry's doing, and carried into the mesh it
+ * would feed back into the springs. bound: one walk of v's fan. */
+static void boundary_motion(rmk_mover *m, rmk_index v)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_real *vel = &m->vel[2u * (size_t)v];
+    rmk_real ux = mesh->xy[2u * (size_t)v] - m->prev[2u * (size_t)v];
+    rmk_real uy = mesh->xy[2u * (size_t)v + 1u] - m->prev[2u * (size_t)v + 1u];
+    rmk_index a;
+    rmk_index b;
+    rmk_real t[2];
+    if ((mesh->vflag[v] & RMK_VF_CORNER) == 0u && boundary_tangent(mesh, v, &a, &b, t)) {
+        rmk_real t2 = t[0] * t[0] + t[1] * t[1];
+        rmk_real along = (ux * t[0] + uy * t[1]) / t2;
+        rmk_real carried = (vel[0] * t[0] + vel[1] * t[1]) / t2;
+        ux += (carried - along) * t[0];
+        uy += (carried - along) * t[1];
+    }
+    vel[0] = ux;
+    vel[1] = uy;
+}
+
 /* The motion of the cycle for the boundary vertices (what the geometry
  * and the springs did to them); one unit per vertex slot. Interior
  * motions come from run_carry. */
@@ -798,8 +947,7 @@ static void run_motion(move_call *c, int *how)
         }
         c->used++;
         if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY)) == RMK_VF_BOUNDARY) {
-            m->vel[2u * v] = mesh->xy[2u * v] - m->prev[2u * v];
-            m->vel[2u * v + 1u] = mesh->xy[2u * v + 1u] - m->prev[2u * v + 1u];
+            boundary_motion(m, (rmk_index)v);
         }
         m->cursor++;
     }
@@ -851,6 +999,52 @@ static void carry_vertex(rmk_mover *m, rmk_index v)
     }
 }
 
+/* A boundary vertex slides along the boundary by carry times the mean
+ * slide of its two boundary neighbours in the last cycle (a corner's
+ * whole motion counts): the wall ahead of a moving corner gives way
+ * before the corner reaches it. The slide is the new motion stored for v
+ * (run_motion adds the part across the boundary); the springs take v
+ * back onto phi = 0. */
+static void carry_boundary_vertex(rmk_mover *m, rmk_index v)
+{
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    rmk_index a;
+    rmk_index b;
+    rmk_real t[2];
+    rmk_real t2;
+    rmk_real s;
+    rmk_real dx;
+    rmk_real dy;
+    unsigned k;
+    if (!boundary_tangent(mesh, v, &a, &b, t)) {
+        return;
+    }
+    t2 = t[0] * t[0] + t[1] * t[1];
+    s = (m->vel[2u * (size_t)a] * t[0] + m->vel[2u * (size_t)a + 1u] * t[1] +
+         m->vel[2u * (size_t)b] * t[0] + m->vel[2u * (size_t)b + 1u] * t[1]) /
+        (RMK_R(2.0) * t2);
+    dx = m->prm.carry * s * t[0];
+    dy = m->prm.carry * s * t[1];
+    m->vel[2u * (size_t)v] = dx;
+    m->vel[2u * (size_t)v + 1u] = dy;
+    if (dx == R0 && dy == R0) {
+        return;
+    }
+    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
+        rmk_real q[2];
+        q[0] = p[0] + dx;
+        q[1] = p[1] + dy;
+        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
+            p[0] = q[0];
+            p[1] = q[1];
+            return;
+        }
+        dx *= RMK_R(0.5);
+        dy *= RMK_R(0.5);
+    }
+}
+
 /* The motion of the boundary carried into the mesh: Gauss-Seidel in slot
  * order, so it spreads at least one ring per cycle, towards the harmonic
  * extension of the boundary's motion. One unit per vertex slot. */
@@ -873,8 +1067,43 @@ static void run_carry(move_call *c, int *how)
         if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) ==
             0u) {
             carry_vertex(m, (rmk_index)v);
+        } else if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED |
+                                      RMK_VF_CORNER)) == RMK_VF_BOUNDARY) {
+            carry_boundary_vertex(m, (rmk_index)v);
+        } else {
+            /* fixed, corner or deleted: no carry */
         }
     }
+    *how = RUN_DONE;
+}
+
+/* min q and mean q of the mesh at the end of the cycle (nothing moves
+ * after this stage); one unit per triangle slot. */
+static void run_quality(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    while (m->cursor < (size_t)mesh->nt) { /* bound: nt triangle slots from the cursor */
+        const rmk_index *t = &mesh->tri[3u * m->cursor];
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        m->cursor++;
+        if (t[0] != RMK_NONE) {
+            rmk_real q = rmk_tri_quality(&mesh->xy[2u * (size_t)t[0]], &mesh->xy[2u * (size_t)t[1]],
+                                         &mesh->xy[2u * (size_t)t[2]]);
+            if (q < m->min_q) {
+                m->min_q = q;
+            }
+            m->sum_q += q;
+            m->nq++;
+        }
+    }
+    c->r.min_q = m->nq > 0u ? m->min_q : R0;
+    c->r.mean_q = m->nq > 0u ? m->sum_q / (rmk_real)m->nq : R0;
+    c->r.q_measured = true;
     *how = RUN_DONE;
 }
 
@@ -886,8 +1115,8 @@ static int run_cycle(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     size_t k;
-    size_t cap = 8u + (size_t)m->prm.max_substeps * (3u + 2u * (size_t)m->prm.spring_iters);
-    for (k = 0u; k < cap; k++) {
+    size_t cap = 10u + (size_t)m->prm.max_substeps * (3u + 2u * (size_t)m->prm.spring_iters);
+    for (k = 0u; k < cap; k++) { /* bound: cap stage passes, see above */
         int st = RMK_OK;
         switch (m->stage) {
         case ST_SAVE:
@@ -918,21 +1147,12 @@ static int run_cycle(move_call *c, int *how)
             if (*how == RUN_CUT) {
                 return RMK_OK;
             }
-            m->stage = ST_SWEEP;
-            m->cursor = 0u;
-            m->sweep_n = (size_t)m->mesh->nt;
-            break;
-        case ST_SWEEP:
-            st = run_sweep(c, how);
-            if (st != RMK_OK || *how == RUN_CUT) {
-                return st;
-            }
             m->stage = ST_SPRING_START;
             break;
         case ST_SPRING_START:
             st = rmk_smooth_restart(&m->smooth);
-            if (st == RMK_OK && m->iter + 1u < m->prm.spring_iters) {
-                st = rmk_smooth_skip_quality(&m->smooth);
+            if (st == RMK_OK) {
+                st = rmk_smooth_skip_quality(&m->smooth); /* ST_QUALITY measures */
             }
             if (st != RMK_OK) {
                 return st;
@@ -958,11 +1178,34 @@ static int run_cycle(move_call *c, int *how)
             m->sub++;
             m->cursor = 0u;
             if (m->caught_up || m->sub >= m->prm.max_substeps) {
-                m->stage = ST_MOTION;
+                m->stage = ST_SWEEP;
+                m->sweep_n = (size_t)m->mesh->nt;
+                if (m->prm.sweep_slots != 0u && m->prm.sweep_slots < m->sweep_n) {
+                    m->sweep_n = m->prm.sweep_slots;
+                }
             } else {
                 m->stage = ST_CORNERS;
                 m->lagging = 0u;
             }
+            break;
+        case ST_SWEEP:
+            st = run_sweep(c, how);
+            if (st != RMK_OK || *how == RUN_CUT) {
+                return st;
+            }
+            m->stage = ST_QUALITY;
+            m->cursor = 0u;
+            m->min_q = R1;
+            m->sum_q = R0;
+            m->nq = 0u;
+            break;
+        case ST_QUALITY:
+            run_quality(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_MOTION;
+            m->cursor = 0u;
             break;
         case ST_MOTION:
             run_motion(c, how);
@@ -993,6 +1236,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.used = 0u;
     c.ops = 0u;
     c.flips = 0u;
+    c.polish = 0u;
     report_clear(&c.r);
     m->periods++;
     c.r.period = m->periods;
@@ -1009,7 +1253,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.r.corners_lagging = m->lagging;
     c.r.caught_up = st == RMK_OK && how == RUN_DONE && m->caught_up;
     if (report != NULL) {
-        *report = c.r;
+        report_copy(report, &c.r);
     }
     if (st != RMK_OK) {
         return st;

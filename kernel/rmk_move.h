@@ -37,7 +37,9 @@
  *      of a triangle with q < flip_q are flipped when the Delaunay rule
  *      wants it, and when none is and q < polish_q its corners are moved to
  *      better places (rmk_smooth_vertex_opt); at most max_ops splits and
- *      collapses and at most max_ops flips and moves per cycle;
+ *      collapses, at most max_ops flips and at most max_ops moves per
+ *      cycle; with sweep_slots the sweep visits only that many slots per
+ *      cycle (the rolling cursor goes on from there next time);
  *   5. spring_iters spring iterations (rmk_smooth): push-only springs,
  *      forward Euler, boundary vertices projected onto the moved phi = 0,
  *      the per-vertex guard that never inverts a triangle. The last one
@@ -60,7 +62,7 @@
  * nv vertex slots and nt triangle slots (after the call: slot counts
  * only grow):
  *   units <= budget, and
- *   units <= RMK_MOVE_MAX_UNITS = 3 nv + nt + 2 RMK_MOVE_OP_UNITS max_ops
+ *   units <= RMK_MOVE_MAX_UNITS = 3 nv + nt + 3 RMK_MOVE_OP_UNITS max_ops
  *                                 + S (nc + I W(nv, nt))
  * with S = max_substeps, I = spring_iters and W = 2 nv + 7 nt the units
  * of one spring iteration (rmk_smooth.h): a call never does more than
@@ -106,6 +108,13 @@
 /* Flips after a split at most (rmk_move.c legalize); charged in the
  * split's RMK_MOVE_OP_UNITS. */
 #define RMK_MOVE_LEGALIZE 4u
+/* A boundary edge is split at its midpoint projected onto phi = 0 when
+ * both ends are within this many h of phi = 0, else at the midpoint. */
+#define RMK_MOVE_SPLIT_LAG RMK_R(0.05)
+/* A boundary edge longer than 2 beta h whose midpoint is farther than
+ * this many edge lengths from phi = 0 is split too (a chord that cuts a
+ * bend of the boundary the size field does not resolve). */
+#define RMK_MOVE_CHORD RMK_R(0.06)
 /* Units between two reads of the cycle counter (deadline). */
 #define RMK_MOVE_CHUNK 64u
 /* Largest max_substeps and spring_iters. */
@@ -126,15 +135,19 @@ typedef struct rmk_mover_params {
     void *corner_ctx;
     rmk_real corner_radius;    /* search radius of the corner function, in h; 4 */
     rmk_real carry;            /* motion an interior vertex takes from its neighbours'
-                                  mean motion of the last period, 0 .. 1; 0.9 */
+                                  mean motion of the last period, 0 .. 1; 0.5 */
     unsigned max_substeps;     /* 1 .. RMK_MOVE_MAX_SUBSTEPS; 4 */
     unsigned spring_iters;     /* per sub-step, 1 .. RMK_MOVE_MAX_ITERS; 1 */
     rmk_real max_step;         /* largest corner move per sub-step, in h, > 0; 0.25 */
     rmk_real alpha, beta;      /* split above alpha h, collapse below beta h; 1.5, 0.6 */
     rmk_real flip_q;           /* flip test for triangles below this q, 0 .. 1; 0.8 */
     rmk_real polish_q;         /* no flip and q below this: its corners get
-                                  rmk_smooth_vertex_opt, 0 .. flip_q; 0.5 */
-    unsigned max_ops;          /* splits + collapses (and flips) per call; 8 */
+                                  rmk_smooth_vertex_opt, 0 .. flip_q; 0.65 */
+    unsigned max_ops;          /* per cycle: splits + collapses, flips, and
+                                  vertex moves of the sweep, each at most; 8 */
+    size_t sweep_slots;        /* triangle slots the sweep visits per cycle
+                                  (0: all nt); the rolling cursor goes on from
+                                  there in the next cycle */
     rmk_real fscale, dt;       /* springs: 1.2, 0.2 */
     unsigned halvings;         /* guard halvings: 4 */
     unsigned project_steps;    /* Newton steps of the boundary projection: 2 */
@@ -181,6 +194,8 @@ typedef struct rmk_mover {
     size_t lagging;            /* corners not at their place in this sub-step */
     bool caught_up;            /* of the last completed sub-step */
     rmk_real max_boundary;     /* of the last completed spring iteration */
+    rmk_real min_q, sum_q;     /* the quality stage so far */
+    size_t nq;
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
     size_t periods;

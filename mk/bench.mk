@@ -42,17 +42,19 @@ $(BENCH_LIST_H): bench-list-force
 define bench_rules
 BENCH_SOBJS_$(1) := $$(filter-out %/target_main.o,$$(TGT_SOBJS_$(1)))
 BENCH_BOBJS_$(1) := $$(call tgt_obj,$(1),obj,$$(BENCH_TGT_SRCS))
+# the portable demos (DEMO_SRCS of the Makefile), compiled by mk/targets.mk as test sources
+BENCH_DOBJS_$(1) := $$(call tgt_obj,$(1),obj,$$(sort $$(DEMO_SRCS)))
 BENCH_ALL_OBJS += $$(BENCH_BOBJS_$(1))
 
 $$(foreach s,$$(BENCH_TGT_SRCS),$$(eval $$(call tgt_compile,$(1),$$(call tgt_obj,$(1),obj,$$(s)),$$(s),$$$$(BENCH_CFLAGS) -DBENCH_TARGET='"$(1)"')))
 $$(BENCH_BOBJS_$(1)): $(BENCH_MKFILE) | $(BENCH_LIST_H)
 $$(filter %/bench_main.o,$$(BENCH_BOBJS_$(1))): $(BENCH_LIST_H)
 
-$(BUILD)/$(1)/bench.elf: $$(BENCH_SOBJS_$(1)) $$(TGT_KOBJS_$(1)) $$(BENCH_BOBJS_$(1)) \
+$(BUILD)/$(1)/bench.elf: $$(BENCH_SOBJS_$(1)) $$(TGT_KOBJS_$(1)) $$(BENCH_BOBJS_$(1)) $$(BENCH_DOBJS_$(1)) \
                          $(TGT_ROOT)linker/$(1).ld $(wildcard $(TGT_ROOT)linker/*-common.ld)
 	$$(TGT_PREFIX_$(1))gcc $$(TGT_ARCH_$(1)) $$(TGT_LDFLAGS) -T $(TGT_ROOT)linker/$(1).ld \
 	    -L$(TGT_ROOT)linker -Wl,-Map=$(BUILD)/$(1)/bench.map -o $$@ \
-	    $$(BENCH_SOBJS_$(1)) $$(TGT_KOBJS_$(1)) $$(BENCH_BOBJS_$(1)) -lgcc
+	    $$(BENCH_SOBJS_$(1)) $$(TGT_KOBJS_$(1)) $$(BENCH_BOBJS_$(1)) $$(BENCH_DOBJS_$(1)) -lgcc
 
 .PHONY: bench-elf-$(1) bench-$(1)
 bench-elf-$(1): $(BUILD)/$(1)/bench.elf

@@ -7,6 +7,7 @@
  */
 #include "fixtures.h"
 #include "rmk_move.h"
+#include "rmk_demo_move.h"
 
 static rmk_arena tm_arena;
 static rmk_mesh2 tm_mesh;
@@ -426,7 +427,7 @@ static void test_arena_too_small_at_every_size(rmk_test *t)
 {
     rmk_mover_params prm;
     rmk_arena small;
-    static unsigned char buf[RMK_MOVE_BYTES(TM_MAX_V) + 64u];
+    static uint64_t buf[(RMK_MOVE_BYTES(TM_MAX_V) + 64u) / sizeof(uint64_t) + 1u];
     size_t need;
     size_t n;
     size_t fails = 0u;
@@ -435,7 +436,10 @@ static void test_arena_too_small_at_every_size(rmk_test *t)
     need = RMK_MOVE_BYTES(TM_MAX_V);
     for (n = 1u; n < need; n++) {
         int st;
-        RMK_CHECK_INT(t, rmk_arena_init(&small, buf, n), RMK_OK);
+        if (rmk_arena_init(&small, buf, n) != RMK_OK) {
+            RMK_CHECK_INT(t, rmk_arena_init(&small, buf, n), RMK_OK);
+            return;
+        }
         st = rmk_mover_init(&tm_mover, &tm_mesh, &small, &prm);
         if (st == RMK_OK) {
             /* fits below the documented need: fine if it is the corner list's slack */
@@ -484,6 +488,54 @@ static void test_deadline_stops_the_call(rmk_test *t)
     RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
 }
 
+/* The two demos of `rmk move` (demo/rmk_demo_move.c), short: scale 2
+ * (~130 vertices), 100 steps (the motion per period is 5 times that of
+ * the 1000-step default runs). Every period valid, within its work bound
+ * and the capacity; the hash of the final mesh is compared across the
+ * targets by make check (scripts/compare-bits.sh). */
+static rmk_demo_move tm_demo;
+
+static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
+{
+    rmk_arena arena;
+    size_t bytes = rmk_demo_move_bytes(kind, RMK_R(2.0));
+    size_t k;
+    size_t bad = 0u;
+    size_t over = 0u;
+    RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
+    if (bytes == 0u || bytes > FX_ARENA_BYTES) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, kind, RMK_R(2.0), 100u, NULL, &arena), RMK_OK);
+    for (k = 0u; k < 100u; k++) {
+        rmk_mover_report r;
+        int st = rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r);
+        if (st != RMK_OK) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+        if (r.work > rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
+                                         tm_demo.mesh.nt)) {
+            over++;
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    RMK_CHECK(t, tm_demo.mesh.nv <= tm_demo.mesh.max_vertices);
+    rmk_test_bits(bits, rmk_demo_move_hash(&tm_demo.mesh));
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+static void test_demos_run_the_same_on_every_target(rmk_test *t)
+{
+    tm_run_demo(t, RMK_DEMO_MOVE_ROTATING_ELLIPSE, "move_demo_rotating_ellipse");
+    tm_run_demo(t, RMK_DEMO_MOVE_PISTON, "move_demo_piston");
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -493,4 +545,5 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
     RMK_TEST_RUN(t, test_deadline_stops_the_call);
+    RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
 }

@@ -31,6 +31,8 @@ static const char usage_main[] =
     "                   a size field from an error indicator, gradient-limited\n"
     "  mesh CASE -o OUT generate a mesh of a benchmark case (rmk mesh --help lists them)\n"
     "  remesh IN -o OUT remesh a mesh to its size field, boundary from the mesh itself\n"
+    "  move CASE --steps N -o DIR\n"
+    "                   a moving-mesh demo: SVG frames, one JSON line per period\n"
     "  help [COMMAND]   show this help, or the help of one command\n"
     "\n"
     "exit status: 0 success, 1 I/O, format or mesh error, 2 usage error\n";
@@ -333,6 +335,7 @@ static const struct {
     {"sizefield", rmk_cmd_sizefield, rmk_usage_sizefield},
     {"mesh", rmk_cmd_mesh, rmk_usage_mesh},
     {"remesh", rmk_cmd_remesh, rmk_usage_remesh},
+    {"move", rmk_cmd_move, rmk_usage_move},
     {"help", cmd_help, usage_help},
 };
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

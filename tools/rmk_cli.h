@@ -11,4 +11,8 @@
  * 2 usage error. */
 int rmk_cli(int argc, char **argv, FILE *out, FILE *err);
 
+/* `rmk move` (cli_move.c): the moving-mesh demos. */
+extern const char rmk_usage_move[];
+int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err);
+
 #endif /* RMK_CLI_H */

@@ -1,0 +1,184 @@
+/*
+ * bench_move_target.c - the moving-mesh demos on the target (issue 6,
+ * "Real-time figures"): each demo of demo/rmk_demo_move.c at the default
+ * scale (about 500 vertices) for BENCH_MV_STEPS periods, with the mover's
+ * defaults (one spring iteration per sub-step, projection, flips, density
+ * control; no work budget, no deadline), the same code as `rmk move` and
+ * tests/test_move.c.
+ *
+ * Measured: the instructions of each period, i.e. of one call of
+ * rmk_demo_move_step (the geometry's update to the next step, a few
+ * hundred instructions, and rmk_mover_period). The initial mesh
+ * (rmk_generate) is not measured. After each period, outside the
+ * measurement: rmk_mesh2_check and the quality statistics.
+ * One JSON line per demo ("move"): instr_max, instr_p99, instr_p50,
+ * instr_mean (x100 rounded, as a ratio) over the periods, the step of the
+ * maximum, instr_goal (168000: 1 ms at 168 MHz) and whether the maximum
+ * meets it, work units max / mean and instructions per work unit (the
+ * sums' ratio: what a work budget costs), vertices at the start and at most,
+ * min q over the run (x10000), the invalid meshes, and the final mesh
+ * hash (rmk_demo_move_hash, FNV-1a 32): the same real type gives the same
+ * hash on every target and on the host.
+ */
+#include "bench_target.h"
+#include "rmk.h"
+#include "rmk_demo_move.h"
+
+#ifndef BENCH_MV_STEPS
+#define BENCH_MV_STEPS 1000u
+#endif
+#define BENCH_MV_ARENA_BYTES (512u * 1024u)
+#define BENCH_MV_GOAL 168000u
+
+static uint64_t bench_mv_buf[BENCH_MV_ARENA_BYTES / 8u];
+static uint32_t bench_mv_instr[BENCH_MV_STEPS];
+static uint32_t bench_mv_sorted[BENCH_MV_STEPS];
+static rmk_demo_move bench_mv_demo;
+static rmk_arena bench_mv_arena;
+
+static uint32_t bench_mv_q(rmk_real q)
+{
+    return (uint32_t)(q * RMK_R(10000.0) + RMK_R(0.5));
+}
+
+/* Insertion sort of n counts (n <= BENCH_MV_STEPS: at most n^2 / 2 moves). */
+static void bench_mv_sort(uint32_t *a, size_t n)
+{
+    size_t i;
+    for (i = 1u; i < n; i++) { /* bound: n - 1 insertions */
+        uint32_t x = a[i];
+        size_t j = i;
+        while (j > 0u && a[j - 1u] > x) { /* bound: at most i moves */
+            a[j] = a[j - 1u];
+            j--;
+        }
+        a[j] = x;
+    }
+}
+
+/* The count at quantile k / 100 (nearest rank). */
+static uint32_t bench_mv_rank(const uint32_t *sorted, size_t n, size_t k)
+{
+    size_t r = (k * n + 99u) / 100u;
+    if (r < 1u) {
+        r = 1u;
+    }
+    return sorted[r - 1u];
+}
+
+static void bench_mv_hex(uint32_t h, char out[11])
+{
+    static const char digits[] = "0123456789abcdef";
+    unsigned i;
+    out[0] = '0';
+    out[1] = 'x';
+    for (i = 0u; i < 8u; i++) { /* bound: 8 nibbles */
+        out[2u + i] = digits[(h >> (28u - 4u * i)) & 0xFu];
+    }
+    out[10] = '\0';
+}
+
+static void bench_mv_case(rmk_demo_move_case kind)
+{
+    rmk_demo_move *d = &bench_mv_demo;
+    rmk_mesh2_stats st;
+    rmk_mover_report rep;
+    size_t bytes = rmk_demo_move_bytes(kind, RMK_R(1.0));
+    size_t k;
+    uint64_t sum = 0u;
+    uint64_t work_sum = 0u;
+    uint32_t max = 0u;
+    uint32_t max_step = 0u;
+    uint32_t work_max = 0u;
+    uint32_t invalid = 0u;
+    uint32_t errors = 0u;
+    uint32_t v0;
+    uint32_t vmax;
+    rmk_real min_q;
+    char hex[11];
+    int rc;
+    if (bytes == 0u || bytes > BENCH_MV_ARENA_BYTES) {
+        bench_fail("move", "the demo does not fit the arena");
+        return;
+    }
+    rc = rmk_arena_init(&bench_mv_arena, bench_mv_buf, BENCH_MV_ARENA_BYTES);
+    if (rc == RMK_OK) {
+        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, NULL, &bench_mv_arena);
+    }
+    if (rc != RMK_OK || rmk_mesh2_stats_compute(&d->mesh, &st) != RMK_OK) {
+        bench_fail("move", "demo set-up failed");
+        return;
+    }
+    v0 = (uint32_t)st.vertices;
+    vmax = v0;
+    min_q = st.min_q;
+    for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS periods */
+        uint32_t n;
+        rep.work = 0u;
+        bench_start();
+        rc = rmk_demo_move_step(d, RMK_MOVE_NO_BUDGET, &rep);
+        n = bench_stop();
+        bench_mv_instr[k] = n;
+        sum += n;
+        if (n > max) {
+            max = n;
+            max_step = (uint32_t)(k + 1u);
+        }
+        if (rc != RMK_OK) {
+            errors++;
+        }
+        work_sum += rep.work;
+        if ((uint32_t)rep.work > work_max) {
+            work_max = (uint32_t)rep.work;
+        }
+        if (rmk_mesh2_check(&d->mesh, NULL) != RMK_OK) {
+            invalid++;
+        }
+        if (rmk_mesh2_stats_compute(&d->mesh, &st) == RMK_OK) {
+            if (st.min_q < min_q) {
+                min_q = st.min_q;
+            }
+            if ((uint32_t)st.vertices > vmax) {
+                vmax = (uint32_t)st.vertices;
+            }
+        }
+    }
+    for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS counts */
+        bench_mv_sorted[k] = bench_mv_instr[k];
+    }
+    bench_mv_sort(bench_mv_sorted, BENCH_MV_STEPS);
+    bench_mv_hex(rmk_demo_move_hash(&d->mesh), hex);
+
+    bench_json_begin("move");
+    bench_json_str("case", rmk_demo_move_name(kind));
+    bench_json_u32("steps", BENCH_MV_STEPS);
+    bench_json_u32("arena_bytes", (uint32_t)bytes);
+    bench_json_u32("capacity", (uint32_t)d->max_vertices);
+    bench_json_u32("vertices_start", v0);
+    bench_json_u32("vertices_max", vmax);
+    bench_json_u32("instr_max", max);
+    bench_json_u32("instr_max_step", max_step);
+    bench_json_u32("instr_p99", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 99u));
+    bench_json_u32("instr_p50", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 50u));
+    bench_json_ratio("instr_mean", sum, BENCH_MV_STEPS);
+    bench_json_u32("instr_goal", BENCH_MV_GOAL);
+    bench_json_bool("meets_goal", max <= BENCH_MV_GOAL);
+    bench_json_u32("work_max", work_max);
+    bench_json_ratio("work_mean", work_sum, BENCH_MV_STEPS);
+    bench_json_ratio("instr_per_unit", sum, work_sum);
+    bench_json_u32("min_q_x10000", bench_mv_q(min_q));
+    bench_json_u32("invalid", invalid);
+    bench_json_u32("errors", errors);
+    bench_json_str("hash", hex);
+    bench_json_end();
+    if (invalid != 0u || errors != 0u) {
+        bench_fail("move", "an invalid mesh or a mover error (see the move line)");
+    }
+    (void)rmk_demo_move_end(d);
+}
+
+void bench_move(void)
+{
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON);
+}
