@@ -26,6 +26,7 @@
 #include "rmk_smooth.h"
 #include "rmk_remesh.h"
 #include "rmk_move.h"
+#include "rmk_bgmesh.h"
 #include "rmk_generate.h"
 
 #define RMK_VERSION_MAJOR 0
