@@ -40,7 +40,7 @@ cfg_flags_d32 := -DRMK_REAL_DOUBLE=1 -DRMK_INDEX_BITS=32
 cfg_flags_f32 := -DRMK_REAL_DOUBLE=0 -DRMK_INDEX_BITS=32
 cfg_flags_d16 := -DRMK_REAL_DOUBLE=1 -DRMK_INDEX_BITS=16
 
-.PHONY: all bench host-tests demo check check-host check-asan check-tools size stack \
+.PHONY: all bench host-tests demo check check-host check-asan check-tools bounds size stack \
         freestanding targets check-targets clean help
 
 all: $(BUILD)/host/rmk host-tests
@@ -118,6 +118,9 @@ check-asan: $(ASAN_TEST_BINS)
 check-tools: $(BUILD)/host/test_tools $(BUILD)/host/rmk
 	./$(BUILD)/host/test_tools
 
+# Every loop in kernel/ and arena/ states its bound (docs/bounds.md).
+bounds:
+	@bash scripts/check-loop-bounds.sh -q
 
 # The whole suite; scripts/check-all.sh runs each part, keeps going after a
 # failure, and sums the "N passed, N failed" lines into one total.

@@ -19,7 +19,7 @@ int rmk_bsdf_boundary_edges(const rmk_mesh2 *mesh, size_t *ne)
         mesh->nt > mesh->max_triangles) {
         return RMK_E_ARG;
     }
-    for (e = 0u; e < 3u * (size_t)mesh->nt; e++) { /* 3 nt half-edges */
+    for (e = 0u; e < 3u * (size_t)mesh->nt; e++) { /* bound: 3 nt half-edges */
         n += boundary_half_edge(mesh, e) ? 1u : 0u;
     }
     *ne = n;
@@ -119,7 +119,7 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     /* 1. Segments in ascending half-edge order; items[] holds the ids for
      *    now. Copy the start points. */
     k = 0u;
-    for (e = 0u; e < 3u * (size_t)mesh->nt; e++) { /* 3 nt half-edges */
+    for (e = 0u; e < 3u * (size_t)mesh->nt; e++) { /* bound: 3 nt half-edges */
         if (boundary_half_edge(mesh, e)) {
             rmk_index v = mesh->tri[e];
             rmk_real x;
@@ -141,7 +141,7 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     }
     /* 2. Links: the boundary half-edge after e leaves dest(e), and that is
      *    vtri[dest(e)] by the mesh invariant. */
-    for (k = 0u; k < ne; k++) { /* ne segments, each a binary search */
+    for (k = 0u; k < ne; k++) { /* bound: ne segments, each a binary search */
         rmk_index he = b.items[k];
         rmk_index wv = rmk_edge_dest(mesh, he);
         rmk_index f;
@@ -162,7 +162,7 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     b.box[2] = b.xy[0];
     b.box[1] = b.xy[1];
     b.box[3] = b.xy[1];
-    for (k = 0u; k < ne; k++) { /* ne segments */
+    for (k = 0u; k < ne; k++) { /* bound: ne segments */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
         const rmk_real *o = b.xy + 2u * (size_t)b.prev[k];
@@ -218,27 +218,27 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     b.slack = RMK_R(0.5) * longest + RMK_R(0.01) * b.cs;
     /* 5. Counting sort of the segments by the cell of their midpoint. */
     ncell = (size_t)b.nx * b.ny;
-    for (k = 0u; k <= ncell; k++) {
+    for (k = 0u; k <= ncell; k++) { /* bound: ncell + 1 <= n_cells + 1 entries */
         b.cell_start[k] = 0u;
     }
-    for (k = 0u; k < ne; k++) { /* count */
+    for (k = 0u; k < ne; k++) { /* count; bound: ne segments */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
         uint32_t ci = cell_coord(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
         uint32_t cj = cell_coord(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
         b.cell_start[(size_t)cj * b.nx + ci + 1u]++;
     }
-    for (k = 0u; k < ncell; k++) { /* prefix sums: cell_start[c] = first entry of c */
+    for (k = 0u; k < ncell; k++) { /* bound: ncell; prefix sums: cell_start[c] = first entry of c */
         b.cell_start[k + 1u] += b.cell_start[k];
     }
-    for (k = 0u; k < ne; k++) { /* place; cell_start[c] moves to the end of c */
+    for (k = 0u; k < ne; k++) { /* bound: ne; place; cell_start[c] moves to the end of c */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
         uint32_t ci = cell_coord(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
         uint32_t cj = cell_coord(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
         b.items[b.cell_start[(size_t)cj * b.nx + ci]++] = (rmk_index)k;
     }
-    for (k = ncell; k > 0u; k--) { /* shift back: cell_start[c] = start of c */
+    for (k = ncell; k > 0u; k--) { /* bound: ncell; shift back: cell_start[c] = start of c */
         b.cell_start[k] = b.cell_start[k - 1u];
     }
     b.cell_start[0] = 0u;
@@ -251,7 +251,7 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     bsdf->cs = b.cs;
     bsdf->inv_cs = b.inv_cs;
     bsdf->slack = b.slack;
-    for (k = 0u; k < 4u; k++) {
+    for (k = 0u; k < 4u; k++) { /* bound: 4 box coordinates */
         bsdf->box[k] = b.box[k];
     }
     bsdf->xy = b.xy;
@@ -274,7 +274,7 @@ static void scan_cell(const rmk_bsdf *b, const rmk_real p[2], uint32_t i, uint32
     size_t c = (size_t)j * b->nx + i;
     uint32_t s;
     hit->cells++;
-    for (s = b->cell_start[c]; s < b->cell_start[c + 1u]; s++) { /* the cell's entries */
+    for (s = b->cell_start[c]; s < b->cell_start[c + 1u]; s++) { /* bound: the cell's entries */
         rmk_index k = b->items[s];
         unsigned f;
         rmk_real d2 = rmk_geom_seg_dist2(p, b->xy + 2u * (size_t)k,
@@ -310,7 +310,7 @@ int rmk_bsdf_query(const rmk_bsdf *b, const rmk_real p[2], rmk_bsdf_hit *hit)
     ci = cell_coord(p[0], b->x0, b->inv_cs, b->nx);
     cj = cell_coord(p[1], b->y0, b->inv_cs, b->ny);
     kmax = b->nx > b->ny ? b->nx : b->ny;
-    for (k = 0u; k <= kmax; k++) { /* rings: beyond max(nx, ny) there are no cells */
+    for (k = 0u; k <= kmax; k++) { /* bound: max(nx, ny) + 1 rings, no cells beyond */
         uint32_t i;
         uint32_t j;
         uint32_t ilo;
@@ -489,8 +489,8 @@ int rmk_bsdf_flag_corners(rmk_mesh2 *mesh, rmk_real max_turn, size_t *n_corners)
     if (rmk_geom_sincos(max_turn, &s, &c) != RMK_OK) {
         return RMK_E_ARG;
     }
-    for (pass = 0u; pass < 2u; pass++) { /* 0: check and count, 1: write */
-        for (v = 0u; v < (size_t)mesh->nv; v++) { /* nv vertices */
+    for (pass = 0u; pass < 2u; pass++) { /* bound: 2 passes; 0: check and count, 1: write */
+        for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertices */
             rmk_index u;
             rmk_index w;
             uint8_t fl = mesh->vflag[v];

@@ -133,12 +133,12 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
      * At most (RMK_OPS_MAX_DEGREE + 1)^2 comparisons. */
     n_nu = p->nu + (p->open_u ? 1u : 0u);
     n_nw = p->nw + (p->open_w ? 1u : 0u);
-    for (i = 0u; i < n_nw; i++) {
+    for (i = 0u; i < n_nw; i++) { /* bound: n_nw <= RMK_OPS_MAX_DEGREE + 1 */
         rmk_index q = fan_neighbour(m, p->fan_w, p->nw, i);
         if (q == x || q == y) {
             continue;
         }
-        for (j = 0u; j < n_nu; j++) {
+        for (j = 0u; j < n_nu; j++) { /* bound: n_nu <= RMK_OPS_MAX_DEGREE + 1 */
             if (fan_neighbour(m, p->fan_u, p->nu, j) == q) {
                 return rmk_slots_result(why, RMK_WHY_LINK, RMK_E_REFUSED);
             }
@@ -146,7 +146,7 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
     }
     /* 6. Every triangle that keeps u, with u moved onto w, stays exactly
      * counter-clockwise. */
-    for (i = 0u; i < p->nu; i++) {
+    for (i = 0u; i < p->nu; i++) { /* bound: nu <= RMK_OPS_MAX_DEGREE */
         rmk_index h = p->fan_u[i];
         if (in_edge_triangles(p, h)) {
             continue;
@@ -172,7 +172,7 @@ static void apply(rmk_mesh2 *m, const collapse_plan *p)
     unsigned k;
     unsigned i;
 
-    for (k = 0u; k < p->n_tri; k++) { /* read before anything moves */
+    for (k = 0u; k < p->n_tri; k++) { /* bound: n_tri <= 2; read before anything moves */
         rmk_index eT = p->et[k];
         out_n[k] = m->adj[rmk_edge_next(eT)];
         out_p[k] = m->adj[rmk_edge_prev(eT)];
@@ -180,13 +180,13 @@ static void apply(rmk_mesh2 *m, const collapse_plan *p)
         tris[k] = rmk_edge_tri(eT);
     }
     /* Rename u to w in the triangles that stay. */
-    for (i = 0u; i < p->nu; i++) {
+    for (i = 0u; i < p->nu; i++) { /* bound: nu <= RMK_OPS_MAX_DEGREE */
         if (!in_edge_triangles(p, p->fan_u[i])) {
             m->tri[p->fan_u[i]] = p->w;
         }
     }
     /* Glue the outer twins of each removed triangle; fix the opposite vertex. */
-    for (k = 0u; k < p->n_tri; k++) {
+    for (k = 0u; k < p->n_tri; k++) { /* bound: n_tri <= 2 */
         if (out_n[k] != RMK_NONE) {
             m->adj[out_n[k]] = out_p[k];
         }
@@ -206,7 +206,7 @@ static void apply(rmk_mesh2 *m, const collapse_plan *p)
         }
     }
     m->vtri[p->w] = link;
-    for (k = 0u; k < p->n_tri; k++) {
+    for (k = 0u; k < p->n_tri; k++) { /* bound: n_tri <= 2 */
         rmk_slots_release_triangle(m, tris[k]);
     }
     rmk_slots_release_vertex(m, p->u);

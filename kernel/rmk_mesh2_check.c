@@ -43,7 +43,7 @@ static size_t fan_walk(const rmk_mesh2 *m, rmk_index v, size_t cap, bool *at_bou
     const rmk_real *pv = &m->xy[2u * (size_t)v];
     *at_boundary = false;
     *wraps = 0u;
-    do {
+    do { /* bound: cap steps (the callers pass 3 nt) */
         if (e == target) {
             *found = true;
         }
@@ -83,7 +83,7 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
     }
     ne = 3u * (size_t)m->nt;
 
-    for (v = 0u; v < (size_t)m->nv; v++) {
+    for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertices */
         if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
             dead_v++;
             continue;
@@ -94,13 +94,13 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         }
     }
 
-    for (t = 0u; t < (size_t)m->nt; t++) {
+    for (t = 0u; t < (size_t)m->nt; t++) { /* bound: nt triangles */
         const rmk_index *c = &m->tri[3u * t];
         if (c[0] == RMK_NONE) {
             dead_t++;
             continue;
         }
-        for (k = 0u; k < 3u; k++) {
+        for (k = 0u; k < 3u; k++) { /* bound: 3 corners */
             if ((size_t)c[k] >= (size_t)m->nv || !rmk_mesh2_vertex_live(m, c[k])) {
                 return report(r, RMK_MF_VERTEX_INDEX, t);
             }
@@ -115,11 +115,11 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         live_edges += 3u;
     }
 
-    for (t = 0u; t < (size_t)m->nt; t++) {
+    for (t = 0u; t < (size_t)m->nt; t++) { /* bound: nt triangles */
         if (!rmk_mesh2_triangle_live(m, (rmk_index)t)) {
             continue;
         }
-        for (k = 0u; k < 3u; k++) {
+        for (k = 0u; k < 3u; k++) { /* bound: 3 sides */
             rmk_index e = (rmk_index)(3u * t + k);
             rmk_index o = m->adj[e];
             if (o == RMK_NONE) {
@@ -137,7 +137,7 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
         }
     }
 
-    for (v = 0u; v < (size_t)m->nv; v++) {
+    for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertices, fan walks of <= 3 nt steps */
         rmk_index e;
         bool at_boundary;
         bool unused = false;
@@ -164,7 +164,7 @@ int rmk_mesh2_check(const rmk_mesh2 *m, rmk_mesh2_check_report *r)
     }
     if (fan_edges != live_edges) {
         /* Some half-edge lies in no walked fan: find the first one. */
-        for (k = 0u; k < ne; k++) {
+        for (k = 0u; k < ne; k++) { /* bound: 3 nt half-edges, each a fan walk */
             bool found = false;
             bool at_boundary;
             unsigned wraps;

@@ -76,19 +76,19 @@ static void counting_sort(const rmk_index *tri, const uint32_t *in, uint32_t *ou
 {
     size_t i;
     uint32_t sum = 0u;
-    for (i = 0u; i <= nv; i++) { /* nv + 1 iterations */
+    for (i = 0u; i <= nv; i++) { /* bound: nv + 1 iterations */
         count[i] = 0u;
     }
-    for (i = 0u; i < n; i++) {
+    for (i = 0u; i < n; i++) { /* bound: n half-edges */
         rmk_index k = by_hi ? key_hi(tri, in[i]) : key_lo(tri, in[i]);
         count[k]++;
     }
-    for (i = 0u; i <= nv; i++) { /* exclusive prefix sums */
+    for (i = 0u; i <= nv; i++) { /* bound: nv + 1; exclusive prefix sums */
         uint32_t c = count[i];
         count[i] = sum;
         sum += c;
     }
-    for (i = 0u; i < n; i++) {
+    for (i = 0u; i < n; i++) { /* bound: n half-edges */
         rmk_index k = by_hi ? key_hi(tri, in[i]) : key_lo(tri, in[i]);
         out[count[k]++] = in[i];
     }
@@ -132,7 +132,7 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
     }
 
     /* 1. Coordinates. */
-    for (i = 0u; i < nv; i++) {
+    for (i = 0u; i < nv; i++) { /* bound: nv vertices */
         rmk_real x = xy[2u * i];
         rmk_real y = xy[2u * i + 1u];
         if (!rmk_isfinite(x) || !rmk_isfinite(y)) {
@@ -145,7 +145,7 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
     }
 
     /* 2. Triangles, oriented counter-clockwise into the scratch copy. */
-    for (i = 0u; i < nt; i++) {
+    for (i = 0u; i < nt; i++) { /* bound: nt triangles */
         rmk_index a = tri[3u * i];
         rmk_index b = tri[3u * i + 1u];
         rmk_index c = tri[3u * i + 2u];
@@ -173,14 +173,14 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
         s.vbits[b] |= SV_USED;
         s.vbits[c] |= SV_USED;
     }
-    for (i = 0u; i < nv; i++) {
+    for (i = 0u; i < nv; i++) { /* bound: nv vertices */
         if ((s.vbits[i] & SV_USED) == 0u) {
             return fail(arena, mark, info, RMK_E_ISOLATED, i);
         }
     }
 
     /* 3. Sort the half-edges by (lo, hi): by hi first, then stably by lo. */
-    for (i = 0u; i < ne; i++) {
+    for (i = 0u; i < ne; i++) { /* bound: ne = 3 nt half-edges */
         s.perm_b[i] = (uint32_t)i;
     }
     counting_sort(s.tri, s.perm_b, s.perm_a, ne, s.count, nv, 1);
@@ -188,11 +188,12 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
 
     /* 4. Pair equal keys. Each half-edge is looked at once or twice. */
     i = 0u;
-    while (i < ne) {
+    while (i < ne) { /* bound: ne half-edges, i grows by run >= 1 */
         uint32_t e1 = s.perm_b[i];
         rmk_index lo = key_lo(s.tri, e1);
         rmk_index hi = key_hi(s.tri, e1);
         size_t run = 1u;
+        /* bound: 2 steps (a third equal key fails) */
         while (i + run < ne && key_lo(s.tri, s.perm_b[i + run]) == lo &&
                key_hi(s.tri, s.perm_b[i + run]) == hi) {
             run++;
@@ -215,11 +216,11 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
     }
 
     /* 5. Vertex links and degrees; count[] is reused for the degrees. */
-    for (i = 0u; i < nv; i++) {
+    for (i = 0u; i < nv; i++) { /* bound: nv vertices */
         s.count[i] = 0u;
         s.vtri[i] = RMK_NONE;
     }
-    for (i = 0u; i < ne; i++) {
+    for (i = 0u; i < ne; i++) { /* bound: ne half-edges */
         rmk_index v = s.tri[i];
         s.count[v]++;
         if (s.adj[i] == RMK_NONE) {
@@ -236,7 +237,7 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
     }
     /* A fan walk per vertex: e -> adj[prev(e)] turns counter-clockwise. It
      * must meet all count[v] half-edges leaving v; at most count[v] + 1 steps. */
-    for (i = 0u; i < nv; i++) {
+    for (i = 0u; i < nv; i++) { /* bound: nv vertices */
         rmk_index start;
         rmk_index e;
         uint32_t steps = 0u;
@@ -248,7 +249,7 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
         start = s.vtri[i];
         e = start;
         wraps = 0u;
-        do {
+        do { /* bound: count[i] + 1 steps */
             wraps += rmk_slots_corner_east(&xy[2u * i], &xy[2u * (size_t)s.tri[rmk_edge_next(e)]],
                                            &xy[2u * (size_t)s.tri[rmk_edge_prev(e)]]);
             steps++;
@@ -264,14 +265,14 @@ int rmk_mesh2_import(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_real *xy, size
     }
 
     /* 6. Everything is valid: write the mesh. */
-    for (i = 0u; i < nv; i++) {
+    for (i = 0u; i < nv; i++) { /* bound: nv vertices */
         mesh->xy[2u * i] = xy[2u * i];
         mesh->xy[2u * i + 1u] = xy[2u * i + 1u];
         mesh->h[i] = RMK_R(0.0);
         mesh->vtri[i] = s.vtri[i];
         mesh->vflag[i] = (uint8_t)(((s.vbits[i] & SV_BOUNDARY) != 0u) ? RMK_VF_BOUNDARY : 0u);
     }
-    for (i = 0u; i < ne; i++) {
+    for (i = 0u; i < ne; i++) { /* bound: ne half-edges */
         mesh->tri[i] = s.tri[i];
         mesh->adj[i] = s.adj[i];
     }

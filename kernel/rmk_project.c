@@ -28,12 +28,12 @@ static int project(const rmk_sdf *sdf, const rmk_real p[2], const rmk_project_pa
     if (!rmk_isfinite(d)) {
         return RMK_E_NONFINITE;
     }
-    while (steps < prm->max_iter && rmk_abs(d) > prm->tol) { /* at most max_iter steps */
+    while (steps < prm->max_iter && rmk_abs(d) > prm->tol) { /* bound: max_iter steps */
         rmk_real q[2];
         rmk_real g[2];
         rmk_real g2;
         unsigned axis;
-        for (axis = 0u; axis < 2u; axis++) { /* central differences in x and y */
+        for (axis = 0u; axis < 2u; axis++) { /* bound: 2; central differences in x and y */
             rmk_real hi;
             rmk_real lo;
             rmk_real fp;
@@ -122,9 +122,11 @@ int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_para
     size_t t;
     int st = RMK_OK;
     if (mesh == NULL || sdf == NULL || sdf->phi == NULL || arena == NULL || !params_ok(prm) ||
-        mesh->xy == NULL || mesh->tri == NULL || mesh->vflag == NULL ||
-        mesh->nv > mesh->max_vertices || mesh->nt > mesh->max_triangles) {
+        mesh->xy == NULL || mesh->tri == NULL || mesh->vflag == NULL) {
         return RMK_E_ARG;
+    }
+    if (mesh->nv > mesh->max_vertices || mesh->nt > mesh->max_triangles) {
+        return RMK_E_INVALID; /* counts above the capacity: a corrupt mesh, as the checker says */
     }
     if (mesh->nv == 0u) {
         return RMK_E_ARG;
@@ -144,7 +146,7 @@ int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_para
     r.evaluations = 0u;
     r.max_abs_phi = R0;
     /* 1. New positions into scratch. */
-    for (v = 0u; v < (size_t)mesh->nv && st == RMK_OK; v++) { /* nv vertices */
+    for (v = 0u; v < (size_t)mesh->nv && st == RMK_OK; v++) { /* bound: nv vertices */
         const rmk_real *p = mesh->xy + 2u * v;
         uint8_t fl = mesh->vflag[v];
         rmk_project_result res;
@@ -193,14 +195,14 @@ int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_para
         }
     }
     /* 2. No triangle with a moved corner may turn over or flatten. */
-    for (t = 0u; t < (size_t)mesh->nt && st == RMK_OK; t++) { /* nt triangles */
+    for (t = 0u; t < (size_t)mesh->nt && st == RMK_OK; t++) { /* bound: nt triangles */
         const rmk_index *c = mesh->tri + 3u * t;
         unsigned i;
         bool moved = false;
         if (c[0] == RMK_NONE) {
             continue;
         }
-        for (i = 0u; i < 3u; i++) {
+        for (i = 0u; i < 3u; i++) { /* bound: 3 corners */
             size_t w = (size_t)c[i];
             if (w >= (size_t)mesh->nv) {
                 st = RMK_E_INVALID;
@@ -217,7 +219,7 @@ int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_para
     }
     /* 3. Write. */
     if (st == RMK_OK) {
-        for (v = 0u; v < 2u * (size_t)mesh->nv; v++) {
+        for (v = 0u; v < 2u * (size_t)mesh->nv; v++) { /* bound: 2 nv coordinates */
             mesh->xy[v] = nxy[v];
         }
         if (rep != NULL) { /* member-wise: a struct assignment may become memcpy */

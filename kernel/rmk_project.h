@@ -77,7 +77,9 @@ typedef struct rmk_project_mesh_report {
  * Takes RMK_PROJECT_SCRATCH_BYTES(nv) from the arena and returns them.
  * Work: at most nv (1 + 5 max_iter) phi evaluations and nt orientation
  * tests. rep may be NULL.
- * Errors (mesh unchanged): those of rmk_project_point, RMK_E_NOMEM,
+ * Errors (mesh unchanged): those of rmk_project_point (RMK_E_ARG also for
+ * a mesh with no vertex), RMK_E_INVALID (nv or nt above the capacity, as
+ * rmk_mesh2_check calls a corrupt count; a live corner >= nv), RMK_E_NOMEM,
  * RMK_E_REFUSED (a triangle would invert or degenerate), RMK_E_RANGE. */
 int rmk_project_mesh(rmk_mesh2 *mesh, const rmk_sdf *sdf, const rmk_project_params *prm,
                      rmk_arena *arena, rmk_project_mesh_report *rep);

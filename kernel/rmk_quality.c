@@ -55,15 +55,15 @@ int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)
     stats->degenerate = 0u;
     stats->min_q = RMK_R(0.0);
     stats->mean_q = RMK_R(0.0);
-    for (k = 0u; k < RMK_QUALITY_BINS; k++) {
+    for (k = 0u; k < RMK_QUALITY_BINS; k++) { /* bound: RMK_QUALITY_BINS */
         stats->histogram[k] = 0u;
     }
-    for (v = 0u; v < (size_t)mesh->nv; v++) {
+    for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertices */
         if (rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
             stats->vertices++;
         }
     }
-    for (t = 0u; t < (size_t)mesh->nt; t++) {
+    for (t = 0u; t < (size_t)mesh->nt; t++) { /* bound: nt triangles */
         const rmk_index *c = &mesh->tri[3u * t];
         const rmk_real *p0;
         const rmk_real *p1;
@@ -85,7 +85,7 @@ int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)
         } else {
             /* counter-clockwise: a valid triangle */
         }
-        for (k = 0u; k < 3u; k++) {
+        for (k = 0u; k < 3u; k++) { /* bound: 3 sides */
             if (mesh->adj[3u * t + k] == RMK_NONE) {
                 stats->boundary_edges++;
             }

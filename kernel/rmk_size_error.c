@@ -152,7 +152,7 @@ static rmk_real se_eval(const se_ctx *c, const se_search *s, rmk_real tau,
     rmk_real kappa;
     se_sum_init(&A);
     se_sum_init(&B);
-    for (t = 0u; t < (size_t)m->nt; t++) { /* nt passes */
+    for (t = 0u; t < (size_t)m->nt; t++) { /* bound: nt triangles */
         se_logs l;
         rmk_real x;
         if (!rmk_mesh2_triangle_live(m, (rmk_index)t)) {
@@ -209,7 +209,7 @@ static rmk_size_tol_result se_find_tol(const se_ctx *c, rmk_real target, unsigne
     s.two_p = RMK_R(2.0) * c->inv_p;
     s.gamma = c->q - s.two_p;
     s.a_max = -RMK_REAL_MAX;
-    for (t = 0u; t < (size_t)m->nt; t++) {    /* nt passes: a_max */
+    for (t = 0u; t < (size_t)m->nt; t++) {    /* bound: nt triangles; a_max */
         if (rmk_mesh2_triangle_live(m, (rmk_index)t)) {
             s.a_max = rmk_max(s.a_max, rmk_log2(se_eta(c, t)));
         }
@@ -218,7 +218,7 @@ static rmk_size_tol_result se_find_tol(const se_ctx *c, rmk_real target, unsigne
     se_sum_init(&A0);
     se_sum_init(&Fmin);
     se_sum_init(&Fmax);
-    for (t = 0u; t < (size_t)m->nt; t++) {    /* nt passes */
+    for (t = 0u; t < (size_t)m->nt; t++) {    /* bound: nt triangles */
         se_logs l;
         rmk_real pq2 = c->p * c->q - RMK_R(2.0);
         rmk_real base;
@@ -337,7 +337,7 @@ static int se_validate(const se_ctx *c, size_t *where, size_t *live)
     *live = 0u;
     if (c->eta_vertex != NULL) {
         size_t v;
-        for (v = 0u; v < (size_t)m->nv; v++) { /* nv passes */
+        for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertices */
             int st;
             if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {
                 continue;
@@ -349,7 +349,7 @@ static int se_validate(const se_ctx *c, size_t *where, size_t *live)
             }
         }
     }
-    for (t = 0u; t < (size_t)m->nt; t++) {     /* nt passes */
+    for (t = 0u; t < (size_t)m->nt; t++) {     /* bound: nt triangles */
         int st;
         if (!rmk_mesh2_triangle_live(m, (rmk_index)t)) {
             continue;
@@ -463,19 +463,19 @@ static int se_run(se_ctx *c, const rmk_size_error_params *p, rmk_real *h_tri_out
     r.tol = tol;
     /* Write: triangle sizes, vertex minimum, predicted total. */
     if (h_vertex_out != NULL && p->vertex_rule == RMK_SIZE_VERTEX_MIN) {
-        for (v = 0u; v < (size_t)m->nv; v++) { /* nv passes */
+        for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertices */
             if (rmk_mesh2_vertex_live(m, (rmk_index)v)) {
                 h_vertex_out[v] = c->hmax;
             }
         }
     }
-    for (t = 0u; t < (size_t)m->nt; t++) {     /* nt passes: a_max for the predicted total */
+    for (t = 0u; t < (size_t)m->nt; t++) {     /* bound: nt; a_max for the predicted total */
         if (rmk_mesh2_triangle_live(m, (rmk_index)t)) {
             a_max = rmk_max(a_max, rmk_log2(se_eta(c, t)));
         }
     }
     se_sum_init(&pred);
-    for (t = 0u; t < (size_t)m->nt; t++) {     /* nt passes */
+    for (t = 0u; t < (size_t)m->nt; t++) {     /* bound: nt triangles */
         int kind;
         rmk_real h;
         if (!rmk_mesh2_triangle_live(m, (rmk_index)t)) {
@@ -495,14 +495,14 @@ static int se_run(se_ctx *c, const rmk_size_error_params *p, rmk_real *h_tri_out
         if (h_vertex_out != NULL && p->vertex_rule == RMK_SIZE_VERTEX_MIN) {
             const rmk_index *tri = &m->tri[3u * t];
             unsigned k;
-            for (k = 0u; k < 3u; k++) {        /* 3 corners */
+            for (k = 0u; k < 3u; k++) {        /* bound: 3 corners */
                 h_vertex_out[tri[k]] = rmk_min(h_vertex_out[tri[k]], h);
             }
         }
     }
     r.predicted = rmk_exp2(a_max + rmk_log2(se_sum_value(&pred)) / c->q);
     if (h_vertex_out != NULL && p->vertex_rule == RMK_SIZE_VERTEX_AREA_MEAN) {
-        for (v = 0u; v < (size_t)m->nv; v++) { /* nv fan walks, 3 nt steps in all */
+        for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv fan walks, 3 nt steps in all */
             int ok;
             rmk_real h;
             if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) {

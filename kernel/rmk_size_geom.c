@@ -215,7 +215,7 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
         if (m->tri[3u * t] == RMK_NONE) {
             continue;
         }
-        for (i = 0u; i < 3u; i++) {
+        for (i = 0u; i < 3u; i++) { /* bound: 3 corners */
             rmk_index c = m->tri[3u * t + i];
             rmk_index a = m->adj[3u * t + i];
             if ((size_t)c >= nv || (m->vflag[c] & RMK_VF_DELETED) != 0u ||
@@ -247,7 +247,7 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
     lmin2 = hc;
 
     /* h_in: NaN or <= 0 at a live vertex is an error; +inf means "no size yet". */
-    for (v = 0u; v < nv; v++) { /* nv vertices */
+    for (v = 0u; v < nv; v++) { /* bound: nv vertices */
         rmk_real h = h_inout[v];
         if ((m->vflag[v] & RMK_VF_DELETED) != 0u) {
             continue;
@@ -260,16 +260,16 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
     }
 
     /* Pass 1: shortest squared edge at each vertex of a live triangle. */
-    for (v = 0u; v < nv; v++) { /* nv vertices */
+    for (v = 0u; v < nv; v++) { /* bound: nv vertices */
         lmin2[v] = SG_NONE;
         hf[v] = SG_NONE;
     }
-    for (t = 0u; t < nt; t++) { /* nt triangles, 3 edges each */
+    for (t = 0u; t < nt; t++) { /* bound: nt triangles, 3 edges each */
         unsigned i;
         if (m->tri[3u * t] == RMK_NONE) {
             continue;
         }
-        for (i = 0u; i < 3u; i++) {
+        for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
             size_t a = (size_t)m->tri[3u * t + i];
             size_t b = (size_t)m->tri[3u * t + ((size_t)i + 1u) % 3u];
             rmk_real dx = m->xy[2u * b] - m->xy[2u * a];
@@ -293,7 +293,7 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
     /* 16 rounding errors of u S in the two second differences (u = EPS/2),
      * divided by eps^2: below this |Laplacian| is not told from 0. */
     noise_k = RMK_R(32.0) * RMK_REAL_EPSILON;
-    for (v = 0u; v < nv; v++) { /* nv vertices, 5 phi calls each */
+    for (v = 0u; v < nv; v++) { /* bound: nv vertices, 5 phi calls each */
         rmk_size_geom_point pt;
         rmk_real x;
         rmk_real y;
@@ -399,7 +399,7 @@ int rmk_size_geometric(const rmk_mesh2 *m, const rmk_sdf *sdf, const rmk_size_ge
     }
 
     /* Pass 4: nothing can fail from here on; write. */
-    for (v = 0u; v < nv; v++) { /* nv vertices */
+    for (v = 0u; v < nv; v++) { /* bound: nv vertices */
         rmk_real lc = hc[v];
         rmk_real lf = hf[v];
         rmk_real h = h_inout[v];

@@ -34,7 +34,7 @@ static int project(const rmk_sdf *sdf, rmk_real p[2], rmk_real len)
     rmk_real step = rmk_max(rmk_sqrt(RMK_REAL_EPSILON) * len, RMK_R(16.0) * RMK_REAL_EPSILON * scale);
     rmk_real tol = RMK_REAL_EPSILON * (len + scale);
     unsigned it;
-    for (it = 0u; it < RMK_SPLIT_PROJECT_STEPS; it++) { /* fixed bound */
+    for (it = 0u; it < RMK_SPLIT_PROJECT_STEPS; it++) { /* bound: RMK_SPLIT_PROJECT_STEPS */
         rmk_real q[2];
         rmk_real f = sdf->phi(p, sdf->ctx);
         rmk_real fxp;

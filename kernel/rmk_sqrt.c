@@ -21,7 +21,7 @@ static uint64_t root_digits(uint64_t m, unsigned s, unsigned n, int *round_up)
     uint64_t r = 0u;
     unsigned i;
     /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter: exactly n
-     * iterations, i = n-1 .. 0 */
+     * iterations (bound), i = n-1 .. 0 */
     for (i = n; i-- > 0u;) {
         /* Bits 2i+1 and 2i of M = m << s. */
         unsigned j = 2u * i;
@@ -79,7 +79,7 @@ float rmk_sqrtf_soft(float x)
     m = v.u & 0x007FFFFFu;
     if (exp_bits == 0u) {              /* subnormal: normalise, at most 23 shifts */
         e = -126 - 23;
-        while ((m & 0x00800000u) == 0u) {
+        while ((m & 0x00800000u) == 0u) { /* bound: 23 shifts (m != 0) */
             m <<= 1;
             e--;
         }
@@ -141,7 +141,7 @@ double rmk_sqrtd_soft(double x)
     m = v.u & frac_mask;
     if (exp_bits == 0u) {              /* subnormal: at most 52 shifts */
         e = -1022 - 52;
-        while ((m & implicit) == 0u) {
+        while ((m & implicit) == 0u) { /* bound: 52 shifts (m != 0) */
             m <<= 1;
             e--;
         }

@@ -245,8 +245,7 @@ static void test_bad_counts_above_capacity_are_refused_by_every_operation(rmk_te
         RMK_CHECK_INT(t, rmk_smooth_begin(&s, &bi_m, &bi_a, &sp), RMK_E_INVALID);
         RMK_CHECK_INT(t, rmk_smooth_iteration(&bi_m, &bi_a, &sp, NULL), RMK_E_INVALID);
         RMK_CHECK_INT(t, rmk_remesh_init(&r, &bi_m, &bi_a, &rp), RMK_E_INVALID);
-        /* rmk_project_mesh calls it an argument out of range */
-        RMK_CHECK_INT(t, rmk_project_mesh(&bi_m, &sdf, &pp, &bi_a, NULL), RMK_E_ARG);
+        RMK_CHECK_INT(t, rmk_project_mesh(&bi_m, &sdf, &pp, &bi_a, NULL), RMK_E_INVALID);
         RMK_CHECK_INT(t, rmk_arena_used(&bi_a), used);
         bi_m.nv = keep_nv;
         bi_m.nt = keep_nt;

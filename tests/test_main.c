@@ -23,6 +23,7 @@ void suite_smooth(rmk_test *t);
 void suite_remesh(rmk_test *t);
 void suite_faults(rmk_test *t);
 void suite_bad_inputs(rmk_test *t);
+void suite_bounds(rmk_test *t);
 void suite_move(rmk_test *t);
 void suite_bgmesh(rmk_test *t);
 
@@ -57,6 +58,7 @@ int rmk_tests_run(int quick)
     suite_remesh(&t);
     suite_faults(&t);
     suite_bad_inputs(&t);
+    suite_bounds(&t);
     suite_move(&t);
     suite_bgmesh(&t);
     rmk_test_write("checks: ");
