@@ -31,8 +31,10 @@ static void to_local(const rmk_real p[2], rmk_real ox, rmk_real oy, rmk_real c, 
     *ly = c * dy - s * dx;
 }
 
-rmk_real rmk_geom_seg_dist2(const rmk_real p[2], const rmk_real a[2], const rmk_real b[2],
-                            unsigned *feature)
+/* The body of rmk_geom_seg_dist2, inlined into the polygon and capsule
+ * loops (the call and the feature test cost about a quarter of an edge). */
+static inline rmk_real seg_dist2(const rmk_real p[2], const rmk_real a[2], const rmk_real b[2],
+                                 unsigned *feature)
 {
     rmk_real ex = b[0] - a[0];
     rmk_real ey = b[1] - a[1];
@@ -63,6 +65,12 @@ rmk_real rmk_geom_seg_dist2(const rmk_real p[2], const rmk_real a[2], const rmk_
     return dx * dx + dy * dy;
 }
 
+rmk_real rmk_geom_seg_dist2(const rmk_real p[2], const rmk_real a[2], const rmk_real b[2],
+                            unsigned *feature)
+{
+    return seg_dist2(p, a, b, feature);
+}
+
 /* Do the closed segments [a, b] and [c, d] share a point? Exact. */
 static bool on_segment(const rmk_real *a, const rmk_real *b, const rmk_real *q)
 {
@@ -88,12 +96,12 @@ static bool segments_touch(const rmk_real *a, const rmk_real *b, const rmk_real 
 static int check_points(const rmk_real *xy, size_t n)
 {
     size_t i;
-    for (i = 0u; i < n; i++) { /* n points */
+    for (i = 0u; i < n; i++) { /* bound: n points */
         if (!fin2(xy[2u * i], xy[2u * i + 1u])) {
             return RMK_E_NONFINITE;
         }
     }
-    for (i = 0u; i + 1u < n; i++) { /* n - 1 consecutive pairs */
+    for (i = 0u; i + 1u < n; i++) { /* bound: n - 1 consecutive pairs */
         if (xy[2u * i] == xy[2u * i + 2u] && xy[2u * i + 1u] == xy[2u * i + 3u]) {
             return RMK_E_DEGENERATE;
         }
@@ -120,7 +128,7 @@ static int check_polygon(const rmk_real *xy, size_t n)
         return RMK_E_DEGENERATE; /* closing edge of length 0 */
     }
     /* Adjacent edges (a, b), (b, c) overlap iff collinear and folding back. */
-    for (i = 0u; i < n; i++) { /* n vertices */
+    for (i = 0u; i < n; i++) { /* bound: n vertices */
         const rmk_real *a = xy + 2u * ((i + n - 1u) % n);
         const rmk_real *b = xy + 2u * i;
         const rmk_real *c = xy + 2u * ((i + 1u) % n);
@@ -129,9 +137,9 @@ static int check_polygon(const rmk_real *xy, size_t n)
             return RMK_E_DEGENERATE;
         }
     }
-    /* Non-adjacent edges must not share a point: n (n - 3) / 2 pairs. */
+    /* Non-adjacent edges must not share a point; bound: n (n - 3) / 2 pairs. */
     for (i = 0u; i < n; i++) {
-        for (j = i + 2u; j < n; j++) {
+        for (j = i + 2u; j < n; j++) { /* bound: n - i - 2 later edges */
             if (i == 0u && j == n - 1u) {
                 continue; /* adjacent through the closing edge */
             }
@@ -418,7 +426,7 @@ static int validate(const rmk_geom *g, size_t *bad_node)
 {
     size_t i;
     unsigned depth = 0u;
-    for (i = 0u; i < g->n; i++) { /* n nodes */
+    for (i = 0u; i < g->n; i++) { /* bound: n <= capacity nodes */
         const rmk_geom_node *nd = &g->node[i];
         int st = check_node(nd);
         if (st == RMK_OK) {
@@ -474,27 +482,52 @@ int rmk_geom_finish(rmk_geom *g, size_t *bad_node)
 /* Signed distance to the ellipse x^2/a^2 + y^2/b^2 = 1 from (x0, y0),
  * x0, y0 >= 0, a >= b > 0. The nearest point is X = P - lambda grad F / 2
  * for F = x^2/a^2 + y^2/b^2 - 1; with lambda = (w - 1) b^2 and
- * r0 = a^2 / b^2 it is X = (x0 r0 / (w + r0 - 1), y0 / w), where w > 0 is
- * the unique root of
- *     G(w) = (r0 z0 / (w + r0 - 1))^2 + (z1 / w)^2 - 1,  z = (x0/a, y0/b),
- * which decreases on w > 0. Then P - X = (w - 1) (x0 / (w + r0 - 1), y0 / w)
- * and the signed distance is (w - 1) |(x0 / (w + r0 - 1), y0 / w)|.
- * Bisection for w keeps relative precision when w is tiny (points near
- * the major axis, inside): geometric midpoints while the bracket spans
- * more than a factor 4, arithmetic ones after. */
-static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y0)
+ * r0 = a^2 / b^2 it is X = (x0 r0 / (w + c), y0 / w), c = r0 - 1, where
+ * w > 0 is the unique root of N(w) = 1 for
+ *     N(w)^2 = U(w) + V(w),  U = (r0 z0 / (w + c))^2,  V = (z1 / w)^2,
+ * z = (x0/a, y0/b); N decreases on w > 0. Then the signed distance is
+ * (w - 1) |(x0 / (w + c), y0 / w)|.
+ *
+ * Safeguarded Newton from the left. Two functions of w are increasing and
+ * concave on the relevant range and vanish at the root:
+ *   h(w)  = 1/N(w) - 1 (as More and Sorensen solve the trust-region
+ *           equation; exactly linear when one of U, V is negligible), and
+ *   hy(w) = w - z1 / sqrt(1 - U(w)), for U < 1 (exactly linear when U
+ *           is constant: w << c, flat ellipses near their tips).
+ * A Newton step on a concave increasing function from a point left of
+ * the root lands between that point and the root, so both steps are
+ * lower bounds of the root and the larger one is taken: the iterates rise
+ * monotonically, quadratically at the end, and never overshoot (but for
+ * rounding). The start is a point left of the root (see below). The
+ * bracket [lo, hi] starts as [0, hi] and shrinks with the sign of N - 1
+ * at every iterate; a step beyond hi is clamped to hi, and a step from
+ * the right of the root (rounding) that falls below lo is replaced by a
+ * bisection step (geometric midpoint while the bracket spans more than a
+ * factor 4, arithmetic after, which keeps relative precision when w is
+ * tiny: points near the major axis, inside). The iteration stops after a
+ * step below RMK_GEOM_ELLIPSE_STOP w (the error left is of the order of
+ * the square of that), when N - 1 is at the rounding level, on N = 1
+ * exactly, or when nothing changes in rmk_real. *steps (may be NULL) =
+ * iterates evaluated. */
+static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y0,
+                                 unsigned *steps)
 {
     rmk_real z0;
     rmk_real z1;
     rmk_real r0;
     rmk_real rm1;
+    rmk_real t0;
     rmk_real lo;
     rmk_real hi;
     rmk_real w;
     rmk_real u;
     rmk_real v;
     unsigned k;
-    if (y0 == R0) {
+    if (steps != NULL) {
+        *steps = 0u;
+    }
+    z1 = y0 / b;
+    if (z1 == R0) { /* on the major axis (or within an underflow of it) */
         rmk_real a2b2 = a * a - b * b;
         if (x0 * a < a2b2) { /* inside, below the evolute's cusp: nearest point off the axis */
             rmk_real xe = a * a * x0 / a2b2;
@@ -509,11 +542,15 @@ static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y
         return y0 - b;
     }
     z0 = x0 / a;
-    z1 = y0 / b;
     r0 = (a / b) * (a / b);
     rm1 = r0 - R1;
-    /* Bracket: G(lo) >= 0 (one term alone reaches 1 there), G(hi) <= 0. */
-    lo = rmk_max(z1, r0 * (z0 - R1) + R1);
+    t0 = r0 * z0;
+    /* Start: N(w) >= 1 at w = max(z1, t0 - c) (one term alone reaches 1
+     * there) and, outside, at w = 1 (N(1) = |z|). Upper end: N <= 1 at 1
+     * (inside) or at |(t0, z1)| (outside). The lower end of the bracket is
+     * only set by evaluated points: the start may be off by rounding. */
+    w = rmk_max(z1, t0 - rm1);
+    lo = R0;
     {
         rmk_real g = z0 * z0 + z1 * z1 - R1;
         if (g == R0) {
@@ -522,33 +559,81 @@ static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y
         if (g < R0) {
             hi = R1;
         } else {
-            rmk_real w0 = r0 * z0;
-            hi = rmk_sqrt(w0 * w0 + z1 * z1);
+            hi = rmk_sqrt(t0 * t0 + z1 * z1);
+            w = rmk_max(w, R1);
         }
     }
-    w = lo;
-    for (k = 0u; k < RMK_GEOM_ELLIPSE_ITERS; k++) { /* fixed bound, see header */
-        rmk_real n0;
-        rmk_real n1;
-        rmk_real gw;
-        w = (hi > RMK_R(4.0) * lo) ? rmk_sqrt(lo) * rmk_sqrt(hi) : RMK_R(0.5) * (lo + hi);
-        if (!(w > lo && w < hi)) {
-            break; /* the bracket cannot shrink in rmk_real */
-        }
-        n0 = r0 * z0 / (w + rm1);
-        n1 = z1 / w;
-        gw = (n0 * n0 + n1 * n1) - R1;
-        if (gw > R0) {
+    w = rmk_min(w, hi);
+    /* bound: RMK_GEOM_ELLIPSE_ITERS steps (measured at most 19 float / 10 double, see
+     * docs/geometry.md) */
+    for (k = 0u; k < RMK_GEOM_ELLIPSE_ITERS; k++) {
+        rmk_real iw = R1 / w;
+        rmk_real iwc = R1 / (w + rm1);
+        rmk_real uu;
+        rmk_real vv;
+        rmk_real n2;
+        rmk_real wn;
+        rmk_real dw;
+        u = t0 * iwc;
+        v = z1 * iw;
+        uu = u * u;
+        vv = v * v;
+        n2 = uu + vv;
+        if (n2 > R1) {
             lo = w;
-        } else if (gw < R0) {
+        } else if (n2 < R1) {
             hi = w;
         } else {
-            break;
+            break; /* the root, in rmk_real */
         }
+        /* Newton on h: dw = -h / h' = (N - 1) N^2 / (U / (w + c) + V / w). */
+        wn = w + (rmk_sqrt(n2) - R1) * n2 / (uu * iwc + vv * iw);
+        if (n2 > R1 && uu < R1) {
+            /* Newton on hy, with s2 = 1 - U, s = sqrt(s2):
+             * dw = (z1 - w s) s2 / (s s2 + z1 U / (w + c)). */
+            rmk_real s2 = R1 - uu;
+            rmk_real s = rmk_sqrt(s2);
+            wn = rmk_max(wn, w + (z1 - w * s) * s2 / (s * s2 + z1 * uu * iwc));
+        }
+        wn = rmk_min(wn, hi);
+        dw = wn - w;
+        if (rmk_abs(dw) <= RMK_GEOM_ELLIPSE_STOP * w ||
+            rmk_abs(n2 - R1) <= RMK_R(4.0) * RMK_REAL_EPSILON) {
+            if (wn > lo) {
+                w = wn;
+            }
+            break; /* converged */
+        }
+        if (!(wn > lo)) {
+            wn = (lo > R0 && hi > RMK_R(4.0) * lo) ? rmk_sqrt(lo) * rmk_sqrt(hi)
+                                                    : RMK_R(0.5) * (lo + hi);
+            if (!(wn > lo && wn < hi)) {
+                break; /* the bracket cannot shrink in rmk_real */
+            }
+        }
+        w = wn;
+    }
+    if (steps != NULL) {
+        *steps = (k < RMK_GEOM_ELLIPSE_ITERS) ? k + 1u : k;
     }
     u = x0 / (w + rm1);
     v = y0 / w;
     return (w - R1) * rmk_sqrt(u * u + v * v);
+}
+
+static rmk_real ellipse_local(rmk_real a, rmk_real b, rmk_real lx, rmk_real ly, unsigned *steps)
+{
+    rmk_real x = rmk_abs(lx);
+    rmk_real y = rmk_abs(ly);
+    if (a >= b) {
+        return ellipse_quadrant(a, b, x, y, steps);
+    }
+    return ellipse_quadrant(b, a, y, x, steps);
+}
+
+rmk_real rmk_geom_ellipse_dist(rmk_real a, rmk_real b, rmk_real x, rmk_real y, unsigned *steps)
+{
+    return ellipse_local(a, b, x, y, steps);
 }
 
 static rmk_real phi_ellipse(const rmk_geom_ellipse *e, const rmk_real p[2])
@@ -556,12 +641,7 @@ static rmk_real phi_ellipse(const rmk_geom_ellipse *e, const rmk_real p[2])
     rmk_real lx;
     rmk_real ly;
     to_local(p, e->cx, e->cy, e->c, e->s, &lx, &ly);
-    lx = rmk_abs(lx);
-    ly = rmk_abs(ly);
-    if (e->a >= e->b) {
-        return ellipse_quadrant(e->a, e->b, lx, ly);
-    }
-    return ellipse_quadrant(e->b, e->a, ly, lx);
+    return ellipse_local(e->a, e->b, lx, ly, NULL);
 }
 
 static rmk_real phi_box(const rmk_geom_box *b, const rmk_real p[2])
@@ -585,10 +665,10 @@ static rmk_real phi_polygon(const rmk_geom_polygon *pg, const rmk_real p[2])
     rmk_real best = RMK_REAL_MAX;
     bool inside = false;
     size_t i;
-    for (i = 0u; i < pg->n; i++) { /* n edges */
+    for (i = 0u; i < pg->n; i++) { /* bound: n edges */
         const rmk_real *a = pg->xy + 2u * i;
         const rmk_real *b = pg->xy + 2u * ((i + 1u == pg->n) ? 0u : i + 1u);
-        rmk_real d2 = rmk_geom_seg_dist2(p, a, b, NULL);
+        rmk_real d2 = seg_dist2(p, a, b, NULL);
         best = rmk_min(best, d2);
         /* Crossing number of the ray from p towards +x, half-open in y;
          * which side of the edge p is on is decided exactly. */
@@ -612,8 +692,8 @@ static rmk_real phi_capsule(const rmk_geom_capsule *c, const rmk_real p[2])
 {
     rmk_real best = RMK_REAL_MAX;
     size_t i;
-    for (i = 0u; i + 1u < c->n; i++) { /* n - 1 segments */
-        best = rmk_min(best, rmk_geom_seg_dist2(p, c->xy + 2u * i, c->xy + 2u * i + 2u, NULL));
+    for (i = 0u; i + 1u < c->n; i++) { /* bound: n - 1 segments */
+        best = rmk_min(best, seg_dist2(p, c->xy + 2u * i, c->xy + 2u * i + 2u, NULL));
     }
     return rmk_sqrt(best) - c->r;
 }
@@ -665,7 +745,7 @@ rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2])
     unsigned sp = 0u;
     size_t i;
     size_t n = g->n < g->capacity ? g->n : g->capacity;
-    for (i = 0u; i < n; i++) { /* one pass over the nodes */
+    for (i = 0u; i < n; i++) { /* bound: n <= capacity nodes, one pass */
         const rmk_geom_node *nd = &g->node[i];
         if (is_op(nd->kind)) {
             rmk_real a;
@@ -711,6 +791,179 @@ int rmk_geom_sdf(rmk_geom *g, rmk_sdf *sdf)
     return RMK_OK;
 }
 
+/* ------------------------------------------------------------ corners */
+
+/* The largest |x| + |y| of any point a primitive's parameters name
+ * (centres, vertices), plus its size: the scale of the rounding errors of
+ * phi at a point on its boundary. */
+static rmk_real node_scale(const rmk_geom_node *nd)
+{
+    rmk_real sc = R0;
+    size_t k;
+    switch (nd->kind) {
+    case RMK_GEOM_CIRCLE:
+        sc = rmk_abs(nd->u.circle.cx) + rmk_abs(nd->u.circle.cy) + nd->u.circle.r;
+        break;
+    case RMK_GEOM_ELLIPSE:
+        sc = rmk_abs(nd->u.ellipse.cx) + rmk_abs(nd->u.ellipse.cy) +
+             rmk_max(nd->u.ellipse.a, nd->u.ellipse.b);
+        break;
+    case RMK_GEOM_BOX:
+        sc = rmk_abs(nd->u.box.cx) + rmk_abs(nd->u.box.cy) + nd->u.box.hx + nd->u.box.hy;
+        break;
+    case RMK_GEOM_POLYGON:
+        for (k = 0u; k < nd->u.polygon.n; k++) { /* bound: n vertices */
+            const rmk_real *v = nd->u.polygon.xy + 2u * k;
+            sc = rmk_max(sc, rmk_abs(v[0]) + rmk_abs(v[1]));
+        }
+        break;
+    case RMK_GEOM_CAPSULE:
+        for (k = 0u; k < nd->u.capsule.n; k++) { /* bound: n points */
+            const rmk_real *v = nd->u.capsule.xy + 2u * k;
+            sc = rmk_max(sc, rmk_abs(v[0]) + rmk_abs(v[1]));
+        }
+        sc += nd->u.capsule.r;
+        break;
+    case RMK_GEOM_NACA4:
+        sc = rmk_abs(nd->u.naca4.x0) + rmk_abs(nd->u.naca4.y0) + nd->u.naca4.chord;
+        break;
+    default: /* operators */
+        break;
+    }
+    return sc;
+}
+
+/* The search state of rmk_geom_corner_fn. */
+typedef struct corner_search {
+    const rmk_geom *g;
+    rmk_real p[2];
+    rmk_real best;  /* squared distance to beat (radius^2 until one is found) */
+    rmk_real tol;   /* |phi| at most this on the boundary; < 0: not computed yet */
+    rmk_real out[2];
+    bool have;
+} corner_search;
+
+/* Is a candidate at squared distance d2 nearer than the best so far (or
+ * the first within the radius)? */
+static inline bool corner_near(const corner_search *cs, rmk_real x, rmk_real y, rmk_real *d2)
+{
+    rmk_real dx = x - cs->p[0];
+    rmk_real dy = y - cs->p[1];
+    *d2 = dx * dx + dy * dy;
+    return *d2 < cs->best || (!cs->have && *d2 <= cs->best);
+}
+
+/* Takes the near candidate (x, y) if it lies on the boundary of the whole
+ * geometry. The tolerance is computed at the first need: one pass over
+ * the nodes and polygon/capsule points. */
+static void corner_take(corner_search *cs, rmk_real x, rmk_real y, rmk_real d2)
+{
+    rmk_real c[2];
+    if (cs->tol < R0) {
+        rmk_real scale = R0;
+        size_t i;
+        for (i = 0u; i < cs->g->n; i++) { /* bound: n <= capacity nodes (and their points) */
+            scale = rmk_max(scale, node_scale(&cs->g->node[i]));
+        }
+        cs->tol = RMK_GEOM_CORNER_TOL * scale;
+    }
+    c[0] = x;
+    c[1] = y;
+    if (rmk_abs(rmk_geom_eval(cs->g, c)) <= cs->tol) {
+        cs->best = d2;
+        cs->out[0] = x;
+        cs->out[1] = y;
+        cs->have = true;
+    }
+}
+
+/* Does the polygon turn by more than RMK_GEOM_CORNER_DEG at vertex k?
+ * With e1 = b - a, e2 = c - b: cos(turn) = e1.e2 / (|e1| |e2|) below
+ * cos(threshold), decided without a root: e1.e2 <= 0 (90 degrees or
+ * more) or (e1.e2)^2 < cos^2 |e1|^2 |e2|^2. */
+static bool polygon_corner(const rmk_geom_polygon *pg, size_t k)
+{
+    const rmk_real *a = pg->xy + 2u * ((k == 0u) ? pg->n - 1u : k - 1u);
+    const rmk_real *b = pg->xy + 2u * k;
+    const rmk_real *c = pg->xy + 2u * ((k + 1u == pg->n) ? 0u : k + 1u);
+    rmk_real e1x = b[0] - a[0];
+    rmk_real e1y = b[1] - a[1];
+    rmk_real e2x = c[0] - b[0];
+    rmk_real e2y = c[1] - b[1];
+    rmk_real dot = e1x * e2x + e1y * e2y;
+    rmk_real l1 = e1x * e1x + e1y * e1y;
+    rmk_real l2 = e2x * e2x + e2y * e2y;
+    return dot <= R0 || dot * dot < RMK_GEOM_CORNER_COS2 * (l1 * l2);
+}
+
+int rmk_geom_corner_fn(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                       void *ctx)
+{
+    const rmk_geom *g = (const rmk_geom *)ctx;
+    corner_search cs;
+    size_t i;
+    size_t k;
+    rmk_real d2;
+    if (p == NULL || out == NULL || found == NULL || g == NULL || g->node == NULL ||
+        !g->ready || g->n > g->capacity) {
+        return RMK_E_ARG;
+    }
+    if (!fin2(p[0], p[1]) || !rmk_isfinite(radius)) {
+        return RMK_E_NONFINITE;
+    }
+    if (!(radius > R0)) {
+        return RMK_E_ARG;
+    }
+    cs.g = g;
+    cs.p[0] = p[0];
+    cs.p[1] = p[1];
+    cs.best = radius * radius;
+    cs.tol = -R1;
+    cs.out[0] = R0;
+    cs.out[1] = R0;
+    cs.have = false;
+    /* bound: n <= capacity nodes; at most one rmk_geom_eval per candidate */
+    for (i = 0u; i < g->n; i++) {
+        const rmk_geom_node *nd = &g->node[i];
+        if (nd->kind == RMK_GEOM_BOX) {
+            const rmk_geom_box *b = &nd->u.box;
+            for (k = 0u; k < 4u; k++) { /* bound: 4 corners, counter-clockwise from (-hx, -hy) */
+                rmk_real lx = (k == 1u || k == 2u) ? b->hx : -b->hx;
+                rmk_real ly = (k >= 2u) ? b->hy : -b->hy;
+                rmk_real x = b->cx + (b->c * lx - b->s * ly);
+                rmk_real y = b->cy + (b->s * lx + b->c * ly);
+                if (corner_near(&cs, x, y, &d2)) {
+                    corner_take(&cs, x, y, d2);
+                }
+            }
+        } else if (nd->kind == RMK_GEOM_POLYGON) {
+            const rmk_geom_polygon *pg = &nd->u.polygon;
+            for (k = 0u; k < pg->n; k++) { /* bound: n vertices */
+                rmk_real x = pg->xy[2u * k];
+                rmk_real y = pg->xy[2u * k + 1u];
+                if (corner_near(&cs, x, y, &d2) && polygon_corner(pg, k)) {
+                    corner_take(&cs, x, y, d2);
+                }
+            }
+        } else if (nd->kind == RMK_GEOM_NACA4) {
+            const rmk_geom_naca4 *a = &nd->u.naca4;
+            rmk_real x = a->x0 + a->c * a->chord;
+            rmk_real y = a->y0 + a->s * a->chord;
+            if (corner_near(&cs, x, y, &d2)) {
+                corner_take(&cs, x, y, d2);
+            }
+        } else {
+            /* circles, ellipses, capsules (round ends) and operators: no corners */
+        }
+    }
+    *found = cs.have;
+    if (cs.have) {
+        out[0] = cs.out[0];
+        out[1] = cs.out[1];
+    }
+    return RMK_OK;
+}
+
 /* ------------------------------------------------------------ bounding box */
 
 /* Box of the rotated rectangle [-hx, hx] x [-hy, hy] about its centre. */
@@ -728,7 +981,7 @@ static void points_box(const rmk_real *xy, size_t n, rmk_real grow, rmk_real box
     box[2] = xy[0];
     box[1] = xy[1];
     box[3] = xy[1];
-    for (i = 1u; i < n; i++) { /* n points */
+    for (i = 1u; i < n; i++) { /* bound: n points */
         box[0] = rmk_min(box[0], xy[2u * i]);
         box[2] = rmk_max(box[2], xy[2u * i]);
         box[1] = rmk_min(box[1], xy[2u * i + 1u]);
@@ -807,7 +1060,7 @@ int rmk_geom_bbox(const rmk_geom *g, rmk_real box[4])
     if (!g->ready || g->n > g->capacity) {
         return RMK_E_GEOM_TREE;
     }
-    for (i = 0u; i < g->n; i++) { /* one pass over the nodes */
+    for (i = 0u; i < g->n; i++) { /* bound: n <= capacity nodes, one pass */
         const rmk_geom_node *nd = &g->node[i];
         if (is_op(nd->kind)) {
             rmk_real *a;

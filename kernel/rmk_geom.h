@@ -60,20 +60,40 @@
 /* |c^2 + s^2 - 1| allowed for a rotation (c, s). */
 #define RMK_GEOM_ROT_TOL (RMK_R(64.0) * RMK_REAL_EPSILON)
 
-/* Bisection steps of the ellipse distance (fixed bound; it stops early
- * when the bracket cannot shrink further in rmk_real). */
+/* Ellipse distance: hard cap on the steps of its safeguarded Newton
+ * iteration (each step a Newton step, or a bisection step where Newton
+ * would leave the bracket). Typical points take 2-3 steps; the measured
+ * maximum is 19 (float) / 10 (double), at the evolute's cusp
+ * (docs/geometry.md). The cap is what bisection alone would need. */
 #if RMK_REAL_DOUBLE
 #define RMK_GEOM_ELLIPSE_ITERS 72u
 #else
 #define RMK_GEOM_ELLIPSE_ITERS 40u
 #endif
+/* The iteration stops after a step below this fraction of w: about
+ * sqrt(eps), since the error left after a Newton step is of the order of
+ * the square of the step (measured: the result stays within 2.6 ulp of
+ * the scale, as with a tighter stop). */
+#if RMK_REAL_DOUBLE
+#define RMK_GEOM_ELLIPSE_STOP RMK_R(1.4901161193847656e-08) /* 2^-26 */
+#else
+#define RMK_GEOM_ELLIPSE_STOP RMK_R(2.44140625e-04) /* 2^-12 */
+#endif
+
+/* Corners (rmk_geom_corner_fn): a polygon vertex is a corner where the
+ * polygon turns by more than RMK_GEOM_CORNER_DEG degrees;
+ * RMK_GEOM_CORNER_COS2 = cos^2 of that angle. A corner lies on the
+ * boundary if |phi| <= RMK_GEOM_CORNER_TOL times the geometry's scale. */
+#define RMK_GEOM_CORNER_DEG 10
+#define RMK_GEOM_CORNER_COS2 RMK_R(0.96984631039295421) /* cos^2(10 deg) = (1 + cos 20 deg) / 2 */
+#define RMK_GEOM_CORNER_TOL (RMK_R(64.0) * RMK_REAL_EPSILON)
 
 /* Largest |angle| rmk_geom_sincos accepts (radians). */
 #define RMK_GEOM_ANGLE_MAX RMK_R(1024.0)
 
 typedef enum rmk_geom_kind {
     RMK_GEOM_CIRCLE = 1,     /* |p - c| - r */
-    RMK_GEOM_ELLIPSE = 2,    /* exact signed distance (bisection, fixed count) */
+    RMK_GEOM_ELLIPSE = 2,    /* exact signed distance (safeguarded Newton, capped) */
     RMK_GEOM_BOX = 3,        /* rectangle, optionally rotated: exact */
     RMK_GEOM_POLYGON = 4,    /* simple polygon: exact distance, exact sign */
     RMK_GEOM_CAPSULE = 5,    /* distance to an open polyline minus r >= 0 */
@@ -165,15 +185,53 @@ int rmk_geom_finish(rmk_geom *g, size_t *bad_node);
 
 /* phi of a finished geometry (ctx = the rmk_geom *), matching rmk_sdf_fn.
  * Time: O(number of nodes + polygon/capsule vertices), the ellipse at most
- * RMK_GEOM_ELLIPSE_ITERS bisection steps. */
+ * RMK_GEOM_ELLIPSE_ITERS steps (typically 2-3). */
 rmk_real rmk_geom_phi(const rmk_real p[2], void *ctx);
 rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2]);
 /* phi of one primitive node (RMK_REAL_MAX for an operator). */
 rmk_real rmk_geom_node_phi(const rmk_geom_node *nd, const rmk_real p[2]);
 
+/* Signed distance from (x, y) to the ellipse (x/a)^2 + (y/b)^2 = 1 (axes
+ * along x and y, centre at the origin; a, b > 0 and x, y finite, not
+ * checked): the function RMK_GEOM_ELLIPSE nodes evaluate in their own
+ * frame. *steps (may be NULL) = iterations taken, 0 for the closed forms
+ * (a point on an axis or exactly on the ellipse), at most
+ * RMK_GEOM_ELLIPSE_ITERS. For tests and benchmarks; pure. */
+rmk_real rmk_geom_ellipse_dist(rmk_real a, rmk_real b, rmk_real x, rmk_real y, unsigned *steps);
+
 /* sdf = { rmk_geom_phi, g }. Errors: RMK_E_ARG (NULL), RMK_E_GEOM_TREE
  * (not finished). */
 int rmk_geom_sdf(rmk_geom *g, rmk_sdf *sdf);
+
+/* Corners of a geometry, for moving corner vertices (rmk_corner_fn of
+ * rmk_move.h; ctx = the finished const rmk_geom *).
+ *
+ * Candidates: the 4 corners of every box (rotated ones too), the vertices
+ * of every polygon where it turns by more than RMK_GEOM_CORNER_DEG
+ * degrees (either way), the trailing edge (x0, y0) + chord (c, s) of
+ * every airfoil. Circles, ellipses and capsules have none. A candidate
+ * counts only if it lies on the boundary of the whole description:
+ * |rmk_geom_eval(g, corner)| <= RMK_GEOM_CORNER_TOL S, where S is the
+ * largest |x| + |y| of a centre or vertex plus the size of its primitive
+ * over all nodes (so a box corner inside another shape, or cut away by a
+ * difference, is ignored). Corners made by CSG where two boundaries cross
+ * are not candidates.
+ *
+ * *found = true and out = the counting corner nearest to p within
+ * distance radius (|corner - p|^2 <= radius^2; of equally near ones, the
+ * first in node order, boxes' corners counter-clockwise from (-hx, -hy),
+ * polygon vertices in their order), else *found = false and out is
+ * untouched. Pure, no recursion, bit-identical across targets.
+ * Work: one pass over the candidates; one rmk_geom_eval for each that is
+ * within the radius and nearer than the best so far; at the first such,
+ * one pass over the nodes and polygon/capsule points for S. A caller who
+ * moves a part edits the node's numbers as for phi (see the top of this
+ * file; rmk_geom_finish or rmk_geom_validate re-checks them).
+ * Errors (nothing written): RMK_E_ARG (a NULL pointer, g not finished by
+ * rmk_geom_finish, or radius <= 0), RMK_E_NONFINITE (a coordinate of p or
+ * radius NaN or infinite). */
+int rmk_geom_corner_fn(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                       void *ctx);
 
 /* box[4] = xmin, ymin, xmax, ymax containing every point with phi <= 0:
  * primitives' boxes (exact for circle, ellipse, box, polygon, capsule; the

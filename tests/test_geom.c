@@ -6,6 +6,7 @@
 #include "fixtures.h"
 #include "rmk_geom.h"
 #include "rmk_project.h"
+#include "rmk_move.h"
 
 /* Set to 1 to print the measured errors (docs/geometry.md). */
 #ifndef TG_VERBOSE
@@ -377,6 +378,128 @@ static void test_ellipse_phi_matches_a_densely_sampled_ellipse(rmk_test *t)
     RMK_CHECK_INT(t, bad, 0);
     RMK_CHECK(t, inside > n / 10u);
     if (TG_VERBOSE) { rmk_test_puts("ellipse max err "); rmk_test_putd(worst * 1e12, 3); rmk_test_puts("e-12\n"); }
+}
+
+/* High-accuracy reference for the ellipse (first quadrant, a >= b): the
+ * root w of G(w) = (r0 z0 / (w + r0 - 1))^2 + (z1 / w)^2 - 1 by plain
+ * bisection in double until the bracket stops shrinking (G decreases on
+ * w > 0; G(0+) = +inf, G <= 0 at |(r0 z0, z1)| + 1), then the distance
+ * (w - 1) |(x / (w + r0 - 1), y / w)|. */
+static double tg_ellipse_bisect(double a, double b, double x, double y)
+{
+    double z0 = x / a, z1 = y / b, r0 = (a / b) * (a / b), c = r0 - 1.0;
+    double lo = 0.0, hi = tg_sqrt(r0 * z0 * r0 * z0 + z1 * z1) + 1.0, w = hi, u, v;
+    int k;
+    for (k = 0; k < 2200; k++) {
+        double n0, n1;
+        w = 0.5 * (lo + hi);
+        if (!(w > lo && w < hi)) {
+            break;
+        }
+        n0 = r0 * z0 / (w + c);
+        n1 = z1 / w;
+        if (n0 * n0 + n1 * n1 > 1.0) {
+            lo = w;
+        } else {
+            hi = w;
+        }
+    }
+    u = x / (w + c);
+    v = y / w;
+    return (w - 1.0) * tg_sqrt(u * u + v * v);
+}
+
+/* The Newton iteration against the bisection reference at points near
+ * the boundary (within 2%), inside and outside (up to 4x the size), for
+ * axis ratios 1, 2, 10 and 100, both orientations. Tolerance: 8 ulp of
+ * the scale max(a, b, |x|, |y|) everywhere (measured against a long double
+ * reference: at most 2.6 ulp). Also the iteration counts: mean at most 4
+ * steps, none above 16 (measured: mean 1.9-3.3, max 10). */
+static void test_ellipse_newton_matches_bisection_reference_for_axis_ratios(rmk_test *t)
+{
+    static const double ratio[4] = { 1.0, 2.0, 10.0, 100.0 };
+    rmk_rng rng;
+    unsigned r, i, n = tg_samples(t, 1500u), bad = 0u, steps_max = 0u, calls = 0u;
+    double worst = 0.0, steps_sum = 0.0;
+    rmk_rng_seed(&rng, 41u);
+    for (r = 0u; r < 8u; r++) {
+        /* a >= b for even r, a < b (the swapped frame) for odd r */
+        double big = ratio[r / 2u] * 0.75, small = 0.75;
+        rmk_real a = (rmk_real)((r & 1u) ? small : big), b = (rmk_real)((r & 1u) ? big : small);
+        double da = (double)a, db = (double)b;
+        for (i = 0u; i < n; i++) {
+            double sn, cs, f, x, y, want, got, scale;
+            unsigned steps;
+            rmk_real rx, ry;
+            tg_sincos(tg_uniform(&rng, -TG_PI, TG_PI), &sn, &cs);
+            f = (i % 3u == 0u) ? tg_uniform(&rng, 0.98, 1.02)
+                               : (i % 3u == 1u ? tg_uniform(&rng, 0.0, 1.0) : tg_uniform(&rng, 1.0, 4.0));
+            rx = (rmk_real)(da * cs * f);
+            ry = (rmk_real)(db * sn * f);
+            x = tg_abs((double)rx);
+            y = tg_abs((double)ry);
+            got = (double)rmk_geom_ellipse_dist(a, b, rx, ry, &steps);
+            if (x == 0.0 || y == 0.0) {
+                continue; /* the closed forms: test_ellipse_phi_matches_a_densely_sampled_ellipse */
+            }
+            want = da >= db ? tg_ellipse_bisect(da, db, x, y) : tg_ellipse_bisect(db, da, y, x);
+            scale = da > db ? da : db;
+            scale = x > scale ? x : scale;
+            scale = y > scale ? y : scale;
+            worst = tg_abs(got - want) / scale > worst ? tg_abs(got - want) / scale : worst;
+            bad += tg_abs(got - want) > 8.0 * (double)RMK_REAL_EPSILON * scale ? 1u : 0u;
+            steps_max = steps > steps_max ? steps : steps_max;
+            steps_sum += (double)steps;
+            calls++;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK(t, calls > 7u * n);
+    RMK_CHECK(t, steps_sum <= 4.0 * (double)calls);
+    RMK_CHECK(t, steps_max <= 16u);
+    if (TG_VERBOSE) {
+        rmk_test_puts("ellipse newton: max err ");
+        rmk_test_putd(worst / (double)RMK_REAL_EPSILON, 2);
+        rmk_test_puts(" ulp of the scale, mean steps ");
+        rmk_test_putd(steps_sum / (double)calls, 2);
+        rmk_test_puts(", max ");
+        rmk_test_putu(steps_max);
+        rmk_test_puts("\n");
+    }
+}
+
+/* The special cases keep their values: the centre (-b), points on the
+ * axes (closed forms), a circle (|p| - r), and a very flat ellipse near
+ * its tip, where the nearest point is off the axis. */
+static void test_ellipse_special_cases_keep_their_closed_forms(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned i, steps = 99u;
+    const double tol = 8.0 * (double)RMK_REAL_EPSILON;
+    rmk_rng_seed(&rng, 43u);
+    RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(2, 1, 0, 0, &steps), -1.0, 0.0);
+    RMK_CHECK_INT(t, steps, 0);
+    RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(1, 3, 0, 0, NULL), -1.0, 0.0);
+    RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(2, 1, 0, RMK_R(1.5), NULL), 0.5, 2.0 * tol);
+    RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(2, 1, RMK_R(-3.0), 0, NULL), 1.0, 4.0 * tol);
+    for (i = 0u; i < tg_samples(t, 400u); i++) {
+        rmk_real x = (rmk_real)tg_uniform(&rng, -3.0, 3.0);
+        rmk_real y = (rmk_real)tg_uniform(&rng, -3.0, 3.0);
+        double want = tg_sqrt((double)x * (double)x + (double)y * (double)y) - 1.25;
+        RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(RMK_R(1.25), RMK_R(1.25), x, y, &steps), want, 3.0 * tol);
+        RMK_CHECK(t, steps <= 2u);
+    }
+    for (i = 0u; i < tg_samples(t, 200u); i++) {
+        /* a / b = 1000: inside near the tip, and just off the axis */
+        rmk_real x = (rmk_real)tg_uniform(&rng, 990.0, 1000.0);
+        rmk_real y = (rmk_real)tg_uniform(&rng, 0.0, 0.01);
+        double want = tg_ellipse_bisect(1000.0, 1.0, (double)x, (double)y);
+        if (y == RMK_R(0.0)) {
+            continue;
+        }
+        RMK_CHECK_NEAR(t, rmk_geom_ellipse_dist(1000, 1, x, y, &steps), want, 1000.0 * tol);
+        RMK_CHECK(t, steps <= 16u);
+    }
 }
 
 /* The airfoil node is DistMesh's function; NACA0012 at chord 1 from the
@@ -755,6 +878,275 @@ static rmk_real tg_nan(const rmk_real p[2], void *ctx)
     return p[0] > RMK_R(0.5) ? z / z : p[0] - RMK_R(1.0);
 }
 
+/* ------------------------------------------------------------ corners */
+
+static uint32_t tg_hash(uint32_t h, rmk_real v)
+{
+    const unsigned char *b = (const unsigned char *)&v;
+    size_t i;
+    for (i = 0u; i < sizeof v; i++) {
+        h = (h ^ b[i]) * 16777619u;
+    }
+    return h;
+}
+
+/* The same ellipse distances on every target of one real type: a fixed
+ * set of points (independent of t->quick) for the four axis ratios. */
+static void test_ellipse_distance_bits_are_the_same_everywhere(rmk_test *t)
+{
+    static const rmk_real ratio[4] = { 1, 2, 10, 100 };
+    rmk_rng rng;
+    uint32_t h = 2166136261u;
+    unsigned r, i;
+    rmk_rng_seed(&rng, 47u);
+    for (r = 0u; r < 4u; r++) {
+        for (i = 0u; i < 64u; i++) {
+            rmk_real x = (rmk_real)(tg_uniform(&rng, -2.0, 2.0) * (double)ratio[r]);
+            rmk_real y = (rmk_real)tg_uniform(&rng, -2.0, 2.0);
+            rmk_real d = rmk_geom_ellipse_dist(ratio[r], RMK_R(1.0), x, y, NULL);
+            RMK_CHECK(t, rmk_isfinite(d));
+            h = tg_hash(h, d);
+        }
+    }
+    rmk_test_bits("geom_ellipse", h);
+}
+
+/* Calls the corner function through the rmk_corner_fn type of rmk_move.h
+ * (so its signature is checked by the compiler). */
+static int tg_corner(const rmk_geom *g, double x, double y, double radius, rmk_real out[2],
+                     bool *found)
+{
+    rmk_corner_fn fn = rmk_geom_corner_fn;
+    rmk_real p[2];
+    p[0] = (rmk_real)x;
+    p[1] = (rmk_real)y;
+    return fn(p, (rmk_real)radius, out, found, (void *)g);
+}
+
+#define TG_CTOL (16.0 * (double)RMK_REAL_EPSILON)
+
+/* A box's corners are found from points near them, none beyond the
+ * radius, the radius itself counts; moving the box moves its corners. */
+static void test_corner_fn_finds_box_corners_within_the_radius(rmk_test *t)
+{
+    static const double cx[4] = { 0.0, 2.0, 2.0, 0.0 }, cy[4] = { 0.0, 0.0, 1.0, 1.0 };
+    rmk_real out[2];
+    bool found = false;
+    unsigned k;
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 0, 0, 2, 1), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    for (k = 0u; k < 4u; k++) {
+        /* from inside and from outside, 0.1 and 0.05 away */
+        double dx = (cx[k] > 0.0 ? -0.1 : 0.1), dy = (cy[k] > 0.0 ? 0.05 : -0.05);
+        out[0] = RMK_R(7.0);
+        out[1] = RMK_R(7.0);
+        RMK_CHECK_INT(t, tg_corner(&tg_g, cx[k] + dx, cy[k] + dy, 0.3, out, &found), RMK_OK);
+        RMK_CHECK(t, found);
+        RMK_CHECK_NEAR(t, out[0], cx[k], 2.0 * TG_CTOL);
+        RMK_CHECK_NEAR(t, out[1], cy[k], 2.0 * TG_CTOL);
+    }
+    /* The middle of an edge: nearest corners 0.5 and 1 away. */
+    out[0] = RMK_R(7.0);
+    out[1] = RMK_R(7.0);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 1.0, 1.0, 0.99, out, &found), RMK_OK);
+    RMK_CHECK(t, !found);
+    RMK_CHECK(t, out[0] == RMK_R(7.0) && out[1] == RMK_R(7.0)); /* untouched */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.5, 0.5, 0.4, out, &found), RMK_OK);
+    RMK_CHECK(t, !found);
+    /* Exactly at the radius (0.25 = 2^-2: exact in rmk_real). */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.0, 1.25, 0.25, out, &found), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(2.0) && out[1] == RMK_R(1.0));
+    /* Equally near two corners: the first in node order, (0, 0) before (2, 0). */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 1.0, -0.5, 2.0, out, &found), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(0.0) && out[1] == RMK_R(0.0));
+    /* The moved box: edit the node and finish again. */
+    tg_g.node[0].u.box.cx = RMK_R(1.5);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.4, 1.1, 0.3, out, &found), RMK_OK);
+    RMK_CHECK(t, found);
+    RMK_CHECK_NEAR(t, out[0], 1.5 + 1.0, 2.0 * TG_CTOL);
+    RMK_CHECK_NEAR(t, out[1], 1.0, 2.0 * TG_CTOL);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.0, 1.0, 0.3, out, &found), RMK_OK);
+    RMK_CHECK(t, !found); /* the old place is no corner any more */
+}
+
+/* Corners of a rotated box, against the rotation done here in double. */
+static void test_corner_fn_finds_rotated_box_corners(rmk_test *t)
+{
+    static const double ux[4] = { -1, 1, 1, -1 }, uy[4] = { -1, -1, 1, 1 };
+    rmk_real out[2];
+    bool found;
+    unsigned k;
+    double c, s;
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_rotated_box(&tg_g, RMK_R(0.5), RMK_R(-0.25), 1, RMK_R(0.4),
+                                              RMK_R(0.6), RMK_R(0.8)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    c = (double)tg_g.node[0].u.box.c;
+    s = (double)tg_g.node[0].u.box.s;
+    for (k = 0u; k < 4u; k++) {
+        double lx = ux[k] * 1.0, ly = uy[k] * (double)RMK_R(0.4);
+        double x = (double)RMK_R(0.5) + c * lx - s * ly, y = (double)RMK_R(-0.25) + s * lx + c * ly;
+        found = false;
+        RMK_CHECK_INT(t, tg_corner(&tg_g, x + 0.07, y - 0.05, 0.2, out, &found), RMK_OK);
+        RMK_CHECK(t, found);
+        RMK_CHECK_NEAR(t, out[0], x, 4.0 * TG_CTOL);
+        RMK_CHECK_NEAR(t, out[1], y, 4.0 * TG_CTOL);
+    }
+    /* The centre of an edge is 0.4 from both its ends: nothing within 0.35. */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 0.5 + c * 1.0, -0.25 + s * 1.0, 0.35, out, &found), RMK_OK);
+    RMK_CHECK(t, !found);
+}
+
+/* A corner inside another shape is no corner of the union; a hole's
+ * corners are corners of the difference; a corner cut away by the
+ * difference is not. */
+static void test_corner_fn_ignores_corners_hidden_by_csg(rmk_test *t)
+{
+    rmk_real out[2];
+    bool found;
+    /* A = [0, 2] x [0, 1] union B = [1.5, 3] x [0.5, 2]: A's (2, 1) is inside B. */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 8u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 0, 0, 2, 1), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, RMK_R(1.5), RMK_R(0.5), 3, 2), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK(t, tg_phi(2.0, 1.0) < RMK_R(-0.1)); /* the premise */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.0, 1.0, 0.3, out, &found), RMK_OK);
+    RMK_CHECK(t, !found);
+    /* With a larger radius the nearest visible corner is A's (2, 0), 1
+     * away; B's (1.5, 0.5) is 0.71 away but inside A. */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.0, 1.0, 1.2, out, &found), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(2.0) && out[1] == RMK_R(0.0));
+    /* Outer [0, 4] x [0, 3] minus the hole [1, 2] x [1, 2] (corners on the
+     * boundary) minus B' = [3, 5] x [2, 4], which cuts the corner (4, 3) away. */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 8u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 0, 0, 4, 3), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 1, 1, 2, 2), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 3, 2, 5, 4), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 1.9, 1.1, 0.2, out, &found), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(2.0) && out[1] == RMK_R(1.0));
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 3.9, 2.9, 0.5, out, &found), RMK_OK);
+    RMK_CHECK(t, !found); /* (4, 3) is cut away; B''s corners (3, 2), (5, 2)... are 1+ away */
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 3.1, 2.1, 0.5, out, &found), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(3.0) && out[1] == RMK_R(2.0)); /* B''s corner is one */
+}
+
+/* Polygon vertices are corners where the turn exceeds 10 degrees, decided
+ * here by the angle between the edges (cos from a square root, against
+ * cos 10 degrees from the series); the trailing edge of an airfoil. */
+static void test_corner_fn_finds_polygon_vertices_and_the_trailing_edge(rmk_test *t)
+{
+    /* The vertex (2, 0) turns by 8.0 degrees, (4, 0.28) by 12.0, the
+     * others by 70 and 90. */
+    static const rmk_real poly[12] = { 0, 0, 2, 0, 4, RMK_R(0.28), 6, RMK_R(1.008), 6, 3, 0, 3 };
+    rmk_real out[2];
+    bool found;
+    unsigned k, corners = 0u, smooth = 0u;
+    double s10, c10;
+    tg_sincos(10.0 * TG_PI / 180.0, &s10, &c10);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, poly, 6u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    for (k = 0u; k < 6u; k++) {
+        const rmk_real *a = poly + 2u * ((k + 5u) % 6u), *b = poly + 2u * k, *c = poly + 2u * ((k + 1u) % 6u);
+        double e1x = (double)b[0] - (double)a[0], e1y = (double)b[1] - (double)a[1];
+        double e2x = (double)c[0] - (double)b[0], e2y = (double)c[1] - (double)b[1];
+        double cosang = (e1x * e2x + e1y * e2y) /
+                        (tg_sqrt(e1x * e1x + e1y * e1y) * tg_sqrt(e2x * e2x + e2y * e2y));
+        int want = cosang < c10;
+        RMK_CHECK_INT(t, tg_corner(&tg_g, (double)b[0] + 0.03, (double)b[1] - 0.04, 0.2, out, &found),
+                      RMK_OK);
+        RMK_CHECK_INT(t, found, want);
+        if (found) {
+            RMK_CHECK(t, out[0] == b[0] && out[1] == b[1]);
+        }
+        corners += want ? 1u : 0u;
+        smooth += want ? 0u : 1u;
+    }
+    RMK_CHECK_INT(t, corners, 5); /* the premise: one smooth vertex */
+    RMK_CHECK_INT(t, smooth, 1);
+    /* NACA0012 of chord 2 at (1, 1) rotated by (0.6, 0.8), in a disc: the
+     * trailing edge (1, 1) + 2 (0.6, 0.8). */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, 1, 1, 5), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tg_g, 1, 1, 2, RMK_R(0.12), RMK_R(0.6), RMK_R(0.8)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 2.3, 2.5, 0.3, out, &found), RMK_OK);
+    RMK_CHECK(t, found);
+    RMK_CHECK_NEAR(t, out[0], 1.0 + 2.0 * (double)RMK_R(0.6), 4.0 * TG_CTOL);
+    RMK_CHECK_NEAR(t, out[1], 1.0 + 2.0 * (double)RMK_R(0.8), 4.0 * TG_CTOL);
+    RMK_CHECK_INT(t, tg_corner(&tg_g, 1.0, 1.0, 0.3, out, &found), RMK_OK);
+    RMK_CHECK(t, !found); /* the round leading edge is none */
+}
+
+static void test_corner_fn_refuses_bad_arguments_and_writes_nothing(rmk_test *t)
+{
+    rmk_real out[2] = { RMK_R(7.0), RMK_R(7.0) };
+    rmk_real p[2] = { RMK_R(0.1), RMK_R(0.1) };
+    bool found = true;
+    rmk_real z = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, 0, 0, 2, 1), RMK_OK);
+    /* not finished */
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, &found, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(NULL, RMK_R(0.5), out, &found, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), NULL, &found, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, NULL, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, &found, NULL), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.0), out, &found, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(-1.0), out, &found, &tg_g), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, z / z, out, &found, &tg_g), RMK_E_NONFINITE);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(1.0) / z, out, &found, &tg_g), RMK_E_NONFINITE);
+    p[1] = z / z;
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, &found, &tg_g), RMK_E_NONFINITE);
+    p[1] = RMK_R(-1.0) / z;
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, &found, &tg_g), RMK_E_NONFINITE);
+    RMK_CHECK(t, found && out[0] == RMK_R(7.0) && out[1] == RMK_R(7.0));
+    /* and the corner is found once the arguments are right */
+    p[1] = RMK_R(0.1);
+    RMK_CHECK_INT(t, rmk_geom_corner_fn(p, RMK_R(0.5), out, &found, &tg_g), RMK_OK);
+    RMK_CHECK(t, found && out[0] == RMK_R(0.0) && out[1] == RMK_R(0.0));
+}
+
+/* The corner outputs are the same bits on every target. */
+static void test_corner_fn_bits_are_the_same_everywhere(rmk_test *t)
+{
+    static rmk_real poly[20];
+    rmk_rng rng;
+    rmk_real out[2];
+    bool found;
+    uint32_t h = 2166136261u;
+    unsigned i, nfound = 0u;
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 8u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_rotated_box(&tg_g, RMK_R(0.5), RMK_R(-0.25), 1, RMK_R(0.4),
+                                              RMK_R(0.6), RMK_R(0.8)), RMK_OK);
+    for (i = 0u; i < 20u; i++) {
+        poly[i] = (rmk_real)tg_cases_poly[i];
+    }
+    RMK_CHECK_INT(t, rmk_geom_add_polygon(&tg_g, poly, 10u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, RMK_GEOM_UNION), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    rmk_rng_seed(&rng, 53u);
+    for (i = 0u; i < 64u; i++) {
+        double x = tg_uniform(&rng, -1.0, 2.0);
+        double y = tg_uniform(&rng, -1.5, 1.5);
+        RMK_CHECK_INT(t, tg_corner(&tg_g, x, y, 0.4, out, &found), RMK_OK);
+        if (found) {
+            nfound++;
+            h = tg_hash(tg_hash(h, out[0]), out[1]);
+        }
+    }
+    RMK_CHECK(t, nfound > 8u);
+    rmk_test_bits("geom_corners", h);
+}
+
 static void test_project_point_lands_on_the_boundary_in_few_steps(rmk_test *t)
 {
     rmk_rng rng;
@@ -845,6 +1237,9 @@ void suite_geom(rmk_test *t)
     RMK_TEST_RUN(t, test_polygon_phi_matches_brute_force_distance_and_crossing_sign);
     RMK_TEST_RUN(t, test_capsule_phi_is_polyline_distance_minus_radius);
     RMK_TEST_RUN(t, test_ellipse_phi_matches_a_densely_sampled_ellipse);
+    RMK_TEST_RUN(t, test_ellipse_newton_matches_bisection_reference_for_axis_ratios);
+    RMK_TEST_RUN(t, test_ellipse_special_cases_keep_their_closed_forms);
+    RMK_TEST_RUN(t, test_ellipse_distance_bits_are_the_same_everywhere);
     RMK_TEST_RUN(t, test_naca4_is_distmesh_airfoil_function);
     RMK_TEST_RUN(t, test_csg_values_are_min_max_by_definition_and_signs_follow_sets);
     RMK_TEST_RUN(t, test_csg_naca_domain_has_the_airfoil_as_a_hole);
@@ -852,6 +1247,12 @@ void suite_geom(rmk_test *t)
     RMK_TEST_RUN(t, test_builder_rejects_each_fault_with_its_own_status);
     RMK_TEST_RUN(t, test_bbox_contains_every_cases_domain);
     RMK_TEST_RUN(t, test_sincos_is_accurate_and_periodic);
+    RMK_TEST_RUN(t, test_corner_fn_finds_box_corners_within_the_radius);
+    RMK_TEST_RUN(t, test_corner_fn_finds_rotated_box_corners);
+    RMK_TEST_RUN(t, test_corner_fn_ignores_corners_hidden_by_csg);
+    RMK_TEST_RUN(t, test_corner_fn_finds_polygon_vertices_and_the_trailing_edge);
+    RMK_TEST_RUN(t, test_corner_fn_refuses_bad_arguments_and_writes_nothing);
+    RMK_TEST_RUN(t, test_corner_fn_bits_are_the_same_everywhere);
     RMK_TEST_RUN(t, test_project_point_lands_on_the_boundary_in_few_steps);
     RMK_TEST_RUN(t, test_project_point_refuses_bad_input_and_leaves_output);
 }
