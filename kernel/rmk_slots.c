@@ -149,7 +149,19 @@ bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
     size_t k;
-    if (!rmk_slots_fan_ccw_at(m, v, q) || !slots_winds_once(m, v, v, q)) {
+    if (!rmk_slots_fan_ccw_at(m, v, q)) {
+        return false;
+    }
+    if ((m->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        /* An interior vertex whose fan stays counter-clockwise sees every
+         * edge of its link (a closed polygon) counter-clockwise, so it lies
+         * in the link's kernel and its fan winds once; each neighbour is
+         * joined to it by an interior edge, and only two triangles of the
+         * neighbour's fan change, each angle staying in (0, pi), so the
+         * neighbour's angle sum cannot change by 2 pi: its count stays. */
+        return true;
+    }
+    if (!slots_winds_once(m, v, v, q)) {
         return false;
     }
     for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */

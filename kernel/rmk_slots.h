@@ -51,8 +51,10 @@ bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
  * counter-clockwise (rmk_slots_fan_ccw_at) and the fans of v and of each
  * neighbour wind once (interior) or at most once (boundary), counted with
  * rmk_slots_corner_east: a move can fold a boundary fan, or jump far
- * enough to wrap one, while every triangle stays counter-clockwise.
- * bound: deg(v) + 2 fan walks of at most nt steps each. Reads only. */
+ * enough to wrap one, while every triangle stays counter-clockwise. For
+ * an interior v the counter-clockwise fan implies the rest (rmk_slots.c).
+ * bound: deg(v) + 2 fan walks of at most nt steps each (one for an
+ * interior v). Reads only. */
 bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
