@@ -23,12 +23,22 @@
  *      order and imported (rmk_mesh2_import validates), h = the size at
  *      each vertex;
  *   6. fixed points: each is snapped onto the nearest vertex whose snap
- *      makes no triangle of its fan clockwise or flat (exact) (the nearest
- *      boundary vertex if |phi(point)| <= 1e-2 s, else the nearest vertex),
- *      which gets RMK_VF_FIXED; a vertex already fixed is not taken twice.
- *      A snap that would make a triangle of the vertex's fan clockwise or
- *      flat (exact) is not made; then the mesh is fitted first (the
- *      lattice is too coarse there, e.g. at a thin trailing edge): up to
+ *      makes no triangle of its fan clockwise or flat (exact) and no fan
+ *      near it wind twice (rmk_slots_move_ok) (the nearest boundary vertex
+ *      if |phi(point)| <= 1e-2 s, else the nearest vertex), which gets
+ *      RMK_VF_FIXED; a vertex already fixed is not taken twice.
+ *   7. with a size function, steps 2-5 are graded instead (a lattice at the
+ *      spacing the capacity allows misses thin parts where h is small: the
+ *      NACA airfoil; measured in docs/remesh.md): the whole box lattice, with about
+ *      max_vertices / RMK_GENERATE_REFINE_COARSE points (not finer than
+ *      step 1's s), is imported uncut and refined to the size field (up to
+ *      RMK_GENERATE_REFINE_ROUNDS rounds of one density pass, Delaunay
+ *      flip sweeps and RMK_GENERATE_REFINE_SPRINGS spring iterations that
+ *      hold the lattice's outline), then cut by step 3's rule per
+ *      triangle (corners, three points per edge, centroid; geps = 1e-3
+ *      times its longest edge), fixed up by step 4 on the mesh's fans,
+ *      imported again, and step 6 runs (info->graded). A refused snap:
+ *      the mesh is fitted (the lattice is too coarse there): up to
  *      RMK_GENERATE_PREFIT_ROUNDS rounds of one density pass and
  *      RMK_GENERATE_PREFIT_SPRINGS spring iterations with the points so
  *      far fixed, retrying the snaps after each round; still refused:
@@ -42,14 +52,18 @@
  * the springs fit the boundary. For time slices call rmk_generate_start,
  * then rmk_remesh_init / rmk_remesh_step yourself.
  *
- * Memory: rmk_generate_start takes RMK_GENERATE_SCRATCH_BYTES(L, mv, mt)
- * while it runs (L = max_lattice, mv, mt the mesh capacities) and returns
- * it: 1 byte per lattice triangle (2 L), 1 index per lattice vertex, the
- * imported arrays (2 mv reals, 3 mt indices) and the import's scratch.
+ * Memory: rmk_generate_start takes at most RMK_GENERATE_SCRATCH_BYTES(L,
+ * mv, mt) while it runs (L = max_lattice, mv, mt the mesh capacities) and
+ * returns it: the largest of (a) the arrays (keep flags: max(2 L, mt)
+ * bytes; numbering: max(L, mv) indices; the import's 2 mv reals and 3 mt
+ * indices) plus the import's scratch, (b) a density pass, (c) a spring
+ * iteration; the phases never overlap.
  *
  * Errors leave the mesh unchanged except RMK_E_REFUSED for a fixed point
  * (the mesh is then the valid imported mesh with the points before it
- * fixed) and errors of rmk_remesh (the mesh valid, as the driver left it).
+ * fixed), a bad size met by the graded refinement at a new point
+ * (RMK_E_NONFINITE / RMK_E_HRANGE: the mesh is the valid refined box mesh)
+ * and errors of rmk_remesh (the mesh valid, as the driver left it).
  */
 #ifndef RMK_GENERATE_H
 #define RMK_GENERATE_H
@@ -76,13 +90,48 @@
 #define RMK_GENERATE_PREFIT_ROUNDS 12u
 #define RMK_GENERATE_PREFIT_SPRINGS 4u
 
-#define RMK_GENERATE_SCRATCH_BYTES(max_lattice, max_v, max_t) \
-    (RMK_DENSITY_BYTES((max_v), (max_t)) + RMK_SMOOTH_BYTES(max_v) + \
-     RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_lattice), 1u) + \
-     RMK_ARENA_ARRAY_BYTES((max_lattice), sizeof(rmk_index)) + \
+/* The graded start (a size function): rounds of refinement of the uncut
+ * box lattice (one density pass, Delaunay flip sweeps, spring iterations)
+ * before the cut, at most ROUNDS; FLIPS sweeps at most per round; the
+ * lattice starts with about max_vertices / COARSE vertices. */
+#ifndef RMK_GENERATE_REFINE_ROUNDS
+#define RMK_GENERATE_REFINE_ROUNDS 16u
+#endif
+#define RMK_GENERATE_REFINE_FLIPS 8u
+#ifndef RMK_GENERATE_REFINE_SPRINGS
+#define RMK_GENERATE_REFINE_SPRINGS 2u
+#endif
+#ifndef RMK_GENERATE_REFINE_COARSE
+#define RMK_GENERATE_REFINE_COARSE 4u
+#endif
+
+/* The keep flags (one per lattice triangle, then one per triangle slot
+ * of the refined mesh) and the numbering (one per lattice point, then per
+ * vertex slot). */
+#define RMK_GENERATE_MAXZ(a, b) ((size_t)(a) > (size_t)(b) ? (size_t)(a) : (size_t)(b))
+#define RMK_GENERATE_KEEP_BYTES(max_lattice, max_t) \
+    RMK_GENERATE_MAXZ(2u * (size_t)(max_lattice), (max_t))
+#define RMK_GENERATE_VMAP_COUNT(max_lattice, max_v) RMK_GENERATE_MAXZ((max_lattice), (max_v))
+
+/* The arrays of steps 2-5 (and of the graded cut): keep flags,
+ * numbering, the import's coordinates and triangles. */
+#define RMK_GENERATE_ARRAY_BYTES(max_lattice, max_v, max_t) \
+    (RMK_ARENA_ARRAY_BYTES(RMK_GENERATE_KEEP_BYTES((max_lattice), (max_t)), 1u) + \
+     RMK_ARENA_ARRAY_BYTES(RMK_GENERATE_VMAP_COUNT((max_lattice), (max_v)), sizeof(rmk_index)) + \
      RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
-     RMK_ARENA_ARRAY_BYTES(3u * (size_t)(max_t), sizeof(rmk_index)) + \
-     RMK_MESH2_IMPORT_SCRATCH_BYTES((max_v), (max_t)))
+     RMK_ARENA_ARRAY_BYTES(3u * (size_t)(max_t), sizeof(rmk_index)))
+
+/* The scratch rmk_generate_start needs: the largest of its three phases,
+ * which never overlap: (a) the arrays with the import's scratch (the
+ * lattice import, and the import of the graded cut); (b) a density pass
+ * (the graded refinement, the pre-fit); (c) a spring iteration (same).
+ * Exact when an import fills the mesh (its scratch is taken for the
+ * imported counts, here bounded by the capacities); tested against the
+ * arena's peak in tests/test_remesh.c. */
+#define RMK_GENERATE_SCRATCH_BYTES(max_lattice, max_v, max_t) \
+    RMK_GENERATE_MAXZ(RMK_GENERATE_ARRAY_BYTES((max_lattice), (max_v), (max_t)) + \
+                          RMK_MESH2_IMPORT_SCRATCH_BYTES((max_v), (max_t)), \
+                      RMK_GENERATE_MAXZ(RMK_DENSITY_BYTES((max_v), (max_t)), RMK_SMOOTH_BYTES(max_v)))
 
 typedef struct rmk_generate_params {
     const rmk_sdf *sdf;      /* the domain, required */
@@ -103,6 +152,7 @@ typedef struct rmk_generate_info {
     size_t vertices;         /* of the imported mesh */
     size_t triangles;
     size_t index;            /* RMK_E_REFUSED: the fixed point */
+    bool graded;             /* the box lattice was refined before the cut (step 7) */
 } rmk_generate_info;
 
 /* Builds the starting mesh in `mesh` (initialised by rmk_mesh2_init with

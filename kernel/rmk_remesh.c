@@ -4,6 +4,11 @@
 
 #define R0 RMK_R(0.0)
 
+/* Sweeps of vertex moves over the quad after a polish flip (flip_relax):
+ * one sweep kept 1 of 20 flips on the circle, 4 sweeps raised min q on
+ * five of the six CASES.md cases (docs/remesh.md); 10 gave the same. */
+#define RMK_REMESH_FLIP_RELAX_SWEEPS 4u
+
 enum {
     ST_ITER = 0,    /* start an iteration: density pass or not */
     ST_DENSITY = 1, /* a density pass is running */
@@ -93,6 +98,33 @@ static int repair_edge(rmk_remesh *r, rmk_index e)
     return RMK_OK;
 }
 
+/* Is the angle at c between c -> a and c -> b certainly below 90 degrees
+ * (the dot product positive by far more than its rounding error)? */
+static bool acute_at(const rmk_real *c, const rmk_real *a, const rmk_real *b)
+{
+    rmk_real ax = a[0] - c[0];
+    rmk_real ay = a[1] - c[1];
+    rmk_real bx = b[0] - c[0];
+    rmk_real by = b[1] - c[1];
+    return ax * bx + ay * by > RMK_R(1e-4) * (ax * ax + ay * ay + bx * bx + by * by);
+}
+
+/* Can the Delaunay rule not want interior edge e = (a, b) of (a, b, c) |
+ * (b, a, d)? If both angles opposite the edge are acute, their sum is
+ * below 180 degrees and d is strictly outside the circle through a, b, c,
+ * so rmk_incircle_certain cannot answer +1: the same decision as
+ * rmk_mesh2_flip_if(RMK_FLIP_DELAUNAY), from two dot products. Most edges
+ * of a near-equilateral mesh end here (the flip sweeps were a third of a
+ * large remesh). */
+static bool delaunay_kept(const rmk_mesh2 *m, rmk_index e)
+{
+    const rmk_real *a = &m->xy[2u * (size_t)rmk_edge_org(m, e)];
+    const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+    const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+    const rmk_real *d = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(m->adj[e])]];
+    return acute_at(c, a, b) && acute_at(d, a, b);
+}
+
 /* The size at the midpoint of (a, b); false for a bad size. */
 static bool bfix_size(const rmk_remesh *r, rmk_index a, rmk_index b, rmk_real *h)
 {
@@ -148,7 +180,7 @@ static void boundary_fix(rmk_remesh *r)
     rmk_real rho;
     rmk_real share;
     rmk_real acc = R0;
-    for (e = 0u; e < n; e++) { /* 3 nt half-edge slots */
+    for (e = 0u; e < n; e++) { /* bound: 3 nt half-edge slots */
         rmk_index he = (rmk_index)e;
         rmk_real q;
         if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he))) {
@@ -213,6 +245,159 @@ static void boundary_fix(rmk_remesh *r)
     }
 }
 
+/* min q and sum of q over the triangles of v's fan (at most
+ * RMK_OPS_MAX_DEGREE; a longer fan counts as q = 0). */
+static void fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsum)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        const rmk_index *c = &m->tri[3u * (size_t)rmk_edge_tri(e)];
+        rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                                     &m->xy[2u * (size_t)c[2]]);
+        *qmin = rmk_min(*qmin, q);
+        *qsum += q;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            return;
+        }
+    }
+    *qmin = R0;
+}
+
+/* The polish's dirty marks (one byte per vertex slot, taken from the
+ * arena when the polish starts, inside RMK_REMESH_BYTES: the density
+ * pass's room is free then). A vertex move or a flip is decided from the
+ * positions and the fans near it only, so one that was refused stays
+ * refused until something there changes: a vertex is tried again only if
+ * it or a neighbour moved or its fan changed since its last try
+ * (DIRTY_OPT), an edge only if a vertex of its quad changed since the start
+ * of the previous flip pass (DIRTY_FLIP_A; DIRTY_FLIP_B collects the
+ * changes for the next pass). The polish then does the same operations as
+ * full sweeps, without the tries that cannot succeed. No buffer: every
+ * test says "dirty". */
+#define DIRTY_OPT 1u
+#define DIRTY_FLIP_A 2u
+#define DIRTY_FLIP_B 4u
+#define DIRTY_FLIPS (DIRTY_FLIP_A | DIRTY_FLIP_B)
+#define DIRTY_ALL (DIRTY_OPT | DIRTY_FLIPS)
+
+static void mark(rmk_remesh *r, rmk_index v, unsigned bits)
+{
+    if (r->dirty != NULL) {
+        r->dirty[v] = (uint8_t)(r->dirty[v] | bits);
+    }
+}
+
+/* v and its neighbours (at most RMK_OPS_MAX_DEGREE + 1). */
+static void mark_star(rmk_remesh *r, rmk_index v, unsigned bits)
+{
+    const rmk_mesh2 *m = r->mesh;
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    if (r->dirty == NULL) {
+        return;
+    }
+    mark(r, v, bits);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index next = rmk_edge_turn_ccw(m, e);
+        mark(r, rmk_edge_dest(m, e), bits);
+        if (next == RMK_NONE) {
+            mark(r, m->tri[rmk_edge_prev(e)], bits); /* a boundary fan's last neighbour */
+            return;
+        }
+        if (next == e0) {
+            return;
+        }
+        e = next;
+    }
+}
+
+/* The four vertices of interior edge e's quad. */
+static void quad_of(const rmk_mesh2 *m, rmk_index e, rmk_index q4[4])
+{
+    q4[0] = m->tri[rmk_edge_prev(e)];
+    q4[1] = m->tri[rmk_edge_prev(m->adj[e])];
+    q4[2] = rmk_edge_org(m, e);
+    q4[3] = rmk_edge_dest(m, e);
+}
+
+static void mark_quad(rmk_remesh *r, rmk_index e, unsigned bits)
+{
+    rmk_index q4[4];
+    unsigned k;
+    quad_of(r->mesh, e, q4);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        mark(r, q4[k], bits);
+    }
+}
+
+static bool quad_dirty(const rmk_remesh *r, rmk_index e)
+{
+    rmk_index q4[4];
+    unsigned k;
+    if (r->dirty == NULL) {
+        return true;
+    }
+    quad_of(r->mesh, e, q4);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        if ((r->dirty[q4[k]] & DIRTY_FLIP_A) != 0u) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Is v dirty for `bit`? Clears it (v is tried now). */
+static bool dirty_take(rmk_remesh *r, rmk_index v, unsigned bit)
+{
+    bool d;
+    if (r->dirty == NULL) {
+        return true;
+    }
+    d = (r->dirty[v] & bit) != 0u;
+    r->dirty[v] = (uint8_t)(r->dirty[v] & ~bit);
+    return d;
+}
+
+/* The start of a flip pass: A = the changes since the last pass started. */
+static void dirty_next_pass(rmk_remesh *r)
+{
+    size_t v;
+    if (r->dirty == NULL) {
+        return;
+    }
+    for (v = 0u; v < (size_t)r->mesh->nv; v++) { /* bound: nv vertex slots */
+        unsigned d = r->dirty[v];
+        d = (d & DIRTY_OPT) | ((d & DIRTY_FLIP_B) != 0u ? DIRTY_FLIP_A : 0u);
+        r->dirty[v] = (uint8_t)d;
+    }
+}
+
+static void dirty_take_buffer(rmk_remesh *r)
+{
+    size_t v;
+    size_t n = (size_t)r->mesh->max_vertices;
+    r->dirty_mark = rmk_arena_mark(r->arena);
+    r->dirty = (uint8_t *)rmk_arena_alloc(r->arena, RMK_ARENA_ARRAY_BYTES(n, 1u), RMK_ARENA_ALIGN);
+    if (r->dirty == NULL) {
+        return; /* polish without marks: full sweeps */
+    }
+    for (v = 0u; v < n; v++) { /* bound: max_vertices slots */
+        r->dirty[v] = (uint8_t)DIRTY_ALL;
+    }
+}
+
+static void dirty_release(rmk_remesh *r)
+{
+    if (r->dirty != NULL) {
+        (void)rmk_arena_rollback(r->arena, r->dirty_mark);
+        r->dirty = NULL;
+    }
+}
+
 /* Polish clean-up of vertex v: an interior vertex (not fixed) with only
  * three triangles is collapsed into one of its neighbours (the three
  * triangles become one); the first of its edges whose collapse the
@@ -231,7 +416,7 @@ static bool polish_vertex(rmk_remesh *r, rmk_index v)
     }
     e0 = m->vtri[v];
     e = e0;
-    for (k = 0u; k < 4u; k++) { /* a degree-3 fan closes after 3 turns */
+    for (k = 0u; k < 4u; k++) { /* bound: 4; a degree-3 fan closes after 3 turns */
         if (n >= 3u) {
             return false; /* degree 4 or more */
         }
@@ -247,13 +432,119 @@ static bool polish_vertex(rmk_remesh *r, rmk_index v)
     if (e != e0 || n != 3u) {
         return false;
     }
-    for (k = 0u; k < 3u; k++) {
-        if (rmk_mesh2_collapse(m, fan[k], RMK_COLLAPSE_ORG, NULL, NULL) == RMK_OK) {
+    {
+        /* the three triangles become the one of v's neighbours: only if
+         * that one is no worse than the worst of them (min q never drops) */
+        rmk_real qmin = RMK_R(1.0);
+        rmk_real qsum = R0;
+        rmk_real qn;
+        fan_q(m, v, &qmin, &qsum);
+        qn = rmk_tri_quality(&m->xy[2u * (size_t)rmk_edge_dest(m, fan[0])],
+                             &m->xy[2u * (size_t)rmk_edge_dest(m, fan[1])],
+                             &m->xy[2u * (size_t)rmk_edge_dest(m, fan[2])]);
+        if (qn < qmin) {
+            return false;
+        }
+    }
+    for (k = 0u; k < 3u; k++) { /* bound: the 3 edges of the fan */
+        rmk_index kept = RMK_NONE;
+        if (rmk_mesh2_collapse(m, fan[k], RMK_COLLAPSE_ORG, &kept, NULL) == RMK_OK) {
             r->report.collapses++;
+            if (kept != RMK_NONE) {
+                mark_star(r, kept, DIRTY_ALL);
+            }
             return true;
         }
     }
     return false;
+}
+
+/* The quality of the fans of the four vertices of a flip's quad. A
+ * triangle with several of them counts once per fan: the weights do not
+ * change with the flip or the moves, so the sums before and after compare. */
+static void quad_q(const rmk_mesh2 *m, const rmk_index q4[4], rmk_real *qmin, rmk_real *qsum)
+{
+    unsigned k;
+    *qmin = RMK_R(1.0);
+    *qsum = R0;
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        fan_q(m, q4[k], qmin, qsum);
+    }
+}
+
+/* Polish: flip the interior edge e = (a -> b) of (a, b, c) | (b, a, d) to
+ * (c, d) and move c, d, a, b once each by rmk_smooth_vertex_opt; kept iff
+ * the four fans' min q rose (or stayed and their sum of q rose), else
+ * undone exactly (positions restored, the edge flipped back). A flip the
+ * quality rule refuses on the old positions can pay off once the vertices
+ * move: a boundary vertex with one or two triangles (angles near 90 degrees
+ * at best) gets one more. Returns whether it was kept. O(RMK_OPS_MAX_DEGREE)
+ * work: 4 moves, 8 fan walks, 2 flips. */
+static bool flip_relax(rmk_remesh *r, rmk_index e)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index q4[4];
+    rmk_real save[8];
+    rmk_real min0;
+    rmk_real sum0;
+    rmk_real min1;
+    rmk_real sum1;
+    unsigned k;
+    rmk_index o = m->adj[e];
+    if (o == RMK_NONE) {
+        return false;
+    }
+    quad_of(m, e, q4); /* c, d, a, b */
+    quad_q(m, q4, &min0, &sum0);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        save[2u * (size_t)k] = m->xy[2u * (size_t)q4[k]];
+        save[2u * (size_t)k + 1u] = m->xy[2u * (size_t)q4[k] + 1u];
+    }
+    if (rmk_mesh2_flip(m, e, NULL) != RMK_OK) {
+        return false;
+    }
+    for (k = 0u; k < 4u * RMK_REMESH_FLIP_RELAX_SWEEPS; k++) { /* bound: 4 vertices x SWEEPS */
+        bool moved = false;
+        (void)rmk_smooth_vertex_opt(m, r->prm.sdf, q4[k % 4u], &moved);
+    }
+    quad_q(m, q4, &min1, &sum1);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices; kept or undone, the polish looks again */
+        mark_star(r, q4[k], DIRTY_ALL);
+    }
+    if (min1 > min0 || (!(min1 < min0) && sum1 > sum0)) {
+        r->report.flips++;
+        return true;
+    }
+    /* The flipped edge at the old positions was valid (the flip was made
+     * there), so restoring them and flipping e (now d -> c) back restores
+     * the old triangles. */
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        m->xy[2u * (size_t)q4[k]] = save[2u * (size_t)k];
+        m->xy[2u * (size_t)q4[k] + 1u] = save[2u * (size_t)k + 1u];
+    }
+    (void)rmk_mesh2_flip(m, e, NULL);
+    return false;
+}
+
+/* Polish of a boundary vertex v with one or two triangles: flip_relax on
+ * the interior edges opposite v (its link), the first that is kept. */
+static bool polish_boundary(rmk_remesh *r, rmk_index v)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index e0;
+    rmk_index e1;
+    if (!rmk_mesh2_vertex_live(m, v) || (m->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        return false;
+    }
+    e0 = m->vtri[v];
+    e1 = rmk_edge_turn_ccw(m, e0);
+    if (e1 != RMK_NONE && rmk_edge_turn_ccw(m, e1) != RMK_NONE) {
+        return false; /* three triangles or more */
+    }
+    if (flip_relax(r, rmk_edge_next(e0))) {
+        return true;
+    }
+    return e1 != RMK_NONE && flip_relax(r, rmk_edge_next(e1));
 }
 
 int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
@@ -278,7 +569,7 @@ int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
     prm->fscale = RMK_SMOOTH_FSCALE;
     prm->dt = RMK_SMOOTH_DT;
     prm->halvings = RMK_SMOOTH_HALVINGS;
-    prm->polish_rounds = 8u;
+    prm->polish_rounds = RMK_REMESH_POLISH_ROUNDS;
     return RMK_OK;
 }
 
@@ -355,7 +646,7 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
         }
     }
     if (prm->size.fn == NULL) {
-        for (v = 0u; v < (size_t)mesh->nv; v++) { /* nv vertex slots */
+        for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertex slots */
             rmk_real h = mesh->h[v];
             if (!rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
                 continue;
@@ -406,6 +697,8 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.halvings = prm->halvings;
     r->prm.polish_rounds = prm->polish_rounds;
     r->polish_round = 0u;
+    r->dirty = NULL;
+    r->dirty_mark = 0u;
     r->moved_acc = RMK_REMESH_FLIP_TTOL; /* the first iteration sweeps */
     r->stall_q = RMK_R(-1.0);
     r->stop_why = RMK_REMESH_RUNNING;
@@ -462,6 +755,9 @@ static void stop_now(rmk_remesh *r)
     r->sum_q = R0;
     r->nq = 0u;
     r->stage = r->prm.polish_rounds > 0u ? ST_PTOPO : ST_PQ; /* PQ: q of the result */
+    if (r->prm.polish_rounds > 0u) {
+        dirty_take_buffer(r);
+    }
 }
 
 /* The decision after a completed spring iteration. */
@@ -592,7 +888,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->flip_cursor++;
                 used++;
                 if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
-                    e < m->adj[e]) {
+                    e < m->adj[e] &&
+                    !(r->prm.flip_rule == RMK_FLIP_DELAUNAY && delaunay_kept(m, e))) {
                     st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin,
                                            &flipped, NULL);
                     if (flipped) {
@@ -642,7 +939,9 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 rmk_index v = (rmk_index)r->flip_cursor;
                 r->flip_cursor++;
                 used++;
-                (void)polish_vertex(r, v);
+                if (!polish_vertex(r, v)) {
+                    (void)polish_boundary(r, v);
+                }
             } else {
                 r->stage = ST_PFLIP;
                 r->flip_cursor = 0u;
@@ -656,13 +955,17 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 bool flipped = false;
                 r->flip_cursor++;
                 used++;
+                if (r->flip_cursor == 1u) {
+                    dirty_next_pass(r);
+                }
                 if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
-                    e < m->adj[e]) {
+                    e < m->adj[e] && quad_dirty(r, e)) {
                     st = rmk_mesh2_flip_if(m, e, RMK_FLIP_QUALITY, r->prm.flip_margin,
                                            &flipped, NULL);
                     if (flipped) {
                         r->flips_in_pass++;
                         r->report.flips++;
+                        mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS);
                     }
                 }
             } else {
@@ -680,10 +983,12 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 bool moved = false;
                 r->flip_cursor++;
                 used++;
-                if (rmk_mesh2_vertex_live(m, v)) {
+                if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_OPT)) {
                     st = rmk_smooth_vertex_opt(m, r->prm.sdf, v, &moved);
                     if (moved) {
                         r->report.polish_moves++;
+                        mark_star(r, v, DIRTY_OPT);
+                        mark(r, v, DIRTY_FLIPS);
                     }
                 }
             } else {
@@ -719,6 +1024,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     r->report.mean_q = r->sum_q / (rmk_real)r->nq;
                 }
                 r->report.stop = r->stop_why; /* published when all is done */
+                dirty_release(r);
                 r->stage = ST_DONE;
             }
             break;
@@ -750,6 +1056,7 @@ int rmk_remesh_end(rmk_remesh *r)
         (void)rmk_density_end(&r->dens, r->arena);
         r->dens_active = false;
     }
+    dirty_release(r);
     st = rmk_smooth_end(&r->smooth, r->arena);
     r->mesh = NULL;
     return st;

@@ -49,7 +49,8 @@
  * Memory: RMK_REMESH_BYTES(max_vertices, max_triangles) bytes from the
  * arena: the spring forces (taken at init, kept until rmk_remesh_end) and
  * room for a density pass (taken at the start of each pass and returned at
- * its end). init checks that the arena has all of it. Between init and end
+ * its end; the polish takes one byte per vertex slot of that room for its
+ * dirty marks, docs/remesh.md). init checks that the arena has all of it. Between init and end
  * nothing else may allocate from this arena, and the mesh must not be
  * changed by anything but the driver.
  *
@@ -103,9 +104,24 @@
  * wants; skips a vertex next to an edge longer than LONG rho h. */
 #define RMK_REMESH_BFIX_EXCESS RMK_R(1.05)
 #define RMK_REMESH_BFIX_LONG RMK_R(1.3)
-#define RMK_REMESH_STALL_GAIN RMK_R(1e-4)
+/* Stall thresholds (docs/remesh.md, "Round 3"): a mean gain below 1e-3
+ * per 10 iterations, checked from iteration 40 (the density phase's
+ * default end) on. 1e-4 from 100 on ran the 93k-triangle remesh to the
+ * cap of 200 for a mean q gain of 0.003; starting at 20 or 30 stopped the
+ * unit square (corners fixed) at min q 0.69-0.72 instead of 0.825; a gain
+ * of 2e-3 cost square_sources its mean q bar. */
+#ifndef RMK_REMESH_STALL_GAIN
+#define RMK_REMESH_STALL_GAIN RMK_R(1e-3)
+#endif
 #define RMK_REMESH_STALL_MIN_GAIN RMK_R(1e-3)
-#define RMK_REMESH_STALL_FROM 100u
+#ifndef RMK_REMESH_STALL_FROM
+#define RMK_REMESH_STALL_FROM 40u
+#endif
+
+/* Default polish rounds (rmk_remesh_params.polish_rounds). */
+#ifndef RMK_REMESH_POLISH_ROUNDS
+#define RMK_REMESH_POLISH_ROUNDS 8u
+#endif
 
 /* Bytes the driver needs from the arena (see above). f16: 8 B per vertex
  * slot (forces) + 1 B per vertex slot + 4 B per triangle slot (density). */
@@ -135,8 +151,10 @@ typedef struct rmk_remesh_params {
     rmk_real q_mean_goal;     /* 0 = no goal */
     rmk_real fscale, dt;      /* springs: 1.2, 0.2 */
     unsigned halvings;        /* rmk_smooth_params.halvings: 4 */
-    unsigned polish_rounds;   /* polish after the stop: rounds of (degree clean-up,
-                                 quality flips, quality-guarded vertex moves); 8 */
+    unsigned polish_rounds;   /* polish after the stop: rounds of (degree clean-up and
+                                 flip-and-relax at boundary vertices with one or two
+                                 triangles, quality flips, quality-guarded vertex
+                                 moves); 8 */
 } rmk_remesh_params;
 
 typedef struct rmk_remesh_report {
@@ -172,6 +190,8 @@ typedef struct rmk_remesh {
     unsigned flip_pass;
     size_t flips_in_pass;
     unsigned polish_round;
+    uint8_t *dirty;           /* polish: [max_vertices] marks, or NULL (rmk_remesh.c) */
+    size_t dirty_mark;        /* the arena's level before them */
     rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
     rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */
     rmk_real stall_min;       /* min q at the last stall check */

@@ -9,6 +9,8 @@
 #include "rmk_generate.h"
 #include "rmk_geom.h"
 #include "rmk_bsdf.h"
+#include "rmk_predicates.h"
+#include "rmk_math.h"
 
 static rmk_arena tr_arena;
 static rmk_mesh2 tr_mesh;
@@ -386,6 +388,153 @@ static void test_memory_stays_within_the_bar(rmk_test *t)
     RMK_CHECK(t, total > 0u);
 }
 
+/* The scratch of a lattice start is what RMK_GENERATE_SCRATCH_BYTES's
+ * phase (a) says for the counts imported, and never above the macro. */
+static void test_generation_scratch_is_the_documented_bound(rmk_test *t)
+{
+    rmk_sdf sdf;
+    rmk_generate_params gp;
+    rmk_generate_info gi;
+    size_t base;
+    size_t need;
+    const size_t mv = 200u;
+    const size_t mt = 400u;
+    if (!RMK_CHECK_INT(t, tr_circle(&sdf), RMK_OK)) {
+        return;
+    }
+    tr_fresh_arena();
+    RMK_CHECK_INT(t, rmk_mesh2_init(&tr_mesh, &tr_arena, mv, mt), RMK_OK);
+    tr_disc_params(&gp, &sdf, RMK_R(0.2));
+    base = rmk_arena_used(&tr_arena);
+    if (!RMK_CHECK_INT(t, rmk_generate_start(&tr_mesh, &tr_arena, &gp, &gi), RMK_OK)) {
+        return;
+    }
+    need = rmk_arena_peak(&tr_arena) - base;
+    RMK_CHECK(t, !gi.graded);
+    RMK_CHECK_INT(t, need, RMK_GENERATE_ARRAY_BYTES(4u * mv, mv, mt) +
+                               RMK_MESH2_IMPORT_SCRATCH_BYTES(gi.vertices, gi.triangles));
+    RMK_CHECK(t, need <= RMK_GENERATE_SCRATCH_BYTES(4u * mv, mv, mt));
+    RMK_CHECK_INT(t, rmk_arena_used(&tr_arena), base);
+}
+
+/* The NACA case of CASES.md at half its size: a thin hole that a lattice
+ * at the capacity's spacing misses. h grows from the leading and the
+ * trailing edge. */
+static rmk_real tr_naca_h(const rmk_real p[2], void *ctx)
+{
+    rmk_real dx = p[0] - RMK_R(1.0);
+    rmk_real a = RMK_R(0.02) + RMK_R(0.3) * rmk_sqrt(p[0] * p[0] + p[1] * p[1]);
+    rmk_real b = RMK_R(0.05) + RMK_R(0.3) * rmk_sqrt(dx * dx + p[1] * p[1]);
+    (void)ctx;
+    return rmk_min(rmk_min(a, b), RMK_R(0.4));
+}
+
+/* Do boundary edges (a, b) and (c, d) with four distinct ends cross? */
+static bool tr_cross(const rmk_mesh2 *m, rmk_index a, rmk_index b, rmk_index c, rmk_index d)
+{
+    const rmk_real *pa = &m->xy[2u * (size_t)a];
+    const rmk_real *pb = &m->xy[2u * (size_t)b];
+    const rmk_real *pc = &m->xy[2u * (size_t)c];
+    const rmk_real *pd = &m->xy[2u * (size_t)d];
+    if (a == c || a == d || b == c || b == d) {
+        return false;
+    }
+    return rmk_orient2d(pa, pb, pc) * rmk_orient2d(pa, pb, pd) < 0 &&
+           rmk_orient2d(pc, pd, pa) * rmk_orient2d(pc, pd, pb) < 0;
+}
+
+static void test_graded_start_resolves_a_thin_hole(rmk_test *t)
+{
+    rmk_real fixed[24];
+    rmk_real fx = RMK_R(1.0);
+    rmk_real step = RMK_R(1.0);
+    unsigned k;
+    rmk_sdf sdf;
+    rmk_generate_params gp;
+    rmk_generate_info gi;
+    rmk_remesh_params rp;
+    rmk_remesh_report rr;
+    tr_measure ms;
+    size_t e;
+    size_t f;
+    size_t crossings = 0u;
+    size_t on_foil = 0u;
+    /* DistMesh's (tools/cases.c): leading and trailing edge, five points on
+     * each side of the thin trailing edge */
+    fixed[0] = RMK_R(0.0);
+    fixed[1] = RMK_R(0.0);
+    fixed[2] = RMK_R(1.0);
+    fixed[3] = RMK_R(0.0);
+    for (k = 0u; k < 5u; k++) {
+        rmk_real fy;
+        fx -= RMK_R(0.04) * step;
+        step *= RMK_R(1.3);
+        fy = RMK_R(0.6) * (RMK_R(0.2969) * rmk_sqrt(fx) +
+                           fx * (RMK_R(-0.1260) +
+                                 fx * (RMK_R(-0.3516) + fx * (RMK_R(0.2843) + fx * RMK_R(-0.1036)))));
+        fixed[4u + 4u * k] = fx;
+        fixed[5u + 4u * k] = fy;
+        fixed[6u + 4u * k] = fx;
+        fixed[7u + 4u * k] = -fy;
+    }
+    RMK_CHECK_INT(t, rmk_geom_init(&tr_g, tr_nodes, 4u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_circle(&tr_g, RMK_R(0.5), RMK_R(0.0), RMK_R(2.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_naca4(&tr_g, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0), RMK_R(0.12),
+                                        RMK_R(1.0), RMK_R(0.0)),
+                  RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_op(&tr_g, RMK_GEOM_DIFFERENCE), RMK_OK);
+    if (!RMK_CHECK_INT(t, rmk_geom_finish(&tr_g, NULL), RMK_OK)) {
+        return;
+    }
+    rmk_geom_sdf(&tr_g, &sdf);
+    tr_fresh_arena();
+    RMK_CHECK_INT(t, rmk_mesh2_init(&tr_mesh, &tr_arena, 800u, 1600u), RMK_OK);
+    gp.sdf = &sdf;
+    gp.box[0] = RMK_R(-1.5);
+    gp.box[1] = RMK_R(-2.0);
+    gp.box[2] = RMK_R(2.5);
+    gp.box[3] = RMK_R(2.0);
+    gp.size.fn = tr_naca_h;
+    gp.size.ctx = NULL;
+    gp.h0 = RMK_R(0.0);
+    gp.fixed = fixed;
+    gp.n_fixed = 12u;
+    gp.max_lattice = 0u;
+    rmk_remesh_defaults(&rp, &sdf);
+    if (!RMK_CHECK_INT(t, rmk_generate(&tr_mesh, &tr_arena, &gp, &rp, &gi, &rr), RMK_OK)) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tr_mesh, NULL), RMK_OK);
+    tr_measure_mesh(&tr_mesh, &sdf, &ms);
+    tr_print(gi.graded ? "naca, graded start" : "naca, lattice start", &rr, &ms);
+    /* every fan turns once (the checker), and the boundary loops are simple */
+    for (e = 0u; e < 3u * (size_t)tr_mesh.nt; e++) {
+        rmk_index he = (rmk_index)e;
+        const rmk_real *p;
+        if (!rmk_mesh2_triangle_live(&tr_mesh, rmk_edge_tri(he)) || tr_mesh.adj[he] != RMK_NONE) {
+            continue;
+        }
+        p = &tr_mesh.xy[2u * (size_t)tr_mesh.tri[he]];
+        on_foil += (p[0] * p[0] + p[1] * p[1] < RMK_R(2.0)) ? 1u : 0u;
+        for (f = e + 1u; f < 3u * (size_t)tr_mesh.nt; f++) {
+            rmk_index hf = (rmk_index)f;
+            if (rmk_mesh2_triangle_live(&tr_mesh, rmk_edge_tri(hf)) &&
+                tr_mesh.adj[hf] == RMK_NONE &&
+                tr_cross(&tr_mesh, tr_mesh.tri[he], rmk_edge_dest(&tr_mesh, he),
+                         tr_mesh.tri[hf], rmk_edge_dest(&tr_mesh, hf))) {
+                crossings++;
+            }
+        }
+    }
+    RMK_CHECK(t, gi.graded);
+    RMK_CHECK_INT(t, crossings, 0u);
+    /* the airfoil's perimeter is about 2 at h 0.02 .. 0.35: well resolved */
+    RMK_CHECK(t, on_foil >= 20u);
+    RMK_CHECK(t, ms.max_phi <= 1e-3);
+    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.6));
+    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.94));
+}
+
 static void test_bad_input_is_refused_and_takes_nothing(rmk_test *t)
 {
     rmk_sdf sdf;
@@ -443,5 +592,7 @@ void suite_remesh(rmk_test *t)
     RMK_TEST_RUN(t, test_remesh_square_with_a_size_jump_stays_valid_and_good);
     RMK_TEST_RUN(t, test_fixed_points_become_fixed_vertices_that_stay);
     RMK_TEST_RUN(t, test_memory_stays_within_the_bar);
+    RMK_TEST_RUN(t, test_generation_scratch_is_the_documented_bound);
+    RMK_TEST_RUN(t, test_graded_start_resolves_a_thin_hole);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_takes_nothing);
 }

@@ -102,6 +102,89 @@ static int drive(rmk_remesh *r, rmk_remesh_report *rep, int quiet, FILE *err, do
     }
 }
 
+/* A far-field shortcut for an expensive domain (the mesh's own boundary,
+ * rmk_bsdf: a query far inside scans every segment within its distance).
+ * The box is cut into cells of side cs; the first query in a cell asks the
+ * exact phi at its centre c once; if |phi(c)| > FAR_CELLS * cs, every point
+ * of the cell is at distance > |phi(c)| - cs/sqrt(2) > 0 with the same
+ * sign (phi is 1-Lipschitz), and the cell answers phi(c) moved by cs/sqrt(2)
+ * towards 0: the right sign, a bound on the distance. Elsewhere (near the
+ * boundary, where projections and their gradients are taken) and outside
+ * the box the exact phi is returned. The answer depends on p only, not on
+ * the order of the queries. The kernel asks phi far from the boundary only
+ * for its sign (an interior vertex stays inside). */
+#define FAR_CELLS 3.0
+typedef struct far_sdf {
+    rmk_sdf exact;
+    double x0, y0, cs;
+    size_t nx, ny;
+    double *cell; /* [nx ny]: NAN = not asked yet, 0 = near, else the bound */
+} far_sdf;
+
+static rmk_real far_phi(const rmk_real p[2], void *ctx)
+{
+    far_sdf *f = (far_sdf *)ctx;
+    double fx = ((double)p[0] - f->x0) / f->cs, fy = ((double)p[1] - f->y0) / f->cs;
+    size_t i, j, k;
+    double v;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < (double)f->nx && fy < (double)f->ny)) return f->exact.phi(p, f->exact.ctx);
+    i = (size_t)fx;
+    j = (size_t)fy;
+    k = j * f->nx + i;
+    v = f->cell[k];
+    if (isnan(v)) {
+        rmk_real c[2];
+        double d, hd = f->cs * 0.70710678118654752;
+        c[0] = (rmk_real)(f->x0 + ((double)i + 0.5) * f->cs);
+        c[1] = (rmk_real)(f->y0 + ((double)j + 0.5) * f->cs);
+        d = (double)f->exact.phi(c, f->exact.ctx);
+        v = fabs(d) > FAR_CELLS * f->cs ? (d > 0.0 ? d - hd : d + hd) : 0.0;
+        f->cell[k] = v;
+    }
+    return v != 0.0 ? (rmk_real)v : f->exact.phi(p, f->exact.ctx);
+}
+
+/* Cells over the mesh's box (one cell of margin), side about the mean
+ * boundary edge, at most 512 per side. Returns -1 without memory. */
+static int far_init(far_sdf *f, const rmk_sdf *exact, const rmk_mesh2 *m, size_t nbe)
+{
+    double b[4], per = 0.0, cs;
+    size_t v, e, n;
+    f->exact = *exact;
+    f->cell = NULL;
+    b[0] = b[2] = (double)m->xy[0];
+    b[1] = b[3] = (double)m->xy[1];
+    for (v = 0; v < m->nv; v++) {
+        double x = (double)m->xy[2 * v], y = (double)m->xy[2 * v + 1];
+        if (!rmk_mesh2_vertex_live(m, (rmk_index)v)) continue;
+        if (x < b[0]) b[0] = x;
+        if (x > b[2]) b[2] = x;
+        if (y < b[1]) b[1] = y;
+        if (y > b[3]) b[3] = y;
+    }
+    for (e = 0; e < 3u * (size_t)m->nt; e++) {
+        const rmk_real *a, *c;
+        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri((rmk_index)e)) || m->adj[e] != RMK_NONE) continue;
+        a = &m->xy[2 * (size_t)m->tri[e]];
+        c = &m->xy[2 * (size_t)m->tri[rmk_edge_next((rmk_index)e)]];
+        per += hypot((double)(c[0] - a[0]), (double)(c[1] - a[1]));
+    }
+    cs = nbe > 0 ? per / (double)nbe : 0.0;
+    if ((b[2] - b[0]) / 512.0 > cs) cs = (b[2] - b[0]) / 512.0;
+    if ((b[3] - b[1]) / 512.0 > cs) cs = (b[3] - b[1]) / 512.0;
+    if (!(cs > 0.0)) return -1;
+    f->cs = cs;
+    f->x0 = b[0] - cs;
+    f->y0 = b[1] - cs;
+    f->nx = (size_t)((b[2] - b[0]) / cs) + 3;
+    f->ny = (size_t)((b[3] - b[1]) / cs) + 3;
+    n = f->nx * f->ny;
+    f->cell = malloc(n * sizeof *f->cell);
+    if (f->cell == NULL) return -1;
+    for (v = 0; v < n; v++) f->cell[v] = NAN;
+    return 0;
+}
+
 static void print_summary(FILE *out, const char *command, const char *name, const rmk_mesh2 *m,
                           const rmk_remesh_report *rep, double lh, double secs, size_t arena_peak,
                           const tool_case *c)
@@ -261,12 +344,14 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
     tool_kmesh k;
     size_t v, t, removed, max_v, max_t, ne, cells, corners;
     rmk_bsdf bsdf;
-    rmk_sdf sdf;
+    rmk_sdf sdf, exact_sdf;
+    far_sdf far;
     rmk_remesh_params rp;
     rmk_remesh r;
     rmk_remesh_report rep;
     rmk_real *h0 = NULL;
     (void)prog;
+    far.cell = NULL;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i];
         int nx = i + 1 < argc;
@@ -332,12 +417,18 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
     }
     if ((st = rmk_bsdf_boundary_edges(&k.mesh, &ne)) == RMK_OK &&
         (st = rmk_bsdf_build(&bsdf, &k.mesh, &k.arena, ne < 64 ? 64 : ne)) == RMK_OK &&
-        (st = rmk_bsdf_sdf(&bsdf, &sdf)) == RMK_OK)
+        (st = rmk_bsdf_sdf(&bsdf, &exact_sdf)) == RMK_OK)
         st = rmk_bsdf_flag_corners(&k.mesh, (rmk_real)0.5235987755982988, &corners);
     if (st != RMK_OK) {
         fprintf(err, "rmk: %s: boundary distance failed: %s\n", in, rmk_status_str(st));
         goto done_k;
     }
+    if (far_init(&far, &exact_sdf, &k.mesh, ne) != 0) {
+        fprintf(err, "rmk: out of memory\n");
+        goto done_k;
+    }
+    sdf.phi = far_phi;
+    sdf.ctx = &far;
     rmk_remesh_defaults(&rp, &sdf);
     rp.size.fn = NULL; /* the vertex sizes mesh->h */
     if (max_iter >= 1.0) rp.max_iter = (size_t)max_iter;
@@ -360,6 +451,7 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
 done_k:
     tool_kmesh_free(&k);
 done:
+    free(far.cell);
     free(h0);
     meshio_free(&m);
     return ret;
