@@ -29,13 +29,18 @@ const char rmk_usage_mesh[] =
 
 const char rmk_usage_remesh[] =
     "usage: rmk remesh IN [--field NAME | --sol FILE] [-g G | --hgrad R | --no-limit]\n"
-    "                  [--max-iter N] [--quiet] -o OUT\n"
+    "                  [--max-iter N] [--background] [--quiet] -o OUT\n"
     "\n"
     "Remeshes IN to its per-node size field (default field \"h0\"; see gradlimit),\n"
     "gradient-limited first (default G = 0.3). The domain is IN's own boundary\n"
     "(rmk_bsdf), with corners sharper than 30 degrees kept fixed. OUT gets the\n"
     "new mesh with its sizes as field \"h\". Progress on stderr, one JSON line on\n"
-    "stdout.\n";
+    "stdout.\n"
+    "  --background  the size at any point is interpolated on the old mesh, kept\n"
+    "                as a background (rmk_bgmesh, at most 40 / 72 bytes per old\n"
+    "                vertex for float / double; docs/bgmesh.md); without it the\n"
+    "                sizes travel with the vertices (a split takes the mean).\n"
+    "                The summary then has background_bytes and its per-vertex value.\n";
 
 static double seconds(void)
 {
@@ -337,7 +342,9 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
 {
     const char *in = NULL, *outp = NULL, *field = "h0", *sol = NULL;
     double g = 0.3, hgrad = -1.0, max_iter = 0.0, t0, secs, est = 0.0;
-    int i, quiet = 0, no_limit = 0, have_g = 0, st, ret = 1;
+    int i, quiet = 0, no_limit = 0, have_g = 0, background = 0, st, ret = 1;
+    rmk_bgmesh bg;
+    size_t bg_bytes = 0, bg_nv = 0;
     meshio_mesh m;
     meshio_error e;
     const meshio_field *f;
@@ -361,6 +368,7 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
         else if (strcmp(a, "-o") == 0 && nx) outp = argv[++i];
         else if (strcmp(a, "--quiet") == 0) quiet = 1;
         else if (strcmp(a, "--no-limit") == 0) no_limit = 1;
+        else if (strcmp(a, "--background") == 0) background = 1;
         else if (strcmp(a, "-g") == 0 && nx) {
             have_g = 1;
             if (!parse_num(argv[++i], &g) || g <= 0.0) return usage(err, rmk_usage_remesh, "-g needs a number > 0, not", argv[i]);
@@ -403,7 +411,8 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
     t0 = seconds();
     st = tool_kmesh_load_cap(&k, &m, max_v, max_t,
                              RMK_GRADLIMIT_SCRATCH_BYTES(max_v) + RMK_BSDF_BYTES(ne, cells) +
-                                 RMK_REMESH_BYTES(max_v, max_t) + 4096,
+                                 RMK_REMESH_BYTES(max_v, max_t) + 4096 +
+                                 (background ? 72u * m.nv + 64u : 0u),
                              in, err);
     if (st != RMK_OK) goto done;
     h0 = malloc(m.nv * sizeof *h0);
@@ -431,6 +440,21 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
     sdf.ctx = &far;
     rmk_remesh_defaults(&rp, &sdf);
     rp.size.fn = NULL; /* the vertex sizes mesh->h */
+    if (background) {
+        /* the old mesh with its (limited) sizes, copied before it changes;
+         * its grid sized to keep the bar of bytes per old vertex */
+        size_t bg_mark = rmk_arena_mark(&k.arena);
+        size_t bg_cells = rmk_bgmesh_cells_within(&k.mesh, (RMK_REAL_DOUBLE ? 72u : 40u) * (size_t)k.mesh.nv);
+        if (bg_cells == 0u) bg_cells = 1u;
+        st = rmk_bgmesh_init(&bg, &k.arena, &k.mesh, k.mesh.h, &bsdf, bg_cells);
+        if (st == RMK_OK) st = rmk_bgmesh_size_fn(&bg, &rp.size);
+        if (st != RMK_OK) {
+            fprintf(err, "rmk: %s: background mesh failed: %s\n", in, rmk_status_str(st));
+            goto done_k;
+        }
+        bg_bytes = rmk_arena_used(&k.arena) - bg_mark;
+        bg_nv = (size_t)k.mesh.nv;
+    }
     if (max_iter >= 1.0) rp.max_iter = (size_t)max_iter;
     st = rmk_remesh_init(&r, &k.mesh, &k.arena, &rp);
     if (st == RMK_OK) st = drive(&r, &rep, quiet, err, t0);
@@ -442,6 +466,14 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
     if (rmk_mesh2_check(&k.mesh, NULL) != RMK_OK) {
         fprintf(err, "rmk: %s: internal error: the mesh fails its check\n", in);
         goto done_k;
+    }
+    if (background) {
+        /* the output field "h": the background's size where each vertex is now */
+        for (v = 0; v < (size_t)k.mesh.nv; v++)
+            if (rmk_mesh2_vertex_live(&k.mesh, (rmk_index)v))
+                k.mesh.h[v] = rmk_bgmesh_size(&k.mesh.xy[2 * v], &bg);
+        fprintf(err, "rmk: background mesh: %zu bytes, %.2f per old vertex\n", bg_bytes,
+                (double)bg_bytes / (double)bg_nv);
     }
     if (write_kernel_mesh(&k.mesh, outp, err) != 0) goto done_k;
     print_summary(out, "remesh", in, &k.mesh, &rep, mean_l_over_h(&k.mesh, &rp.size), secs,

@@ -232,6 +232,29 @@ static void test_cli_convert(rmk_test *t)
     RMK_CHECK(t, strstr(r->err, "bad_medit_sol.sol:4:") != NULL);
 }
 
+/* rmk remesh --background: the sizes come from the old mesh kept as a
+ * background (rmk_bgmesh); the result is as good as with vertex sizes and
+ * the background stays within the bytes per old vertex of its bar. */
+static void test_cli_remesh_background(rmk_test *t)
+{
+    const char *outp = tt_tmp("remesh_bg.msh");
+    const char *args[] = { "remesh", SAMPLE, "-g", "0.3", "--background", "--quiet", "-o", outp, NULL };
+    tt_run *r = tt_cli(args);
+    const char *p;
+    int f;
+    double per;
+    RMK_CHECK_INT(t, r->rc, 0);
+    RMK_CHECK(t, json_num(r->out, "min_q", &f) > 0.6 && f);
+    RMK_CHECK(t, json_num(r->out, "mean_q", &f) > 0.95 && f);
+    p = strstr(r->err, "bytes, ");
+    RMK_CHECK(t, p != NULL);
+    if (p == NULL) {
+        return;
+    }
+    per = strtod(p + 7, NULL);
+    RMK_CHECK(t, per > 0.0 && per <= (RMK_REAL_DOUBLE ? 72.0 : 40.0));
+}
+
 void suite_tools_cli(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_cli_help);
@@ -240,4 +263,5 @@ void suite_tools_cli(rmk_test *t)
     RMK_TEST_RUN(t, test_cli_quality_sample);
     RMK_TEST_RUN(t, test_cli_quality_small);
     RMK_TEST_RUN(t, test_cli_convert);
+    RMK_TEST_RUN(t, test_cli_remesh_background);
 }
