@@ -296,7 +296,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             break;
         }
         case 6: { /* a smoothing iteration in budgeted steps */
-            static const double fscales[] = { 1.2, 1.2, 1.5, 1.0, 3.0 };
+            static const double fscales[] = { 1.2, 1.2, 1.5, 1.01, 3.0 }; /* fscale > 1 */
             static const double dts[] = { 0.2, 0.2, 1.0, 0.05, 0.0 };
             rmk_smooth_params prm;
             rmk_smooth s;
@@ -309,6 +309,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (how & 1u) { prm.fscale = pick(&in, fscales, 5u); prm.dt = pick(&in, dts, 5u); }
             if (how & 2u) { prm.halvings = fuzz_u8(&in) % 18u; prm.project_steps = fuzz_u8(&in) % 18u; }
             if (how & 4u) { prm.size.fn = size_fn; prm.size.ctx = sk; }
+            if (how & 8u) prm.project_diff = RMK_SMOOTH_DIFF_FORWARD;
             prm.sdf = sdf;
             st = rmk_smooth_begin(&s, &mesh, &arena, &prm);
             if (st != RMK_OK) {

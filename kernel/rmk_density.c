@@ -66,13 +66,13 @@ static unsigned bin_of(rmk_real q, rmk_real s, bool split)
     unsigned k = 0u;
     if (split) {
         rmk_real t = s;
-        while (k + 1u < RMK_DENSITY_BINS && q >= RMK_R(2.0) * t) { /* < BINS steps */
+        while (k + 1u < RMK_DENSITY_BINS && q >= RMK_R(2.0) * t) { /* bound: BINS - 1 */
             t *= RMK_R(2.0);
             k++;
         }
     } else {
         rmk_real t = q;
-        while (k + 1u < RMK_DENSITY_BINS && RMK_R(2.0) * t <= s) { /* < BINS steps */
+        while (k + 1u < RMK_DENSITY_BINS && RMK_R(2.0) * t <= s) { /* bound: BINS - 1 */
             t *= RMK_R(2.0);
             k++;
         }
@@ -123,15 +123,15 @@ static int build_list(rmk_density *d, bool split)
     size_t e;
     unsigned k;
     int pass;
-    for (k = 0u; k < RMK_DENSITY_BINS; k++) {
+    for (k = 0u; k < RMK_DENSITY_BINS; k++) { /* bound: RMK_DENSITY_BINS */
         count[k] = 0u;
     }
-    for (pass = 0; pass < 2; pass++) {
+    for (pass = 0; pass < 2; pass++) { /* bound: 2 sweeps (count, place) */
         if (pass == 1) {
             size_t at = 0u;
             /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter:
              * exactly RMK_DENSITY_BINS iterations */
-            for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* RMK_DENSITY_BINS steps */
+            for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* bound: RMK_DENSITY_BINS steps */
                 size_t room = d->cap - at;
                 pos[k] = at;
                 at += count[k] < room ? count[k] : room;
@@ -141,7 +141,7 @@ static int build_list(rmk_density *d, bool split)
             d->count = at;
             d->report.dropped += total - at;
         }
-        for (e = 0u; e < nh; e++) { /* 3 nt half-edges */
+        for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
             rmk_index he = (rmk_index)e;
             rmk_index o = m->adj[he];
             bool cand;
@@ -187,7 +187,7 @@ static rmk_index find_edge(const rmk_mesh2 *m, rmk_index a, rmk_index b)
     rmk_index start = e;
     size_t nh = 3u * (size_t)m->nt;
     unsigned k;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* fan of a */
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE steps, fan of a */
         rmk_index p;
         if ((size_t)e >= nh) {
             return RMK_NONE;
@@ -223,7 +223,7 @@ static int makes_long_edge(const rmk_density *d, rmk_index e, rmk_index u, rmk_i
     rmk_index start = f;
     unsigned k;
     *too_long = true;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* fan of u */
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE steps, fan of u */
         rmk_index x[2];
         rmk_index p = rmk_edge_prev(f);
         rmk_index next = m->adj[p];
@@ -234,7 +234,7 @@ static int makes_long_edge(const rmk_density *d, rmk_index e, rmk_index u, rmk_i
             x[1] = m->tri[p]; /* the last neighbour of a boundary vertex */
             n = 2u;
         }
-        for (i = 0u; i < n; i++) {
+        for (i = 0u; i < n; i++) { /* bound: n <= 2 neighbours */
             rmk_real h;
             rmk_real s;
             int st;
@@ -322,7 +322,7 @@ static int visit_collapse(rmk_density *d, rmk_index a, rmk_index b)
         d->report.stale++;
         return RMK_OK;
     }
-    for (side = 0u; side < 2u; side++) { /* remove a, then b */
+    for (side = 0u; side < 2u; side++) { /* bound: 2; remove a, then b */
         rmk_index u = side == 0u ? a : b;
         rmk_index w = side == 0u ? b : a;
         rmk_collapse_dir dir = (m->tri[e] == u) ? RMK_COLLAPSE_ORG : RMK_COLLAPSE_DEST;
@@ -392,7 +392,7 @@ static void report_copy(rmk_density_report *to, const rmk_density_report *from)
     to->collapse_candidates = from->collapse_candidates;
     to->dropped = from->dropped;
     to->skipped_full = from->skipped_full;
-    for (i = 0u; i <= (unsigned)RMK_WHY_NOT_WANTED; i++) {
+    for (i = 0u; i <= (unsigned)RMK_WHY_NOT_WANTED; i++) { /* bound: the reasons */
         to->why[i] = from->why[i];
     }
     to->index = from->index;
@@ -415,7 +415,7 @@ static void report_clear(rmk_density_report *r)
     r->collapse_candidates = 0u;
     r->dropped = 0u;
     r->skipped_full = 0u;
-    for (i = 0u; i <= (unsigned)RMK_WHY_NOT_WANTED; i++) {
+    for (i = 0u; i <= (unsigned)RMK_WHY_NOT_WANTED; i++) { /* bound: the reasons */
         r->why[i] = 0u;
     }
     r->index = 0u;
@@ -442,7 +442,7 @@ int rmk_density_begin(rmk_density *d, rmk_mesh2 *mesh, rmk_arena *arena,
         return RMK_E_INVALID;
     }
     if (opt->size.fn == NULL) {
-        for (v = 0u; v < (size_t)mesh->nv; v++) { /* nv vertices */
+        for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertices */
             if (rmk_mesh2_vertex_live(mesh, (rmk_index)v)) {
                 st = size_status(mesh->h[v]);
                 if (st != RMK_OK) {
@@ -463,7 +463,7 @@ int rmk_density_begin(rmk_density *d, rmk_mesh2 *mesh, rmk_arena *arena,
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
     }
-    for (v = 0u; v < (size_t)mesh->max_vertices; v++) { /* max_vertices slots */
+    for (v = 0u; v < (size_t)mesh->max_vertices; v++) { /* bound: max_vertices slots */
         d->fresh[v] = 0u;
     }
     d->mesh = mesh;
@@ -588,7 +588,7 @@ int rmk_density_measure(const rmk_mesh2 *mesh, const rmk_density_options *opt,
     stats->min_ratio = RMK_R(0.0);
     stats->max_ratio = RMK_R(0.0);
     nh = 3u * (size_t)mesh->nt;
-    for (e = 0u; e < nh; e++) { /* 3 nt half-edges */
+    for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
         rmk_index he = (rmk_index)e;
         rmk_index o = mesh->adj[he];
         rmk_index a;

@@ -13,15 +13,14 @@
 #include "rmk_predicates.h"
 #include "rmk_math.h"
 
+#define EPS RMK_PRED_EPS /* half an ulp of 1 (rmk_predicates.h) */
 #if RMK_REAL_DOUBLE
-#define EPS RMK_R(1.1102230246251565e-16)  /* 2^-53, half an ulp of 1 */
 #define SPLITTER RMK_R(134217729.0)        /* 2^27 + 1 */
 #else
-#define EPS RMK_R(5.9604644775390625e-08)  /* 2^-24 */
 #define SPLITTER RMK_R(4097.0)             /* 2^12 + 1 */
 #endif
-/* Shewchuk's first-stage error bounds. */
-#define CCW_ERRBOUND ((RMK_R(3.0) + RMK_R(16.0) * EPS) * EPS)
+/* Shewchuk's first-stage error bound of the in-circle determinant (that of
+ * the orientation, RMK_ORIENT2D_ERRBOUND, is in the header). */
 #define ICC_ERRBOUND ((RMK_R(10.0) + RMK_R(96.0) * EPS) * EPS)
 
 static void two_sum(rmk_real a, rmk_real b, rmk_real *x, rmk_real *y)
@@ -67,7 +66,7 @@ static unsigned grow(rmk_real *e, unsigned n, rmk_real b)
     rmk_real q = b;
     unsigned i;
     unsigned k = 0u;
-    for (i = 0u; i < n; i++) { /* n iterations */
+    for (i = 0u; i < n; i++) { /* bound: n <= 16 expansion terms */
         rmk_real hi, lo;
         two_sum(q, e[i], &hi, &lo);
         q = hi;
@@ -89,8 +88,8 @@ static int exact_det2(const rmk_real a[2], const rmk_real b[2], const rmk_real c
     unsigned n = 0u;
     unsigned i;
     unsigned j;
-    for (i = 0u; i < 2u; i++) {     /* 2 x 2 x 2 products, 2 terms each */
-        for (j = 0u; j < 2u; j++) {
+    for (i = 0u; i < 2u; i++) {     /* bound: 2 x 2 x 2 products, 2 terms each */
+        for (j = 0u; j < 2u; j++) { /* bound: 2 */
             rmk_real x, y;
             two_product(a[i], b[j], &x, &y);
             n = grow(e, n, y);
@@ -108,16 +107,10 @@ static int exact_det2(const rmk_real a[2], const rmk_real b[2], const rmk_real c
 
 int rmk_orient2d(const rmk_real *a, const rmk_real *b, const rmk_real *c)
 {
-    rmk_real left = (a[0] - c[0]) * (b[1] - c[1]);
-    rmk_real right = (a[1] - c[1]) * (b[0] - c[0]);
-    rmk_real det = left - right;
-    rmk_real bound = CCW_ERRBOUND * (rmk_abs(left) + rmk_abs(right));
+    int sign = rmk_orient2d_filter(a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]);
     rmk_real acx[2], bcy[2], acy[2], bcx[2];
-    if (det > bound) {
-        return 1;
-    }
-    if (-det > bound) {
-        return -1;
+    if (sign != 0) {
+        return sign;
     }
     /* Exact: (a - c) and (b - c) as two-term expansions. */
     two_diff(a[0], c[0], &acx[1], &acx[0]);

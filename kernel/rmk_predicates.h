@@ -25,11 +25,60 @@
 #define RMK_PREDICATES_H
 
 #include "rmk_config.h"
+#include "rmk_math.h"
 
 /* +1 if a, b, c turn counter-clockwise, -1 if clockwise, 0 if collinear.
  * Exact. At most 16 error-free products and 256 error-free sums on the
  * slow path; no loops without a fixed bound; about 400 bytes of stack. */
 int rmk_orient2d(const rmk_real *a, const rmk_real *b, const rmk_real *c);
+
+/* Half an ulp of 1 in rmk_real, and Shewchuk's first-stage error bound of
+ * the orientation determinant: with left = (ax - cx)(by - cy) and
+ * right = (ay - cy)(bx - cx), each difference and product rounded once,
+ * |fl(left - right) - exact det| <= RMK_ORIENT2D_ERRBOUND (|left| + |right|)
+ * (round to nearest, no overflow or underflow). */
+#if RMK_REAL_DOUBLE
+#define RMK_PRED_EPS RMK_R(1.1102230246251565e-16)  /* 2^-53 */
+#else
+#define RMK_PRED_EPS RMK_R(5.9604644775390625e-08)  /* 2^-24 */
+#endif
+#define RMK_ORIENT2D_ERRBOUND ((RMK_R(3.0) + RMK_R(16.0) * RMK_PRED_EPS) * RMK_PRED_EPS)
+
+/* |x| inside the error bound, where the sign of a zero cannot change a
+ * decision (the bound is only compared with): the FPU's one-instruction
+ * absolute value (a sign-bit clear in software) where the compiler has it. */
+static inline rmk_real rmk_pred_abs(rmk_real x)
+{
+#if defined(__GNUC__) && RMK_REAL_DOUBLE
+    return __builtin_fabs(x);
+#elif defined(__GNUC__)
+    return __builtin_fabsf(x);
+#else
+    return rmk_abs(x);
+#endif
+}
+
+/* The floating-point stage of rmk_orient2d(a, b, c), inline, from the
+ * differences acx = a[0] - c[0], acy = a[1] - c[1], bcx = b[0] - c[0],
+ * bcy = b[1] - c[1] as rmk_real computes them: +1 or -1 when that is
+ * certainly the sign of the exact determinant, 0 when only the exact
+ * rmk_orient2d can tell. For loops that test many triangles sharing a
+ * point (a vertex's fan: the differences to the shared point are formed
+ * once per neighbour); rmk_orient2d starts with the same test. */
+static inline int rmk_orient2d_filter(rmk_real acx, rmk_real acy, rmk_real bcx, rmk_real bcy)
+{
+    rmk_real left = acx * bcy;
+    rmk_real right = acy * bcx;
+    rmk_real det = left - right;
+    rmk_real bound = RMK_ORIENT2D_ERRBOUND * (rmk_pred_abs(left) + rmk_pred_abs(right));
+    if (det > bound) {
+        return 1;
+    }
+    if (-det > bound) {
+        return -1;
+    }
+    return 0;
+}
 
 /* For counter-clockwise a, b, c: +1 if d is certainly inside their
  * circumcircle, -1 if certainly outside, 0 if rounding cannot tell. */

@@ -18,6 +18,7 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
     prm->dt = RMK_SMOOTH_DT;
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->project_steps = RMK_SMOOTH_PROJECT_STEPS;
+    prm->project_diff = RMK_SMOOTH_DIFF_CENTRAL;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->sdf = NULL;
@@ -26,9 +27,11 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
 
 static bool params_ok(const rmk_smooth_params *p)
 {
-    return rmk_isfinite(p->fscale) && p->fscale > RMK_R(0.0) && rmk_isfinite(p->dt) &&
+    return rmk_isfinite(p->fscale) && p->fscale > RMK_R(1.0) && rmk_isfinite(p->dt) &&
            p->dt > R0 && p->dt <= RMK_R(1.0) && p->halvings <= RMK_SMOOTH_MAX_HALVINGS &&
            p->project_steps >= 1u && p->project_steps <= RMK_PROJECT_MAX_ITER &&
+           (p->project_diff == RMK_SMOOTH_DIFF_CENTRAL ||
+            p->project_diff == RMK_SMOOTH_DIFF_FORWARD) &&
            (p->sdf == NULL || p->sdf->phi != NULL);
 }
 
@@ -85,46 +88,6 @@ static int size_ok(rmk_real h)
     return RMK_OK;
 }
 
-static int size_mid(const rmk_mesh2 *m, const rmk_density_size *sz, rmk_index a, rmk_index b,
-                    rmk_real *h)
-{
-    if (sz->fn == NULL) {
-        /* Both ends checked, so a bad vertex size stops the sums sweep,
-         * before anything moves. */
-        int st = size_ok(m->h[a]);
-        if (st == RMK_OK) {
-            st = size_ok(m->h[b]);
-        }
-        if (st != RMK_OK) {
-            return st;
-        }
-        *h = (m->h[a] + m->h[b]) * RMK_R(0.5);
-    } else {
-        rmk_real p[2];
-        p[0] = (m->xy[2u * (size_t)a] + m->xy[2u * (size_t)b]) * RMK_R(0.5);
-        p[1] = (m->xy[2u * (size_t)a + 1u] + m->xy[2u * (size_t)b + 1u]) * RMK_R(0.5);
-        *h = sz->fn(p, sz->ctx);
-    }
-    return size_ok(*h);
-}
-
-static int size_at(const rmk_mesh2 *m, const rmk_density_size *sz, rmk_index v, rmk_real *h)
-{
-    if (sz->fn == NULL) {
-        *h = m->h[v];
-    } else {
-        *h = sz->fn(&m->xy[2u * (size_t)v], sz->ctx);
-    }
-    return size_ok(*h);
-}
-
-/* Is half-edge e the one that names its edge in the sweeps? */
-static bool edge_rep(const rmk_mesh2 *m, rmk_index e)
-{
-    rmk_index tw = m->adj[e];
-    return rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && (tw == RMK_NONE || e < tw);
-}
-
 /* The position of vertex x when vertex v is tried at q. */
 static const rmk_real *pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v, const rmk_real q[2])
 {
@@ -158,45 +121,133 @@ static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_r
     return false;
 }
 
-/* With v at q: v's fan and the fan of each neighbour of v wind once. A
- * move can fold a fan at the boundary (or jump far enough to wrap one)
- * while every triangle stays counter-clockwise. At most deg(v) + 1 fan
- * walks of at most nt steps each. */
-static bool windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+/* Every triangle (v, b, c) of v's fan strictly counter-clockwise with v at
+ * q? One walk from vtri[v]: b - q is formed once per neighbour (c of one
+ * triangle is b of the next), the orientation of (b, c, q) - a cyclic
+ * shift, so the same exact sign - is decided by rmk_orient2d_filter, and
+ * only an uncertain one by the exact rmk_orient2d. With `count`, *wraps
+ * gets the number of corners covering +x from q (rmk_slots_corner_east);
+ * (*lb, *lc) are b and c of the last triangle of the walk. At most nt
+ * steps. */
+static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool count,
+                          unsigned *wraps, rmk_index *lb, rmk_index *lc)
 {
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
+    const rmk_index *tri = m->tri;
+    const rmk_index *adj = m->adj;
+    const rmk_real *xy = m->xy;
+    size_t nt = (size_t)m->nt;
+    size_t e0 = (size_t)m->vtri[v];
+    size_t e = e0;
+    rmk_real qx = q[0];
+    rmk_real qy = q[1];
+    rmk_index b = tri[e % 3u == 2u ? e - 2u : e + 1u];
+    const rmk_real *pb = &xy[2u * (size_t)b];
+    rmk_real bx = pb[0] - qx;
+    rmk_real by = pb[1] - qy;
+    unsigned w = 0u;
     size_t k;
-    if (!winds_once(m, v, v, q)) {
-        return false;
-    }
-    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
-        rmk_index next;
-        if (!winds_once(m, rmk_edge_dest(m, e), v, q)) {
+    for (k = 0u; k < nt; k++) { /* bound: a fan has at most nt triangles */
+        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge c -> v */
+        rmk_index c = tri[pe];
+        const rmk_real *pc = &xy[2u * (size_t)c];
+        rmk_real cx = pc[0] - qx;
+        rmk_real cy = pc[1] - qy;
+        rmk_index next = adj[pe];
+        int o = rmk_orient2d_filter(bx, by, cx, cy);
+        if (o == 0) {
+            o = rmk_orient2d(q, pb, pc);
+        }
+        if (o <= 0) {
             return false;
         }
-        next = rmk_edge_turn_ccw(m, e);
-        if (next == e0) {
+        if (count) {
+            w += rmk_slots_corner_east(q, pb, pc);
+        }
+        if (next == RMK_NONE || (size_t)next == e0) {
+            *wraps = w;
+            *lb = b;
+            *lc = c;
             return true;
         }
-        if (next == RMK_NONE) { /* a boundary fan: its last neighbour too */
-            return winds_once(m, m->tri[rmk_edge_prev(e)], v, q);
-        }
-        e = next;
+        e = (size_t)next;
+        b = c;
+        pb = pc;
+        bx = cx;
+        by = cy;
     }
     return false;
 }
 
-/* Would every triangle around v stay strictly counter-clockwise with v at q,
- * and no fan near v wind twice? */
-static bool fan_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+/* The fan of w, joined to boundary vertex v by a boundary edge, with v
+ * moved from its place in the mesh to q: only w's corner (w, a, b) in the
+ * triangle on that edge (v is a or b) turned, so w's count of corners
+ * covering +x changed by corner_east with v at q minus with v in place.
+ * It was at most 1; it can only pass 1 if that corner went from 0 to 1,
+ * and only then is w's fan walked. */
+static bool edge_neighbour_ok(const rmk_mesh2 *m, rmk_index w, rmk_index a, rmk_index b,
+                              rmk_index v, const rmk_real q[2])
 {
-    return rmk_slots_fan_ccw_at(m, v, q) && windings_ok(m, v, q);
+    const rmk_real *pw = &m->xy[2u * (size_t)w];
+    unsigned before = rmk_slots_corner_east(pw, &m->xy[2u * (size_t)a], &m->xy[2u * (size_t)b]);
+    unsigned after = rmk_slots_corner_east(pw, pos_with(m, a, v, q), pos_with(m, b, v, q));
+    return after <= before || winds_once(m, w, v, q);
 }
 
+/* The counts that can change when boundary vertex v moves to q (see
+ * move_ok): v's own (wraps, from the walk at q) and those of its first
+ * neighbour b1 and last neighbour cl, the far ends of its boundary edges,
+ * in the first triangle (v, b1, c1) and the last (v, bl, cl). If b1 and
+ * cl are one vertex (a boundary loop of two edges), both its corners
+ * changed: then its whole fan is walked. */
+static bool boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                 unsigned wraps, rmk_index bl, rmk_index cl)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index b1 = rmk_edge_dest(m, e0);
+    rmk_index c1 = m->tri[rmk_edge_prev(e0)];
+    if (wraps > 1u) {
+        return false;
+    }
+    if (b1 == cl) {
+        return winds_once(m, b1, v, q);
+    }
+    /* at b1 the first triangle's corner is (b1, c1, v), at cl the last's (cl, v, bl) */
+    return edge_neighbour_ok(m, b1, c1, v, v, q) && edge_neighbour_ok(m, cl, v, bl, v, q);
+}
+
+/* May v move to q? Every triangle of v's fan must stay strictly
+ * counter-clockwise, and no fan may wind around its vertex more than
+ * rmk_mesh2_check allows (once inside, at most once on the boundary),
+ * which orientations alone do not rule out: a move can fold a boundary
+ * fan, or jump far enough to wrap one. Which fans can change (the mesh
+ * valid before, all of v's triangles counter-clockwise after):
+ *   - interior v: its link (the neighbours' polygon) is simple and
+ *     star-shaped from v (a fan of counter-clockwise triangles that winds
+ *     once); a point that sees every link edge counter-clockwise lies in
+ *     that polygon's kernel, so the fan winds once again;
+ *   - a neighbour w joined to v by an interior edge: the two triangles on
+ *     that edge cover, at w, the angle from one outer neighbour to the
+ *     other, in (0, 2 pi) before and after, so w's angle sum, first and
+ *     last directions, hence its count, stay;
+ *   - so only a boundary v and the two neighbours joined to it by
+ *     boundary edges (the first and the last of its fan) need recounting.
+ * Interior v: one walk. Boundary v: one walk, two corner tests before
+ * and after, and a neighbour's walk only where a corner turns 0 -> 1. */
+static bool move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool boundary)
+{
+    unsigned wraps;
+    rmk_index bl;
+    rmk_index cl;
+    if (!fan_ccw_wraps(m, v, q, boundary, &wraps, &bl, &cl)) {
+        return false;
+    }
+    return !boundary || boundary_windings_ok(m, v, q, wraps, bl, cl);
+}
+
+/* Finite and within RMK_MESH2_COORD_MAX (false for NaN and infinities). */
 static bool coord_ok(rmk_real x)
 {
-    return rmk_isfinite(x) && rmk_abs(x) <= RMK_MESH2_COORD_MAX;
+    return x <= RMK_MESH2_COORD_MAX && x >= -RMK_MESH2_COORD_MAX;
 }
 
 int rmk_smooth_restart_lagged(rmk_smooth *s)
@@ -254,6 +305,7 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.dt = prm->dt;
     s->prm.halvings = prm->halvings;
     s->prm.project_steps = prm->project_steps;
+    s->prm.project_diff = prm->project_diff;
     s->prm.size.fn = prm->size.fn;
     s->prm.size.ctx = prm->size.ctx;
     s->prm.sdf = prm->sdf;
@@ -274,6 +326,71 @@ int rmk_smooth_end(rmk_smooth *s, rmk_arena *arena)
     return st;
 }
 
+/* Newton's method on phi as rmk_project_point (same step sqrt(eps) h,
+ * same stop |phi| <= tol, at most max_iter steps, the same failures), the
+ * gradient by forward differences (phi(x + delta e_i) - phi(x)) / (the
+ * real distance of the two points), phi(x) being the value the step
+ * needs anyway: at most 1 + 3 max_iter phi calls instead of 1 + 5
+ * max_iter. Exact for a phi that is linear near x (a straight side);
+ * otherwise the gradient's error is O(delta |phi''|) instead of
+ * O(delta^2), next to the rounding error of phi / delta that both have.
+ * q is written only on success. */
+static bool project_forward(const rmk_sdf *sdf, rmk_real q[2], rmk_real h, rmk_real tol,
+                            unsigned max_iter)
+{
+    rmk_real delta = rmk_sqrt(RMK_REAL_EPSILON) * h;
+    rmk_real x[2];
+    rmk_real d;
+    unsigned k;
+    x[0] = q[0];
+    x[1] = q[1];
+    if (!rmk_isfinite(x[0]) || !rmk_isfinite(x[1]) || !rmk_isfinite(tol)) {
+        return false;
+    }
+    d = sdf->phi(x, sdf->ctx);
+    k = 0u;
+    while (k < max_iter && rmk_isfinite(d) && rmk_abs(d) > tol) { /* bound: max_iter steps */
+        rmk_real y[2];
+        rmk_real fx;
+        rmk_real fy;
+        rmk_real sx;
+        rmk_real sy;
+        rmk_real gx;
+        rmk_real gy;
+        rmk_real g2;
+        y[0] = x[0] + delta;
+        y[1] = x[1];
+        fx = sdf->phi(y, sdf->ctx);
+        sx = y[0] - x[0]; /* the real distance of the two points */
+        y[0] = x[0];
+        y[1] = x[1] + delta;
+        fy = sdf->phi(y, sdf->ctx);
+        sy = y[1] - x[1];
+        if (!rmk_isfinite(fx) || !rmk_isfinite(fy) || !(sx > R0) || !(sy > R0)) {
+            return false;
+        }
+        gx = (fx - d) / sx;
+        gy = (fy - d) / sy;
+        g2 = gx * gx + gy * gy;
+        if (!(g2 > R0) || !rmk_isfinite(g2)) {
+            return false;
+        }
+        x[0] -= d * gx / g2;
+        x[1] -= d * gy / g2;
+        if (!rmk_isfinite(x[0]) || !rmk_isfinite(x[1])) {
+            return false;
+        }
+        d = sdf->phi(x, sdf->ctx);
+        k++;
+    }
+    if (!rmk_isfinite(d)) {
+        return false;
+    }
+    q[0] = x[0];
+    q[1] = x[1];
+    return true;
+}
+
 /* Projects the candidate q of boundary vertex v (size hv) onto phi = 0;
  * returns false when the projection failed. */
 static bool project_candidate(rmk_smooth *s, rmk_real hv, rmk_real q[2])
@@ -284,88 +401,113 @@ static bool project_candidate(rmk_smooth *s, rmk_real hv, rmk_real q[2])
     /* |phi| down to a few ulps of the coordinates and of h. */
     pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hv + rmk_abs(q[0]) + rmk_abs(q[1]));
     pp.max_iter = s->prm.project_steps;
-    if (rmk_project_point(s->prm.sdf, q, &pp, q, &res) != RMK_OK) {
+    if (s->prm.project_diff == RMK_SMOOTH_DIFF_FORWARD) {
+        if (!project_forward(s->prm.sdf, q, pp.h, pp.tol, pp.max_iter)) {
+            return false;
+        }
+    } else if (rmk_project_point(s->prm.sdf, q, &pp, q, &res) != RMK_OK) {
         return false;
     }
     s->report.projected++;
     return true;
 }
 
-/* An interior vertex must stay strictly inside the domain. */
-static bool inside(const rmk_smooth *s, const rmk_real c[2])
-{
-    rmk_real d;
-    if (s->prm.sdf == NULL) {
-        return true;
-    }
-    d = s->prm.sdf->phi(c, s->prm.sdf->ctx);
-    return d < R0; /* false for NaN too */
-}
-
-/* The move of one vertex (phase PH_MOVE). */
-static int move_vertex(rmk_smooth *s, rmk_index v)
+/* The moves of the vertex slots [from, to) (phase PH_MOVE); *next is the
+ * first slot not done. The parameters and the report's counters live in
+ * locals for the sweep. */
+static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
 {
     rmk_mesh2 *m = s->mesh;
-    rmk_real *p = &m->xy[2u * (size_t)v];
-    rmk_real fx = s->force[2u * (size_t)v];
-    rmk_real fy = s->force[2u * (size_t)v + 1u];
-    rmk_real q[2];
-    rmk_real dx;
-    rmk_real dy;
-    rmk_real hv;
-    rmk_real want;
-    bool interior = (m->vflag[v] & RMK_VF_BOUNDARY) == 0u;
-    unsigned k;
-    int st;
-    if (!rmk_mesh2_vertex_live(m, v) || (m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
-        return RMK_OK;
-    }
-    st = size_at(m, &s->prm.size, v, &hv);
-    if (st != RMK_OK) {
-        s->report.index = (size_t)v;
-        return st;
-    }
-    q[0] = p[0] + s->prm.dt * fx;
-    q[1] = p[1] + s->prm.dt * fy;
-    want = s->prm.dt * rmk_sqrt(fx * fx + fy * fy) / hv;
-    if (interior && want > s->report.max_move) {
-        s->report.max_move = want;
-    }
-    if (!interior && s->prm.sdf != NULL && !project_candidate(s, hv, q)) {
-        s->report.project_failed++;
-        return RMK_OK;
-    }
-    dx = q[0] - p[0];
-    dy = q[1] - p[1];
-    if (dx == R0 && dy == R0) {
-        return RMK_OK;
-    }
-    for (k = 0u; k <= s->prm.halvings; k++) { /* at most halvings + 1 tries */
-        rmk_real c[2];
-        c[0] = p[0] + dx;
-        c[1] = p[1] + dy;
-        if (coord_ok(c[0]) && coord_ok(c[1]) && (!interior || inside(s, c)) &&
-            fan_ok(m, v, c)) {
-            rmk_real moved = rmk_sqrt(dx * dx + dy * dy) / hv;
-            p[0] = c[0];
-            p[1] = c[1];
-            s->report.moved++;
-            if (k > 0u) {
-                s->report.shortened++;
-            }
-            if (interior && moved > s->report.max_moved) {
-                s->report.max_moved = moved;
-            }
-            if (!interior && moved > s->report.max_boundary) {
-                s->report.max_boundary = moved;
-            }
-            return RMK_OK;
+    const rmk_sdf *sdf = s->prm.sdf;
+    rmk_size_fn fn = s->prm.size.fn;
+    void *ctx = s->prm.size.ctx;
+    rmk_real dt = s->prm.dt;
+    unsigned halvings = s->prm.halvings;
+    rmk_smooth_report *r = &s->report;
+    size_t moved = r->moved;
+    size_t shortened = r->shortened;
+    size_t held = r->held;
+    rmk_real max_move = r->max_move;
+    rmk_real max_moved = r->max_moved;
+    size_t u = from;
+    int st = RMK_OK;
+    while (u < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
+        size_t v = u++;
+        unsigned fl = m->vflag[v];
+        rmk_real *p = &m->xy[2u * v];
+        bool boundary = (fl & RMK_VF_BOUNDARY) != 0u;
+        rmk_real fx;
+        rmk_real fy;
+        rmk_real q[2];
+        rmk_real dx;
+        rmk_real dy;
+        rmk_real hv;
+        unsigned k;
+        if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
         }
-        dx *= RMK_R(0.5);
-        dy *= RMK_R(0.5);
+        hv = fn == NULL ? m->h[v] : fn(p, ctx);
+        st = size_ok(hv);
+        if (st != RMK_OK) {
+            r->index = v; /* the slot is spent: u is past it */
+            break;
+        }
+        fx = s->force[2u * v];
+        fy = s->force[2u * v + 1u];
+        q[0] = p[0] + dt * fx;
+        q[1] = p[1] + dt * fy;
+        if (!boundary) {
+            rmk_real want = dt * rmk_sqrt(fx * fx + fy * fy) / hv;
+            if (want > max_move) {
+                max_move = want;
+            }
+        } else if (sdf != NULL && !project_candidate(s, hv, q)) {
+            r->project_failed++;
+            continue;
+        } else {
+            /* a boundary vertex without a domain moves freely */
+        }
+        dx = q[0] - p[0];
+        dy = q[1] - p[1];
+        if (dx == R0 && dy == R0) {
+            continue;
+        }
+        for (k = 0u; k <= halvings; k++) { /* bound: halvings + 1 tries */
+            rmk_real c[2];
+            c[0] = p[0] + dx;
+            c[1] = p[1] + dy;
+            if (coord_ok(c[0]) && coord_ok(c[1]) &&
+                (boundary || sdf == NULL || sdf->phi(c, sdf->ctx) < R0) && /* false for NaN */
+                move_ok(m, (rmk_index)v, c, boundary)) {
+                rmk_real len = rmk_sqrt(dx * dx + dy * dy) / hv;
+                p[0] = c[0];
+                p[1] = c[1];
+                moved++;
+                if (k > 0u) {
+                    shortened++;
+                }
+                if (!boundary && len > max_moved) {
+                    max_moved = len;
+                }
+                if (boundary && len > r->max_boundary) {
+                    r->max_boundary = len;
+                }
+                break;
+            }
+            dx *= RMK_R(0.5);
+            dy *= RMK_R(0.5);
+        }
+        if (k > halvings) {
+            held++;
+        }
     }
-    s->report.held++;
-    return RMK_OK;
+    r->moved = moved;
+    r->shortened = shortened;
+    r->held = held;
+    r->max_move = max_move;
+    r->max_moved = max_moved;
+    *next = u;
+    return st;
 }
 
 /* Slots of the current phase. */
@@ -386,183 +528,236 @@ static size_t phase_len(const rmk_smooth *s)
     }
 }
 
+/* The size at the midpoint of edge (a, b) whose ends are at pa and pb, for
+ * the sweeps, which have the coordinates at hand (as size_mid). */
+static int edge_size(const rmk_real *hv, rmk_size_fn fn, void *ctx, rmk_index a, rmk_index b,
+                     const rmk_real *pa, const rmk_real *pb, rmk_real *h)
+{
+    if (fn == NULL) {
+        /* Both ends checked, so a bad vertex size stops the sums sweep,
+         * before anything moves. */
+        int st = size_ok(hv[a]);
+        if (st == RMK_OK) {
+            st = size_ok(hv[b]);
+        }
+        if (st != RMK_OK) {
+            return st;
+        }
+        *h = (hv[a] + hv[b]) * RMK_R(0.5);
+    } else {
+        rmk_real p[2];
+        p[0] = (pa[0] + pb[0]) * RMK_R(0.5);
+        p[1] = (pa[1] + pb[1]) * RMK_R(0.5);
+        *h = fn(p, ctx);
+    }
+    return size_ok(*h);
+}
+
+/* The edge sweeps (sums: forces == false; forces: true) over the half-edge
+ * slots [from, to). A triangle's slots are taken together: one liveness
+ * test per triangle, its corners by local index (no division per slot),
+ * the sums and counters in locals. The same operations in the same order
+ * as one slot at a time, so the same bits. Returns the status; *next is
+ * the first slot not done (on a bad size the one after it; report.index
+ * names it). Inline with a constant flag: one specialised loop each. */
+static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to, size_t *next)
+{
+    const rmk_mesh2 *m = s->mesh;
+    const rmk_index *adj = m->adj;
+    const rmk_real *xy = m->xy;
+    const rmk_real *hv = m->h;
+    rmk_real *f = s->force;
+    rmk_size_fn fn = s->prm.size.fn;
+    void *ctx = s->prm.size.ctx;
+    rmk_real scale = s->report.scale;
+    rmk_real sl = s->sum_l2;
+    rmk_real sh = s->sum_h2;
+    size_t edges = s->report.edges;
+    size_t pushing = s->report.pushing;
+    bool count = !forces || s->lagged; /* the sweep that counts the edges */
+    size_t t = from / 3u;
+    size_t i = from - 3u * t; /* local index of slot e in triangle t */
+    size_t e = from;
+    int st = RMK_OK;
+    while (e < to && st == RMK_OK) { /* bound: to - from slots, one triangle per pass */
+        const rmk_index *c = &m->tri[3u * t];
+        size_t stop = e + (3u - i) < to ? e + (3u - i) : to;
+        if (c[0] == RMK_NONE) {
+            e = stop;
+        }
+        for (; e < stop; e++) { /* bound: the 3 slots of one triangle */
+            rmk_index tw = adj[e];
+            rmk_index a;
+            rmk_index b;
+            const rmk_real *pa;
+            const rmk_real *pb;
+            rmk_real dx;
+            rmk_real dy;
+            rmk_real l2;
+            rmk_real h;
+            size_t k = i;
+            i++;
+            if ((size_t)tw < e) { /* RMK_NONE is the largest index: boundary halves pass */
+                continue; /* the edge is named by its other half */
+            }
+            a = c[k];
+            b = c[k == 2u ? 0u : k + 1u];
+            pa = &xy[2u * (size_t)a];
+            pb = &xy[2u * (size_t)b];
+            dx = pb[0] - pa[0];
+            dy = pb[1] - pa[1];
+            l2 = dx * dx + dy * dy;
+            st = edge_size(hv, fn, ctx, a, b, pa, pb, &h);
+            if (st != RMK_OK) {
+                s->report.index = e;
+                break;
+            }
+            sl += l2;
+            sh += h * h;
+            if (count) {
+                edges++;
+            }
+            if (forces) {
+                rmk_real l = rmk_sqrt(l2);
+                rmk_real l0 = scale * h;
+                if (l < l0 && l > R0) {
+                    rmk_real g = (l0 - l) / l; /* force (l0 - l) along the unit vector */
+                    rmk_real gx = g * dx;
+                    rmk_real gy = g * dy;
+                    f[2u * (size_t)b] += gx;
+                    f[2u * (size_t)b + 1u] += gy;
+                    f[2u * (size_t)a] -= gx;
+                    f[2u * (size_t)a + 1u] -= gy;
+                    pushing++;
+                }
+            }
+        }
+        if (st != RMK_OK) {
+            e++; /* the failing slot is spent */
+        }
+        t++;
+        i = 0u;
+    }
+    s->sum_l2 = sl;
+    s->sum_h2 = sh;
+    s->report.edges = edges;
+    s->report.pushing = pushing;
+    *next = e;
+    return st;
+}
+
+/* The quality sweep over the triangle slots [from, to). */
+static void sweep_quality(rmk_smooth *s, size_t from, size_t to)
+{
+    const rmk_mesh2 *m = s->mesh;
+    const rmk_index *tri = m->tri;
+    const rmk_real *xy = m->xy;
+    rmk_real lo = s->report.min_q;
+    rmk_real sum = s->sum_q;
+    size_t n = s->report.triangles;
+    size_t t;
+    for (t = from; t < to; t++) { /* bound: to - from triangle slots */
+        const rmk_index *c = &tri[3u * t];
+        rmk_real q;
+        if (c[0] == RMK_NONE) {
+            continue;
+        }
+        q = rmk_tri_quality(&xy[2u * (size_t)c[0]], &xy[2u * (size_t)c[1]],
+                            &xy[2u * (size_t)c[2]]);
+        if (n == 0u || q < lo) {
+            lo = q;
+        }
+        sum += q;
+        n++;
+    }
+    s->report.min_q = lo;
+    s->sum_q = sum;
+    s->report.triangles = n;
+}
+
 int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
 {
-    rmk_mesh2 *m;
     size_t used = 0u;
     int st = RMK_OK;
     if (s == NULL || s->mesh == NULL || s->force == NULL) {
         return RMK_E_ARG;
     }
-    m = s->mesh;
-    /* Each pass of this loop spends one unit or changes phase; there are
-     * five phases of nv, 3 nt, 3 nt, nv and nt slots. */
-    while (s->phase != PH_DONE) {
-        size_t n;
-        if (used >= budget && s->cursor < phase_len(s)) {
-            break; /* a unit is needed; phase changes are free */
-        }
-        switch (s->phase) {
-        case PH_CLEAR:
-            n = (size_t)m->nv;
-            if (s->cursor < n) {
-                /* a tight loop over the slots this budget allows */
-                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
-                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
-                    s->force[2u * s->cursor] = R0;
-                    s->force[2u * s->cursor + 1u] = R0;
-                    s->cursor++;
-                    used++;
-                }
-            } else {
-                s->phase = PH_SUMS;
-                s->cursor = 0u;
+    /* Each pass of this loop does the slots of the current phase that the
+     * budget allows, or changes phase; there are five phases of nv, 3 nt,
+     * 3 nt, nv and nt slots, so at most 10 passes. */
+    while (s->phase != PH_DONE && st == RMK_OK) {
+        size_t n = phase_len(s);
+        size_t from = s->cursor;
+        if (from < n) {
+            size_t lim;
+            if (used >= budget) {
+                break; /* a unit is needed; phase changes are free */
             }
-            break;
-        case PH_SUMS:
-            n = s->lagged ? 0u : 3u * (size_t)m->nt;
-            if (s->cursor < n) {
-                /* a tight loop over the slots this budget allows */
-                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
-                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
-                    rmk_index e = (rmk_index)s->cursor;
-                    s->cursor++;
-                    used++;
-                    if (edge_rep(m, e)) {
-                        rmk_index a = rmk_edge_org(m, e);
-                        rmk_index b = rmk_edge_dest(m, e);
-                        rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
-                        rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
-                        rmk_real h;
-                        st = size_mid(m, &s->prm.size, a, b, &h);
-                        if (st != RMK_OK) {
-                            s->report.index = (size_t)e;
-                            s->phase = PH_DONE;
-                            break;
-                        }
-                        s->sum_l2 += dx * dx + dy * dy;
-                        s->sum_h2 += h * h;
-                        s->report.edges++;
-                    }
+            /* the slots this budget allows */
+            lim = budget - used < n - from ? from + (budget - used) : n;
+            switch (s->phase) {
+            case PH_CLEAR: {
+                size_t v;
+                for (v = from; v < lim; v++) { /* bound: lim - from slots */
+                    s->force[2u * v] = R0;
+                    s->force[2u * v + 1u] = R0;
                 }
-            } else {
-                if (s->lagged) {
-                    s->report.scale = s->next_scale;
-                } else {
-                    s->report.scale = s->sum_h2 > R0
-                                          ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
-                                          : R0;
-                }
-                s->sum_l2 = R0;
-                s->sum_h2 = R0;
-                s->phase = PH_FORCES;
-                s->cursor = 0u;
+                s->cursor = lim;
+                break;
             }
-            break;
-        case PH_FORCES:
-            n = 3u * (size_t)m->nt;
-            if (s->cursor < n) {
-                /* a tight loop over the slots this budget allows */
-                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
-                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
-                    rmk_index e = (rmk_index)s->cursor;
-                    s->cursor++;
-                    used++;
-                    if (edge_rep(m, e)) {
-                        rmk_index a = rmk_edge_org(m, e);
-                        rmk_index b = rmk_edge_dest(m, e);
-                        rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
-                        rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
-                        rmk_real l = rmk_sqrt(dx * dx + dy * dy);
-                        rmk_real h;
-                        rmk_real l0;
-                        st = size_mid(m, &s->prm.size, a, b, &h);
-                        if (st != RMK_OK) {
-                            s->report.index = (size_t)e;
-                            s->phase = PH_DONE;
-                            break;
-                        }
-                        s->sum_l2 += dx * dx + dy * dy;
-                    s->sum_h2 += h * h;
-                    if (s->lagged) {
-                        s->report.edges++;
-                    }
-                    l0 = s->report.scale * h;
-                        if (l < l0 && l > R0) {
-                            rmk_real c = (l0 - l) / l; /* force (l0 - l) along the unit vector */
-                            rmk_real gx = c * dx;
-                            rmk_real gy = c * dy;
-                            s->force[2u * (size_t)b] += gx;
-                            s->force[2u * (size_t)b + 1u] += gy;
-                            s->force[2u * (size_t)a] -= gx;
-                            s->force[2u * (size_t)a + 1u] -= gy;
-                            s->report.pushing++;
-                        }
-                    }
-                }
-            } else {
-                /* the scale of these positions, for a lagged next iteration */
-                s->next_scale = s->sum_h2 > R0
-                                    ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
-                                    : R0;
-                s->phase = PH_MOVE;
-                s->cursor = 0u;
+            case PH_SUMS: /* two calls with constant flags: two specialised loops */
+                st = sweep_edges(s, false, from, lim, &s->cursor);
+                break;
+            case PH_FORCES:
+                st = sweep_edges(s, true, from, lim, &s->cursor);
+                break;
+            case PH_MOVE:
+                st = sweep_move(s, from, lim, &s->cursor);
+                break;
+            default: /* PH_QUALITY */
+                sweep_quality(s, from, lim);
+                s->cursor = lim;
+                break;
             }
-            break;
-        case PH_MOVE:
-            n = (size_t)m->nv;
-            if (s->cursor < n) {
-                /* a tight loop over the slots this budget allows */
-                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
-                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
-                    rmk_index v = (rmk_index)s->cursor;
-                    s->cursor++;
-                    used++;
-                    st = move_vertex(s, v);
-                    if (st != RMK_OK) {
-                        s->phase = PH_DONE;
-                    }
-                }
-            } else {
-                s->phase = PH_QUALITY;
-                s->cursor = 0u;
-            }
-            break;
-        case PH_QUALITY:
-            n = s->no_quality ? 0u : (size_t)m->nt;
-            if (s->cursor < n) {
-                /* a tight loop over the slots this budget allows */
-                size_t lim = budget - used < n - s->cursor ? s->cursor + (budget - used) : n;
-                while (s->cursor < lim && st == RMK_OK) { /* at most n slots */
-                    size_t t = s->cursor;
-                    s->cursor++;
-                    used++;
-                    if (m->tri[3u * t] != RMK_NONE) {
-                        const rmk_index *c = &m->tri[3u * t];
-                        rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
-                                                     &m->xy[2u * (size_t)c[1]],
-                                                     &m->xy[2u * (size_t)c[2]]);
-                        if (s->report.triangles == 0u || q < s->report.min_q) {
-                            s->report.min_q = q;
-                        }
-                        s->sum_q += q;
-                        s->report.triangles++;
-                    }
-                }
-            } else {
-                if (s->report.triangles > 0u) {
-                    s->report.mean_q = s->sum_q / (rmk_real)s->report.triangles;
-                }
+            used += s->cursor - from;
+            if (st != RMK_OK) {
                 s->phase = PH_DONE;
             }
+            continue;
+        }
+        /* the phase is done: its closing step, then the next phase */
+        switch (s->phase) {
+        case PH_CLEAR:
+            s->phase = PH_SUMS;
             break;
-        default:
+        case PH_SUMS:
+            if (s->lagged) {
+                s->report.scale = s->next_scale;
+            } else {
+                s->report.scale = s->sum_h2 > R0 ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
+                                                 : R0;
+            }
+            s->sum_l2 = R0;
+            s->sum_h2 = R0;
+            s->phase = PH_FORCES;
+            break;
+        case PH_FORCES:
+            /* the scale of these positions, for a lagged next iteration */
+            s->next_scale = s->sum_h2 > R0 ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
+                                           : R0;
+            s->phase = PH_MOVE;
+            break;
+        case PH_MOVE:
+            s->phase = PH_QUALITY;
+            break;
+        default: /* PH_QUALITY */
+            if (s->report.triangles > 0u) {
+                s->report.mean_q = s->sum_q / (rmk_real)s->report.triangles;
+            }
             s->phase = PH_DONE;
             break;
         }
-        if (st != RMK_OK) {
-            break;
-        }
+        s->cursor = 0u;
     }
     s->report.units += used;
     if (report != NULL) {
@@ -601,15 +796,19 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
     size_t k;
+    unsigned wraps = 0u;
     rmk_real lo = RMK_R(2.0);
     rmk_real sum = R0;
     for (k = 0u; k < OPT_MAX_FAN; k++) { /* at most OPT_MAX_FAN triangles */
-        const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
-        const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+        rmk_index bi = rmk_edge_dest(m, e);
+        rmk_index ci = m->tri[rmk_edge_prev(e)];
+        const rmk_real *b = &m->xy[2u * (size_t)bi];
+        const rmk_real *c = &m->xy[2u * (size_t)ci];
         rmk_real q;
         if (rmk_orient2d(p, b, c) <= 0) {
             return false;
         }
+        wraps += rmk_slots_corner_east(p, b, c);
         q = rmk_tri_quality(p, b, c);
         if (q < lo) {
             lo = q;
@@ -619,7 +818,9 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
         if (e == RMK_NONE || e == e0) {
             *qmin = lo;
             *qsum = sum;
-            return windings_ok(m, v, p);
+            /* which fans can change: see move_ok */
+            return (m->vflag[v] & RMK_VF_BOUNDARY) == 0u ||
+                   boundary_windings_ok(m, v, p, wraps, bi, ci);
         }
     }
     return false;
@@ -702,7 +903,7 @@ int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *m
     tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
     tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
     tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
-    for (k = 0u; k < 4u; k++) { /* four candidates */
+    for (k = 0u; k < 4u; k++) { /* bound: four candidates */
         rmk_real c[2];
         rmk_real q1;
         rmk_real s1;

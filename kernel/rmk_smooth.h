@@ -15,16 +15,40 @@
  *   3. each vertex that is neither RMK_VF_FIXED nor RMK_VF_CORNER, in
  *      increasing slot order, gets the candidate p' = p + dt F; with a
  *      domain (sdf) a RMK_VF_BOUNDARY vertex's candidate is projected onto
- *      phi = 0 (rmk_project_point, difference step sqrt(eps) h, at most
- *      project_steps Newton steps);
+ *      phi = 0 (Newton, difference step sqrt(eps) h, at most
+ *      project_steps steps, stop at |phi| <= 16 eps (h + |x| + |y|)):
+ *      by default with rmk_project_point's central differences (at most
+ *      1 + 5 project_steps phi calls), with project_diff =
+ *      RMK_SMOOTH_DIFF_FORWARD with forward differences from the phi value
+ *      the step has anyway (at most 1 + 3 project_steps; exact for a
+ *      straight side, on curves an O(delta) gradient error next to the
+ *      rounding error both have; the six cases of bench/bench_cases.sh
+ *      end with the same min / mean q to four digits either way);
  *   4. the move d = p' - p is applied only if every triangle of the
- *      vertex's fan stays exactly counter-clockwise (rmk_orient2d > 0, the
+ *      vertex's fan stays exactly counter-clockwise (orientation > 0, the
  *      neighbours at their current positions: vertices earlier in the
- *      order have already moved) and, for an interior vertex with a
+ *      order have already moved), no fan winds around its vertex more
+ *      than rmk_mesh2_check allows, and, for an interior vertex with a
  *      domain, the new point is strictly inside (phi < 0); otherwise d is
  *      halved up to `halvings` times, and if no fraction works the vertex
- *      stays. Each accepted move leaves a valid mesh, so the mesh is valid
- *      after every vertex.
+ *      stays. Each accepted move leaves a mesh that passes rmk_mesh2_check,
+ *      so the mesh is valid after every vertex.
+ *      The guard's cost: one walk of the fan, each orientation decided by
+ *      rmk_orient2d_filter (Shewchuk's first-stage bound, the differences
+ *      to the moving point formed once per neighbour) and only an
+ *      uncertain one by the exact rmk_orient2d. The winding counts need no
+ *      walk for an interior vertex: its link is a simple polygon
+ *      star-shaped from it, a point that sees every link edge
+ *      counter-clockwise lies in the polygon's kernel, so its fan winds
+ *      once again; a neighbour joined by an interior edge keeps its angle
+ *      sum and its first and last directions, so its count. Only a
+ *      boundary vertex's own count (taken in the same walk) and those of
+ *      the two neighbours at the far ends of its boundary edges can
+ *      change, each by one corner, whose before/after test is two
+ *      comparisons; only a corner turning from 0 to 1 costs that
+ *      neighbour's fan walk. tests/test_smooth.c checks the result bit for
+ *      bit against the iteration with rmk_mesh2_check as the guard, on
+ *      meshes whose boundary fans fold.
  *      Why interior vertices are not projected onto phi = 0 as in DistMesh:
  *      DistMesh re-triangulates, so a node that reaches the boundary
  *      becomes a boundary node. rmk keeps the connectivity; an interior
@@ -42,10 +66,12 @@
  *
  * Work units (the budget of rmk_smooth_step): one unit is one slot visited
  * in one of the sweeps: a vertex slot when the forces are cleared, a
- * half-edge slot in the sums and in the forces (at most 2 size
- * evaluations each), a vertex slot in the move (at most 1 + 5
- * project_steps phi evaluations for a boundary vertex, 1 + halvings for an
- * interior one, 1 + halvings fan walks of <= deg exact orientations, 1
+ * half-edge slot in the sums and in the forces (at most 1 size evaluation
+ * each: only the half-edge that names its edge evaluates), a vertex slot
+ * in the move (at most 1 + 5 project_steps phi evaluations for a boundary
+ * vertex, 1 + 3 project_steps with forward differences, 1 + halvings for
+ * an interior one; 1 + halvings fan walks of deg(v) orientations, for a
+ * boundary vertex at most two more walks of a neighbour's fan per try; 1
  * size evaluation), a triangle slot in the quality sweep.
  * One whole iteration is nv + 3 nt + 3 nt + nv + nt units (nv + 3 nt +
  * nv + nt after rmk_smooth_restart_lagged: no sums sweep); the changes
@@ -56,6 +82,15 @@
  * Memory: RMK_SMOOTH_BYTES(max_vertices): the force (2 reals) per vertex
  * slot; nothing else (the candidate position lives on the stack while its
  * vertex is processed).
+ *
+ * Cost (cortex-m4f, float, 16-bit index, QEMU -icount; the remeshed unit
+ * square of bench/target/bench_remesh_target.c, 988 vertices, 2852 edges,
+ * a size callback with a square root, docs/remesh.md): one whole
+ * iteration about 490 instructions per edge (1317 before the guard and
+ * the sweeps were reworked): sums 105 and forces 136 per edge, the move
+ * about 590 per vertex, the quality sweep 69 per triangle. A continuing
+ * iteration (rmk_smooth_restart_lagged, rmk_smooth_skip_quality, forward
+ * differences) about 340 per edge, with vertex sizes (size.fn NULL) 325.
  */
 #ifndef RMK_SMOOTH_H
 #define RMK_SMOOTH_H
@@ -75,6 +110,9 @@
 #define RMK_SMOOTH_HALVINGS 4u
 #define RMK_SMOOTH_MAX_HALVINGS 16u
 #define RMK_SMOOTH_PROJECT_STEPS 3u
+/* Gradients of the boundary projection (rmk_smooth_params.project_diff). */
+#define RMK_SMOOTH_DIFF_CENTRAL 0u /* rmk_project_point: <= 1 + 5 project_steps phi calls */
+#define RMK_SMOOTH_DIFF_FORWARD 1u /* forward differences: <= 1 + 3 project_steps */
 #define RMK_SMOOTH_NO_BUDGET ((size_t)-1)
 
 /* Bytes rmk_smooth_begin takes: the force per vertex slot. */
@@ -82,10 +120,12 @@
     RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_vertices), sizeof(rmk_real))
 
 typedef struct rmk_smooth_params {
-    rmk_real fscale;         /* > 1 (springs slightly compressed), finite; 1.2 */
+    rmk_real fscale;         /* > 1 (springs slightly compressed), finite; 1.2
+                                (rmk_smooth_begin refuses <= 1) */
     rmk_real dt;             /* Euler step, 0 < dt <= 1; 0.2 */
     unsigned halvings;       /* tries with d/2, d/4, ...: 0 .. RMK_SMOOTH_MAX_HALVINGS; 4 */
     unsigned project_steps;  /* Newton steps, 1 .. RMK_PROJECT_MAX_ITER; 3 */
+    unsigned project_diff;   /* RMK_SMOOTH_DIFF_CENTRAL (default) or _FORWARD */
     rmk_density_size size;   /* the size field */
     const rmk_sdf *sdf;      /* the domain, or NULL: no projection at all */
 } rmk_smooth_params;
@@ -126,16 +166,18 @@ typedef struct rmk_smooth {
     rmk_smooth_report report;
 } rmk_smooth;
 
-/* fscale 1.2, dt 0.2, 4 halvings, 3 Newton steps, vertex sizes, no sdf.
- * Errors: RMK_E_ARG. */
+/* fscale 1.2, dt 0.2, 4 halvings, 3 Newton steps with central
+ * differences, vertex sizes, no sdf. Errors: RMK_E_ARG. */
 int rmk_smooth_defaults(rmk_smooth_params *prm);
 
 /* Checks the parameters, takes RMK_SMOOTH_BYTES(mesh->max_vertices) from
  * the arena and starts an iteration. The mesh must pass rmk_mesh2_check
  * and must not be changed by anything else until the iteration is done
  * (rmk_smooth_restart may follow changes made between iterations).
- * Errors (nothing taken): RMK_E_ARG (NULL, parameters out of range,
- * sdf without phi), RMK_E_INVALID (counts above capacity), RMK_E_NOMEM. */
+ * Errors (nothing taken): RMK_E_ARG (NULL, parameters out of range: fscale
+ * <= 1 or not finite, dt outside (0, 1], halvings or project_steps out of
+ * range, an unknown project_diff; sdf without phi), RMK_E_INVALID (counts
+ * above capacity), RMK_E_NOMEM. */
 int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
                      const rmk_smooth_params *prm);
 
@@ -185,9 +227,11 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
  * candidate (in that order) that keeps every fan triangle exactly
  * counter-clockwise, keeps an interior vertex strictly inside (phi < 0)
  * and raises the fan's min q (or keeps it and raises the fan's sum of q)
- * is taken. *moved (may be NULL) says whether v moved. Work: at most 5
- * fan walks of deg(v) <= RMK_OPS_MAX_DEGREE triangles, 4 projections (at
- * most 1 + 5 RMK_SMOOTH_PROJECT_STEPS phi calls each) and 4 phi calls.
+ * is taken (the winding counts tested as in the spring guard). *moved (may
+ * be NULL) says whether v moved. Work: at most 5 fan walks of deg(v) <=
+ * RMK_OPS_MAX_DEGREE triangles (for a boundary vertex up to two more
+ * walks of a neighbour's fan each), 4 projections (at most 1 + 5
+ * RMK_SMOOTH_PROJECT_STEPS phi calls each) and 4 phi calls.
  * Errors (mesh unchanged): RMK_E_ARG (NULL mesh), RMK_E_INDEX (v out of
  * range or deleted). The mesh stays valid. */
 int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool *moved);

@@ -273,12 +273,15 @@ static void test_bad_smooth_parameters_are_refused(rmk_test *t)
     nophi.ctx = NULL;
     h = fx_mesh_hash(&bi_m);
     used = rmk_arena_used(&bi_a);
-    for (k = 0u; k < 11u; k++) {
+    for (k = 0u; k < 14u; k++) {
         bad = prm;
         switch (k) {
         case 0: bad.fscale = bi_nan(); break;
         case 1: bad.fscale = bi_inf(); break;
         case 2: bad.fscale = RMK_R(0.0); break;
+        case 11: bad.fscale = RMK_R(0.5); break; /* the header says fscale > 1 */
+        case 12: bad.fscale = RMK_R(1.0); break;
+        case 13: bad.project_diff = 2u; break;
         case 3: bad.dt = bi_nan(); break;
         case 4: bad.dt = RMK_R(0.0); break;
         case 5: bad.dt = RMK_R(1.5); break;
@@ -338,7 +341,7 @@ static void test_bad_remesh_parameters_and_sizes_are_refused(rmk_test *t)
     RMK_CHECK_INT(t, rmk_remesh_init(&r, &bi_m, &bi_a, NULL), RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_remesh_init(NULL, &bi_m, &bi_a, &rp), RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_remesh_init(&r, NULL, &bi_a, &rp), RMK_E_ARG);
-    for (k = 0u; k < 17u; k++) {
+    for (k = 0u; k < 18u; k++) {
         bad = rp;
         switch (k) {
         case 0: bad.max_iter = 0u; break;
@@ -357,6 +360,7 @@ static void test_bad_remesh_parameters_and_sizes_are_refused(rmk_test *t)
         case 13: bad.sdf = &nophi; break;
         case 14: bad.fscale = bi_nan(); break;  /* checked by the springs' begin */
         case 15: bad.dt = RMK_R(2.0); break;
+        case 17: bad.fscale = RMK_R(1.0); break; /* fscale > 1, also through the driver */
         default: bad.halvings = RMK_SMOOTH_MAX_HALVINGS + 1u; break;
         }
         if (!bi_refused(t, rmk_remesh_init(&r, &bi_m, &bi_a, &bad), RMK_E_ARG, h, used,

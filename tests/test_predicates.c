@@ -1,5 +1,6 @@
-/* test_predicates.c - orientation is exact; in-circle is never wrong when
- * it answers. References are exact integer determinants. */
+/* test_predicates.c - orientation is exact, its inline filter never wrong
+ * when it answers; in-circle is never wrong when it answers. References
+ * are exact integer determinants. */
 #include "fixtures.h"
 
 /* Integer coordinates scaled by 2^-SHIFT are exact in rmk_real. Their
@@ -132,6 +133,8 @@ static void test_orient2d_is_exact_on_an_ulp_grid(rmk_test *t)
     unsigned wrong = 0u;
     unsigned naive_wrong = 0u;
     unsigned naive_flipped = 0u;
+    unsigned filter_wrong = 0u;
+    unsigned filter_deferred = 0u;
     int64_t unit = (int64_t)1 << s; /* 1.0 in units of u */
     for (k = 0u; k < s; k++) {
         u *= RMK_R(0.5);
@@ -152,6 +155,12 @@ static void test_orient2d_is_exact_on_an_ulp_grid(rmk_test *t)
             wrong += (rmk_orient2d(p, q, r) != want) ? 1u : 0u;
             wrong += (rmk_orient2d(r, p, q) != want) ? 1u : 0u;
             wrong += (rmk_orient2d(q, r, p) != want) ? 1u : 0u;
+            {
+                /* the inline filter answers only with the exact sign */
+                int f = rmk_orient2d_filter(q[0] - p[0], q[1] - p[1], r[0] - p[0], r[1] - p[1]);
+                filter_wrong += (f != 0 && f != want) ? 1u : 0u;
+                filter_deferred += f == 0 ? 1u : 0u;
+            }
             /* Plain rounding says "collinear" or even the wrong side here. */
             naive_wrong += (naive_orient(p, q, r) != want) ? 1u : 0u;
             naive_flipped += (naive_orient(q, r, p) == -want && want != 0) ? 1u : 0u;
@@ -160,6 +169,65 @@ static void test_orient2d_is_exact_on_an_ulp_grid(rmk_test *t)
     RMK_CHECK_INT(t, wrong, 0);
     RMK_CHECK(t, naive_wrong > 100u); /* plain rounding gets many of them wrong */
     RMK_CHECK(t, naive_flipped > 0u);  /* some with the opposite sign */
+    RMK_CHECK_INT(t, filter_wrong, 0);
+    RMK_CHECK(t, filter_deferred > 0u); /* it leaves the hard ones to the exact path */
+}
+
+/* rmk_orient2d_filter (the inline first stage that fan walks use): when it
+ * answers +1 / -1 that is the exact sign, for the differences to any of
+ * the three points (every rotation); near-collinear points it says 0 and
+ * leaves them to rmk_orient2d; points in general position it answers. */
+static void test_orient2d_filter_is_never_wrong_and_usually_answers(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned i;
+    unsigned wrong = 0u;
+    unsigned deferred = 0u;
+    unsigned answered = 0u;
+    unsigned n = t->quick ? 20000u : 200000u;
+    rmk_rng_seed(&rng, 47u);
+    for (i = 0u; i < n; i++) {
+        int64_t base = (int64_t)1 << (BITS - 1);
+        int64_t span = (int64_t)1 << (BITS - 3);
+        int64_t p[2], q[2], r[2];
+        rmk_real pr[2], qr[2], rr[2];
+        const rmk_real *pt[3];
+        unsigned k;
+        int want;
+        p[0] = base - (int64_t)rmk_rng_below(&rng, 1024u);
+        p[1] = base - (int64_t)rmk_rng_below(&rng, 1024u);
+        q[0] = p[0] - (int64_t)rmk_rng_below(&rng, (uint32_t)span) - 1;
+        q[1] = p[1] - (int64_t)rmk_rng_below(&rng, (uint32_t)span) - 1;
+        if ((i & 1u) == 0u) { /* near the line through p and q */
+            r[0] = p[0] + (q[0] - p[0]) * 2 + (int64_t)rmk_rng_below(&rng, 3u) - 1;
+            r[1] = p[1] + (q[1] - p[1]) * 2 + (int64_t)rmk_rng_below(&rng, 3u) - 1;
+        } else { /* anywhere */
+            r[0] = p[0] - (int64_t)rmk_rng_below(&rng, (uint32_t)span);
+            r[1] = p[1] - (int64_t)rmk_rng_below(&rng, (uint32_t)span);
+        }
+        pr[0] = to_real(p[0]); pr[1] = to_real(p[1]);
+        qr[0] = to_real(q[0]); qr[1] = to_real(q[1]);
+        rr[0] = to_real(r[0]); rr[1] = to_real(r[1]);
+        pt[0] = pr;
+        pt[1] = qr;
+        pt[2] = rr;
+        want = exact_orient(p, q, r);
+        for (k = 0u; k < 3u; k++) { /* the three rotations (a, b, c) */
+            const rmk_real *a = pt[k];
+            const rmk_real *b = pt[(k + 1u) % 3u];
+            const rmk_real *c = pt[(k + 2u) % 3u];
+            int got = rmk_orient2d_filter(a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]);
+            if (got == 0) {
+                deferred++;
+            } else {
+                answered += (i & 1u) != 0u ? 1u : 0u;
+                wrong += got != want ? 1u : 0u;
+            }
+        }
+    }
+    RMK_CHECK_INT(t, wrong, 0);
+    RMK_CHECK(t, deferred > 0u);                 /* the hard ones go to the exact path */
+    RMK_CHECK(t, answered > 3u * (n / 2u) * 9u / 10u); /* general position: nearly all */
 }
 
 static void test_orient2d_on_simple_cases(rmk_test *t)
@@ -254,6 +322,7 @@ void suite_predicates(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_orient2d_is_exact_on_nearly_collinear_points);
     RMK_TEST_RUN(t, test_orient2d_is_exact_on_an_ulp_grid);
+    RMK_TEST_RUN(t, test_orient2d_filter_is_never_wrong_and_usually_answers);
     RMK_TEST_RUN(t, test_orient2d_on_simple_cases);
     RMK_TEST_RUN(t, test_incircle_is_never_wrong_and_usually_answers);
     RMK_TEST_RUN(t, test_incircle_answers_clear_cases);

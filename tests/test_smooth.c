@@ -1,11 +1,17 @@
 /*
  * test_smooth.c - one spring iteration (kernel/rmk_smooth.h): it never
- * inverts a triangle, holds fixed and corner nodes, keeps boundary nodes
- * on phi = 0, gives the same bits whatever the budget slices, and refuses
- * bad input without touching the mesh.
+ * inverts a triangle, accepts exactly the moves after which the checker
+ * passes (against the iteration written down with rmk_mesh2_check as the
+ * guard), holds fixed and corner nodes, keeps boundary nodes on phi = 0
+ * (also with forward differences, for fewer phi calls), gives the same
+ * bits whatever the budget slices, and refuses bad input without touching
+ * the mesh.
  */
 #include "fixtures.h"
 #include "rmk_smooth.h"
+#include "rmk_math.h"
+#include "rmk_predicates.h"
+#include "rmk_project.h"
 
 static rmk_arena ts_arena;
 static rmk_mesh2 ts_mesh;
@@ -95,6 +101,338 @@ static void test_spring_iterations_never_invert_a_triangle(rmk_test *t)
     }
     /* The guard really worked: some moves had to be shortened or refused. */
     RMK_CHECK(t, held + shortened > 0u);
+}
+
+/* ------------------------------------------- the iteration by its definition */
+
+#define TS_REF_N 10u /* grid cells per side of the reference tests */
+#define TS_REF_V ((TS_REF_N + 1u) * (TS_REF_N + 1u) + TS_REF_N) /* with a slit */
+static rmk_real ts_ref_f[2u * TS_REF_V];
+static rmk_real ts_ref_xy[2u * TS_REF_V];
+
+/* The size at the midpoint of (a, b), as rmk_smooth.h defines it. */
+static rmk_real ts_ref_hmid(const rmk_mesh2 *m, const rmk_smooth_params *prm, rmk_index a,
+                            rmk_index b)
+{
+    rmk_real p[2];
+    if (prm->size.fn == NULL) {
+        return (m->h[a] + m->h[b]) * RMK_R(0.5);
+    }
+    p[0] = (m->xy[2u * (size_t)a] + m->xy[2u * (size_t)b]) * RMK_R(0.5);
+    p[1] = (m->xy[2u * (size_t)a + 1u] + m->xy[2u * (size_t)b + 1u]) * RMK_R(0.5);
+    return prm->size.fn(p, prm->size.ctx);
+}
+
+/* Are all triangles with corner v counter-clockwise (exact), found by a
+ * scan of every triangle rather than by a fan walk? */
+static bool ts_ref_ccw(const rmk_mesh2 *m, rmk_index v)
+{
+    size_t tt;
+    for (tt = 0u; tt < (size_t)m->nt; tt++) { /* nt triangles */
+        const rmk_index *c = &m->tri[3u * tt];
+        if (c[0] != RMK_NONE && (c[0] == v || c[1] == v || c[2] == v) &&
+            rmk_orient2d(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                         &m->xy[2u * (size_t)c[2]]) <= 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* One spring iteration written down from rmk_smooth.h, slowly: the same
+ * arithmetic in the same order, but as the guard of each tried move the
+ * whole-mesh checker (rmk_mesh2_check) with the vertex put there. *folds
+ * counts the tries where every triangle stayed counter-clockwise and the
+ * checker still refused (a fan that winds twice). */
+static void ts_ref_iteration(rmk_mesh2 *m, const rmk_smooth_params *prm, size_t *folds)
+{
+    rmk_real sl = RMK_R(0.0);
+    rmk_real sh = RMK_R(0.0);
+    rmk_real scale;
+    size_t e;
+    size_t v;
+    for (e = 0u; e < 3u * (size_t)m->nt; e++) { /* 3 nt half-edges: the sums */
+        rmk_index he = (rmk_index)e;
+        rmk_index tw = m->adj[he];
+        if (m->tri[3u * (e / 3u)] != RMK_NONE && (tw == RMK_NONE || he < tw)) {
+            rmk_index a = rmk_edge_org(m, he);
+            rmk_index b = rmk_edge_dest(m, he);
+            rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
+            rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
+            rmk_real h = ts_ref_hmid(m, prm, a, b);
+            sl += dx * dx + dy * dy;
+            sh += h * h;
+        }
+    }
+    scale = sh > RMK_R(0.0) ? prm->fscale * rmk_sqrt(sl / sh) : RMK_R(0.0);
+    for (v = 0u; v < 2u * (size_t)m->nv; v++) { /* 2 nv force components */
+        ts_ref_f[v] = RMK_R(0.0);
+    }
+    for (e = 0u; e < 3u * (size_t)m->nt; e++) { /* 3 nt half-edges: the forces */
+        rmk_index he = (rmk_index)e;
+        rmk_index tw = m->adj[he];
+        if (m->tri[3u * (e / 3u)] != RMK_NONE && (tw == RMK_NONE || he < tw)) {
+            rmk_index a = rmk_edge_org(m, he);
+            rmk_index b = rmk_edge_dest(m, he);
+            rmk_real dx = m->xy[2u * (size_t)b] - m->xy[2u * (size_t)a];
+            rmk_real dy = m->xy[2u * (size_t)b + 1u] - m->xy[2u * (size_t)a + 1u];
+            rmk_real l = rmk_sqrt(dx * dx + dy * dy);
+            rmk_real l0 = scale * ts_ref_hmid(m, prm, a, b);
+            if (l < l0 && l > RMK_R(0.0)) {
+                rmk_real c = (l0 - l) / l;
+                ts_ref_f[2u * (size_t)b] += c * dx;
+                ts_ref_f[2u * (size_t)b + 1u] += c * dy;
+                ts_ref_f[2u * (size_t)a] -= c * dx;
+                ts_ref_f[2u * (size_t)a + 1u] -= c * dy;
+            }
+        }
+    }
+    for (v = 0u; v < (size_t)m->nv; v++) { /* nv vertices: the moves */
+        rmk_real *p = &m->xy[2u * v];
+        rmk_real q[2];
+        rmk_real dx;
+        rmk_real dy;
+        rmk_real hv;
+        bool interior = (m->vflag[v] & RMK_VF_BOUNDARY) == 0u;
+        unsigned k;
+        if ((m->vflag[v] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        hv = prm->size.fn == NULL ? m->h[v] : prm->size.fn(p, prm->size.ctx);
+        q[0] = p[0] + prm->dt * ts_ref_f[2u * v];
+        q[1] = p[1] + prm->dt * ts_ref_f[2u * v + 1u];
+        if (!interior && prm->sdf != NULL) {
+            rmk_project_params pp;
+            pp.h = hv;
+            pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hv + rmk_abs(q[0]) + rmk_abs(q[1]));
+            pp.max_iter = prm->project_steps;
+            if (rmk_project_point(prm->sdf, q, &pp, q, NULL) != RMK_OK) {
+                continue;
+            }
+        }
+        dx = q[0] - p[0];
+        dy = q[1] - p[1];
+        for (k = 0u; k <= prm->halvings && (dx != RMK_R(0.0) || dy != RMK_R(0.0)); k++) {
+            rmk_real old[2];
+            bool ok;
+            old[0] = p[0];
+            old[1] = p[1];
+            p[0] = old[0] + dx;
+            p[1] = old[1] + dy;
+            ok = rmk_abs(p[0]) <= RMK_MESH2_COORD_MAX && rmk_abs(p[1]) <= RMK_MESH2_COORD_MAX &&
+                 (!interior || prm->sdf == NULL || prm->sdf->phi(p, prm->sdf->ctx) < RMK_R(0.0));
+            if (ok && rmk_mesh2_check(m, NULL) != RMK_OK) {
+                *folds += ts_ref_ccw(m, (rmk_index)v) ? 1u : 0u;
+                ok = false;
+            }
+            if (ok) {
+                break;
+            }
+            p[0] = old[0];
+            p[1] = old[1];
+            dx *= RMK_R(0.5);
+            dy *= RMK_R(0.5);
+        }
+    }
+}
+
+/* ts_setup's grid with a slit: along the row y = n/2 from the centre to
+ * the right side the vertices are doubled, the triangles below take the
+ * copies. The two lips start on top of each other and the tip's fan
+ * covers a full turn; springs push the lips across each other, which
+ * folds the fans at the tip while every triangle stays counter-clockwise.
+ * rmk_mesh2_check sees a fold there when the crossing lip passes the
+ * tip's horizontal: the tip is put tip_dy below the lips' row (> 0: the
+ * upper lip must come down, < 0: the lower lip must go up). */
+static int ts_slit_setup(unsigned n, uint32_t seed, double jitter, double tip_dy)
+{
+    size_t lo = n / 2u + 1u; /* the doubled columns lo .. n */
+    size_t hi = n;
+    rmk_rng rng;
+    size_t nv0;
+    size_t i;
+    size_t row = (size_t)(n / 2u) * (n + 1u);
+    int st;
+    rmk_rng_seed(&rng, seed);
+    fx_grid(&fx_a, n, n);
+    fx_jitter(&fx_a, n, n, &rng, jitter);
+    nv0 = fx_a.nv;
+    fx_a.xy[2u * (row + n / 2u) + 1u] = (rmk_real)((double)(n / 2u) - tip_dy);
+    for (i = lo; i <= hi; i++) { /* the lips on one row, copies of the slit's vertices */
+        fx_a.xy[2u * (row + i) + 1u] = (rmk_real)(n / 2u);
+    }
+    for (i = lo; i <= hi; i++) {
+        size_t c = fx_a.nv++;
+        fx_a.xy[2u * c] = fx_a.xy[2u * (row + i)];
+        fx_a.xy[2u * c + 1u] = fx_a.xy[2u * (row + i) + 1u];
+    }
+    for (i = 0u; i < 3u * fx_a.nt; i++) { /* the triangles below the slit row */
+        size_t v = (size_t)fx_a.tri[i];
+        size_t first = 3u * (i / 3u);
+        bool below = fx_a.tri[first] < row || fx_a.tri[first + 1u] < row ||
+                     fx_a.tri[first + 2u] < row;
+        if (below && v >= row + lo && v <= row + hi) {
+            fx_a.tri[i] = (rmk_index)(nv0 + (v - row - lo));
+        }
+    }
+    st = fx_mesh_from(&ts_arena, &ts_mesh, &fx_a, fx_a.nv, fx_a.nt);
+    if (st != RMK_OK) {
+        return st;
+    }
+    for (i = 0u; i < fx_a.nv; i++) {
+        ts_mesh.h[i] = (rmk_real)(0.5 + 1.5 * rmk_rng_unit(&rng));
+    }
+    return RMK_OK;
+}
+
+/* The guard that rmk_smooth uses (one fan walk for an interior vertex, the
+ * counts that can change for a boundary one) accepts exactly the moves
+ * after which rmk_mesh2_check passes: with strong pushes (dt up to 1,
+ * fscale 2), on the square with its domain, and on slit grids without a
+ * domain (the boundary vertices move freely, the lips cross, the fans at
+ * the tip fold), rmk_smooth_iteration gives the same bits as the
+ * iteration written down with the checker as its guard; and that guard
+ * refused folded moves whose triangles all stayed counter-clockwise, so
+ * the winding counts were really tested. */
+static void test_guard_accepts_exactly_the_moves_the_checker_accepts(rmk_test *t)
+{
+    static const rmk_real dts[2] = {RMK_R(0.6), RMK_R(1.0)};
+    unsigned n = t->quick ? 6u : TS_REF_N;
+    rmk_real side = (rmk_real)n;
+    rmk_sdf sdf;
+    size_t folds = 0u;
+    unsigned k;
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    for (k = 0u; k < 6u; k++) { /* dt 0.6 / 1; the square with its domain, two slits */
+        rmk_smooth_params prm;
+        unsigned it;
+        int st = k < 2u ? ts_setup(n, 21u + k, 0.3)
+                        : ts_slit_setup(n, 21u + k, 0.3, k < 4u ? 0.2 : -0.2);
+        if (!RMK_CHECK_INT(t, st, RMK_OK)) {
+            return;
+        }
+        rmk_smooth_defaults(&prm);
+        prm.dt = dts[k % 2u];
+        prm.fscale = RMK_R(2.0);
+        prm.sdf = k < 2u ? &sdf : NULL;
+        for (it = 0u; it < (t->quick ? 3u : 6u); it++) {
+            size_t i;
+            bool same = true;
+            for (i = 0u; i < 2u * (size_t)ts_mesh.nv; i++) {
+                ts_xy0[i] = ts_mesh.xy[i];
+            }
+            if (!RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, NULL), RMK_OK)) {
+                return;
+            }
+            for (i = 0u; i < 2u * (size_t)ts_mesh.nv; i++) {
+                ts_ref_xy[i] = ts_mesh.xy[i];
+                ts_mesh.xy[i] = ts_xy0[i];
+            }
+            ts_ref_iteration(&ts_mesh, &prm, &folds);
+            for (i = 0u; i < 2u * (size_t)ts_mesh.nv; i++) {
+                same = same && ts_mesh.xy[i] == ts_ref_xy[i];
+            }
+            RMK_CHECK(t, same);
+            RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        }
+    }
+    RMK_CHECK(t, folds > 0u);
+}
+
+/* A disc of radius r about (c, c) as a signed distance, counting its calls. */
+typedef struct ts_disc {
+    rmk_real c;
+    rmk_real r;
+    size_t calls;
+} ts_disc;
+
+static rmk_real ts_disc_phi(const rmk_real p[2], void *ctx)
+{
+    ts_disc *d = (ts_disc *)ctx;
+    rmk_real dx = p[0] - d->c;
+    rmk_real dy = p[1] - d->c;
+    d->calls++;
+    return rmk_sqrt(dx * dx + dy * dy) - d->r;
+}
+
+/* ts_setup's grid mapped onto the disc inscribed in the square (each point
+ * scaled about the centre by max(|dx|, |dy|) / |d|, so the sides land on
+ * the circle); the four corners stay RMK_VF_CORNER. */
+static int ts_disc_setup(unsigned n, uint32_t seed, ts_disc *d)
+{
+    size_t v;
+    int st = ts_setup(n, seed, 0.1);
+    d->c = (rmk_real)n * RMK_R(0.5);
+    d->r = d->c;
+    d->calls = 0u;
+    for (v = 0u; v < (size_t)ts_mesh.nv && st == RMK_OK; v++) {
+        rmk_real *p = &ts_mesh.xy[2u * v];
+        rmk_real dx = p[0] - d->c;
+        rmk_real dy = p[1] - d->c;
+        rmk_real len = rmk_sqrt(dx * dx + dy * dy);
+        rmk_real k = len > RMK_R(0.0) ? rmk_max(rmk_abs(dx), rmk_abs(dy)) / len : RMK_R(1.0);
+        p[0] = d->c + dx * k;
+        p[1] = d->c + dy * k;
+    }
+    return st == RMK_OK ? rmk_mesh2_check(&ts_mesh, NULL) : st;
+}
+
+/* The largest |phi| over the boundary vertices that may move. */
+static rmk_real ts_disc_worst(ts_disc *disc)
+{
+    rmk_real worst = RMK_R(0.0);
+    size_t v;
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        if ((ts_mesh.vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_CORNER)) == RMK_VF_BOUNDARY) {
+            worst = rmk_max(worst, rmk_abs(ts_disc_phi(&ts_mesh.xy[2u * v], disc)));
+        }
+    }
+    return worst;
+}
+
+/* Forward differences (RMK_SMOOTH_DIFF_FORWARD) on the disc: the same
+ * projections as the default central ones (as many, none failed, the mesh
+ * valid, the boundary vertices as close to phi = 0 over ten iterations:
+ * not exactly on it, a halved move of a boundary vertex ends on a chord)
+ * for fewer phi calls: at most 1 + 3 project_steps per projection instead
+ * of 1 + 5 project_steps. */
+static void test_forward_differences_project_with_fewer_phi_calls(rmk_test *t)
+{
+    unsigned n = 8u;
+    ts_disc disc;
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth_report rep[2];
+    size_t calls[2];
+    rmk_real worst[2];
+    unsigned k;
+    sdf.phi = ts_disc_phi;
+    sdf.ctx = &disc;
+    for (k = 0u; k < 2u; k++) { /* central, forward */
+        unsigned it;
+        rmk_smooth_defaults(&prm);
+        prm.sdf = &sdf;
+        prm.project_diff = k == 0u ? RMK_SMOOTH_DIFF_CENTRAL : RMK_SMOOTH_DIFF_FORWARD;
+        if (!RMK_CHECK_INT(t, ts_disc_setup(n, 31u, &disc), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep[k]), RMK_OK);
+        calls[k] = disc.calls;
+        for (it = 0u; it < 10u; it++) {
+            RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, NULL), RMK_OK);
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        worst[k] = ts_disc_worst(&disc);
+    }
+    RMK_CHECK(t, rep[1].projected > 0u && rep[1].projected == rep[0].projected);
+    RMK_CHECK_INT(t, rep[1].project_failed, 0u);
+    RMK_CHECK_INT(t, rep[0].project_failed, 0u);
+    RMK_CHECK(t, calls[1] < calls[0]);
+    /* one phi call per try of an interior vertex, at most 1 + 3 per step of a projection */
+    RMK_CHECK(t, calls[1] <= (size_t)ts_mesh.nv * (1u + prm.halvings) +
+                                 rep[1].projected * (1u + 3u * prm.project_steps));
+    RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
 }
 
 static void test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero(rmk_test *t)
@@ -338,6 +676,8 @@ void suite_smooth(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_vertex_opt_raises_min_q_and_keeps_the_mesh_valid);
     RMK_TEST_RUN(t, test_spring_iterations_never_invert_a_triangle);
+    RMK_TEST_RUN(t, test_guard_accepts_exactly_the_moves_the_checker_accepts);
+    RMK_TEST_RUN(t, test_forward_differences_project_with_fewer_phi_calls);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);

@@ -36,7 +36,18 @@
  * iterations (rmk_smooth_iteration, same size, domain and spring
  * parameters) on the result, each measured alone:
  * spring_instr_per_iter_edge = their sum / (iterations x live edges).
- * One JSON line "remesh".
+ * Then one more iteration split into its phases by budgets of exactly
+ * one phase's slots (rmk_smooth_step: phase changes are free, so each call
+ * does one phase): instructions per vertex / edge / triangle slot
+ * for the clear, sums, forces, move and quality sweeps. Then the cheaper
+ * variants a caller can choose (rmk_smooth.h), one iteration each:
+ * forward_per_iter_edge with forward-difference projection
+ * (RMK_SMOOTH_DIFF_FORWARD); lean_per_iter_edge a continuing
+ * iteration as a driver runs it between topology changes: forward
+ * differences, rmk_smooth_restart_lagged (no sums sweep) and
+ * rmk_smooth_skip_quality; lean_hv_per_iter_edge the same with the
+ * vertex sizes mesh->h (size.fn NULL) instead of the size callback.
+ * JSON lines "remesh" and "remesh_springs" (these details).
  */
 #include "bench_target.h"
 #include "rmk.h"
@@ -132,6 +143,57 @@ static uint32_t bench_rm_q(rmk_real q)
     return (uint32_t)(q * RMK_R(10000.0) + RMK_R(0.5));
 }
 
+/* One spring iteration, each of its five phases measured alone: the
+ * budget of each call is exactly the slot count of one phase (nv, 3 nt,
+ * 3 nt, nv, nt), and phase changes cost no unit. */
+static int bench_rm_phases(rmk_mesh2 *m, const rmk_smooth_params *sp, uint32_t t[5])
+{
+    static rmk_smooth s;
+    size_t len[5];
+    unsigned k;
+    int rc = rmk_smooth_begin(&s, m, &bench_rm_arena, sp);
+    len[0] = (size_t)m->nv;
+    len[1] = 3u * (size_t)m->nt;
+    len[2] = 3u * (size_t)m->nt;
+    len[3] = (size_t)m->nv;
+    len[4] = (size_t)m->nt;
+    for (k = 0u; k < 5u && (rc == RMK_OK || rc == RMK_E_BUDGET); k++) { /* five phases */
+        bench_start();
+        rc = rmk_smooth_step(&s, len[k], NULL);
+        t[k] = bench_stop();
+    }
+    if (rc != RMK_OK) {
+        return rc == RMK_E_BUDGET ? RMK_E_INVALID : rc;
+    }
+    return rmk_smooth_end(&s, &bench_rm_arena);
+}
+
+/* One continuing iteration (rmk_smooth_restart_lagged, skip_quality)
+ * after an unmeasured one that gives it its scale; *t its instructions. */
+static int bench_rm_lean(rmk_mesh2 *m, const rmk_smooth_params *sp, uint32_t *t)
+{
+    static rmk_smooth s;
+    int rc = rmk_smooth_begin(&s, m, &bench_rm_arena, sp);
+    if (rc == RMK_OK) {
+        rc = rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, NULL);
+    }
+    if (rc == RMK_OK) {
+        rc = rmk_smooth_restart_lagged(&s);
+    }
+    if (rc == RMK_OK) {
+        rc = rmk_smooth_skip_quality(&s);
+    }
+    if (rc == RMK_OK) {
+        bench_start();
+        rc = rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, NULL);
+        *t = bench_stop();
+    }
+    if (rc != RMK_OK) {
+        return rc;
+    }
+    return rmk_smooth_end(&s, &bench_rm_arena);
+}
+
 void bench_remesh(void)
 {
     static rmk_remesh_params rp;
@@ -146,6 +208,7 @@ void bench_remesh(void)
     rmk_index *in_tri;
     uint32_t t_import, calls, edges = 0u;
     uint64_t t_remesh, t_springs = 0u;
+    uint32_t t_phase[5], t_forward, t_lean, t_lean_hv;
     unsigned k;
     int rc;
 
@@ -250,6 +313,24 @@ void bench_remesh(void)
         bench_fail("remesh", "the spring iterations left a bad mesh");
         return;
     }
+    if (bench_rm_phases(m, &sp, t_phase) != RMK_OK || rmk_mesh2_check(m, NULL) != RMK_OK) {
+        bench_fail("remesh", "the phase-split spring iteration failed");
+        return;
+    }
+    sp.project_diff = RMK_SMOOTH_DIFF_FORWARD;
+    bench_start();
+    rc = rmk_smooth_iteration(m, &bench_rm_arena, &sp, &sr);
+    t_forward = bench_stop();
+    if (rc != RMK_OK || bench_rm_lean(m, &sp, &t_lean) != RMK_OK) {
+        bench_fail("remesh", "the forward-difference spring iterations failed");
+        return;
+    }
+    sp.size.fn = NULL; /* the vertex sizes the remesh left in m->h */
+    sp.size.ctx = NULL;
+    if (bench_rm_lean(m, &sp, &t_lean_hv) != RMK_OK || rmk_mesh2_check(m, NULL) != RMK_OK) {
+        bench_fail("remesh", "the lean spring iterations failed");
+        return;
+    }
 
     bench_json_begin("remesh");
     bench_json_str("domain", "unit square");
@@ -288,5 +369,25 @@ void bench_remesh(void)
     bench_json_ratio("spring_instr_per_iter_edge", t_springs,
                      (uint64_t)BENCH_RM_SPRINGS * edges);
     bench_json_u32("arena_peak_bytes", (uint32_t)rmk_arena_peak(&bench_rm_arena));
+    bench_json_end();
+
+    /* The spring iteration in detail (a second line: one line holds at
+     * most 1 KiB). Per phase: instructions / slots of that phase. */
+    bench_json_begin("remesh_springs");
+    bench_json_u32("vertices", (uint32_t)st.vertices);
+    bench_json_u32("edges", edges);
+    bench_json_u32("triangles", (uint32_t)st.triangles);
+    bench_json_ratio("instr_per_iter_edge", t_springs, (uint64_t)BENCH_RM_SPRINGS * edges);
+    bench_json_ratio("clear_per_vertex", t_phase[0], st.vertices);
+    bench_json_ratio("sums_per_edge", t_phase[1], edges);
+    bench_json_ratio("forces_per_edge", t_phase[2], edges);
+    bench_json_ratio("move_per_vertex", t_phase[3], st.vertices);
+    bench_json_ratio("quality_per_triangle", t_phase[4], st.triangles);
+    bench_json_ratio("phases_per_edge",
+                     (uint64_t)t_phase[0] + t_phase[1] + t_phase[2] + t_phase[3] + t_phase[4],
+                     edges);
+    bench_json_ratio("forward_per_iter_edge", t_forward, edges);
+    bench_json_ratio("lean_per_iter_edge", t_lean, edges);
+    bench_json_ratio("lean_hv_per_iter_edge", t_lean_hv, edges);
     bench_json_end();
 }
