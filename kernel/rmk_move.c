@@ -211,6 +211,9 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
     sp->dt = p->dt;
     sp->halvings = p->halvings;
     sp->project_steps = p->project_steps;
+    /* forward differences: 1 + 3 steps phi calls per boundary vertex, not
+     * 1 + 5 steps (measured on the demos: cheaper and no worse) */
+    sp->project_diff = RMK_SMOOTH_DIFF_FORWARD;
     sp->size = p->size;
     sp->sdf = p->sdf;
 }
