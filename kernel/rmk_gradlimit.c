@@ -148,8 +148,9 @@ static void gl_push(gl_state *s, rmk_index v)
  * whether any trial vertex is left. */
 static bool gl_any_trial(gl_state *s)
 {
+    /* bound: nsq entries over the whole run (sq_next only grows) */
     while (s->sq_next < s->nsq && s->pos[s->sq[s->sq_next]] != GL_STATIC) {
-        s->sq_next++; /* bound: nsq over the whole run */
+        s->sq_next++;
     }
     return s->n > 0u || s->sq_next < s->nsq;
 }

@@ -64,6 +64,7 @@ part freestanding "$MAKE" freestanding
 part stack-bound "$MAKE" stack
 part cmake bash scripts/check-cmake.sh
 part static-analysis bash scripts/static-analysis.sh
+part loop-bounds bash scripts/check-loop-bounds.sh
 part fuzz-tools bash scripts/ensure-fuzz-tools.sh
 part fuzz "$MAKE" fuzz-check
 
