@@ -64,7 +64,8 @@ typedef enum rmk_op_why {
     RMK_WHY_BAD_EDGE,          /* half-edge out of range or dead (RMK_E_INDEX) */
     RMK_WHY_NO_VERTEX_SLOT,    /* no free vertex slot (RMK_E_CAPACITY) */
     RMK_WHY_NO_TRIANGLE_SLOT,  /* not enough free triangle slots (RMK_E_CAPACITY) */
-    RMK_WHY_PROJECTION,        /* phi or its gradient not finite, or gradient 0 */
+    RMK_WHY_PROJECTION,        /* phi or its gradient not finite, gradient 0, or (split)
+                                  the projected point farther than l/4 from the midpoint */
     RMK_WHY_INVERTS,           /* a triangle would be clockwise or flat (exact) */
     RMK_WHY_CORNER,            /* would remove a RMK_VF_CORNER vertex */
     RMK_WHY_FIXED,             /* would remove a RMK_VF_FIXED vertex */
@@ -104,7 +105,8 @@ const char *rmk_op_why_str(rmk_op_why why);
  * Errors: RMK_E_ARG (NULL mesh, sdf with NULL phi), RMK_E_INDEX,
  * RMK_E_CAPACITY (RMK_WHY_NO_VERTEX_SLOT / _NO_TRIANGLE_SLOT),
  * RMK_E_REFUSED (RMK_WHY_INVERTS, or RMK_WHY_PROJECTION for a zero
- * gradient), RMK_E_NONFINITE (RMK_WHY_PROJECTION: phi or the projected
+ * gradient or a projected point farther than l/4 from the midpoint of an
+ * edge of length l), RMK_E_NONFINITE (RMK_WHY_PROJECTION: phi or the projected
  * point NaN/inf), RMK_E_RANGE (RMK_WHY_PROJECTION: projected point beyond
  * RMK_MESH2_COORD_MAX). */
 int rmk_mesh2_split(rmk_mesh2 *mesh, rmk_index e, const rmk_sdf *sdf, rmk_index *new_vertex,

@@ -132,9 +132,22 @@ int rmk_mesh2_split(rmk_mesh2 *m, rmk_index e, const rmk_sdf *sdf, rmk_index *ne
         if (boundary && sdf != NULL) {
             rmk_real dx = pb[0] - pa[0];
             rmk_real dy = pb[1] - pa[1];
-            int st = project(sdf, p, rmk_sqrt(dx * dx + dy * dy));
+            rmk_real l2 = dx * dx + dy * dy;
+            rmk_real mx = p[0];
+            rmk_real my = p[1];
+            int st = project(sdf, p, rmk_sqrt(l2));
             if (st != RMK_OK) {
                 return rmk_slots_result(why, RMK_WHY_PROJECTION, st);
+            }
+            /* A projection that lands farther than l/4 from the chord's
+             * midpoint (a chord longer than the boundary's diameter of
+             * curvature, or a mesh boundary away from phi = 0) can fold a
+             * fan whose new triangles are all counter-clockwise (found by
+             * fuzz_ops_d32, docs/fuzzing.md): refused. */
+            mx -= p[0];
+            my -= p[1];
+            if (RMK_R(16.0) * (mx * mx + my * my) > l2) {
+                return rmk_slots_result(why, RMK_WHY_PROJECTION, RMK_E_REFUSED);
             }
         }
     }
