@@ -8,7 +8,8 @@
  * an ordered (Dijkstra-like) one on the mesh itself: every live vertex starts
  * "trial" with h = h0 (in a queue sorted once by h0; a vertex moves to a
  * 4-ary heap when its value drops); the smallest is popped and frozen,
- * and the triangles around it relax their other corners. Each value carries
+ * and each of its neighbours is relaxed once, over the two triangles of
+ * the fan it is a corner of. Each value carries
  * the vertex it came from (its "source" s), so the main candidate is the
  * exact cone h0(s) + g |x - x_s|; it is accepted only when the straight line
  * from x_s reaches x through the triangle being relaxed (so sizes do not
@@ -28,11 +29,12 @@
  * Memory: RMK_GRADLIMIT_SCRATCH_BYTES(mesh->nv) bytes of `scratch`, taken
  * and returned before the call returns (on every path). Nothing else.
  *
- * Work: a sort of the live vertices by h0 (radix, 4 or 8 passes of O(nv)),
+ * Work: a sort of the live vertices by h0 (radix, 3 or 6 passes of O(nv)),
  * then at most P = (live vertices) + max_reopen pops (max_reopen is
  * an option, by default the number of live vertices, so P <= 2 nv); each pop
- * walks the fan of the popped vertex once (degree d steps, each O(1) plus
- * at most two heap sifts of <= log4(nv) + 1 levels). Without re-openings
+ * walks the fan of the popped vertex once (degree d steps) and relaxes its
+ * d (d + 1 on the boundary) neighbours, each O(1) plus at most one heap
+ * sift of <= log4(nv) + 1 levels. Without re-openings
  * the walks together visit every live triangle 3 times: O(nt log nv) total;
  * with them, O((nt + max_reopen * max_degree) log nv). A budget max_pops
  * stops earlier with RMK_E_BUDGET.
@@ -47,13 +49,20 @@
 #include "rmk_arena.h"
 #include "rmk_mesh2.h"
 
-/* Scratch bytes for a mesh with nv vertex slots: per slot three reals (the
- * working size, the cone of the second source, and one real-sized slot of
- * the sorted queue) and four indices (the source, the second source, the
- * heap and the queue position). */
+/* Bytes of the state of one vertex slot: two reals (the working size and
+ * the cone of the second source), three indices (the source, the second
+ * source and the queue position) and a flag, padded to a multiple of a
+ * real. */
+#define RMK_GRADLIMIT_VERT_BYTES \
+    ((2u * sizeof(rmk_real) + 3u * sizeof(rmk_index) + sizeof(bool) + sizeof(rmk_real) - 1u) / \
+     sizeof(rmk_real) * sizeof(rmk_real))
+
+/* Scratch bytes for a mesh with nv vertex slots: per slot its state and two
+ * indices (a heap slot and a slot of the sorted queue); 40 B for
+ * double/uint32, 20 B for float/uint16. */
 #define RMK_GRADLIMIT_SCRATCH_BYTES(nv) \
-    (3u * RMK_ARENA_ARRAY_BYTES((nv), sizeof(rmk_real)) + \
-     4u * RMK_ARENA_ARRAY_BYTES((nv), sizeof(rmk_index)))
+    (RMK_ARENA_ARRAY_BYTES((nv), RMK_GRADLIMIT_VERT_BYTES) + \
+     2u * RMK_ARENA_ARRAY_BYTES((nv), sizeof(rmk_index)))
 
 /* max_reopen value meaning "as many as there are live vertices". */
 #define RMK_GRADLIMIT_REOPEN_AUTO ((size_t)-1)
@@ -106,7 +115,9 @@ int rmk_gradlimit_defaults(rmk_gradlimit_options *opt, rmk_real g);
  *                   at a live vertex v (report->index = v)
  *   RMK_E_NONFINITE h0[v] NaN or infinite at a live vertex v (report->index = v)
  *   RMK_E_INVALID   nv/nt above capacity, a live vertex without a live
- *                   triangle, a fan that does not close
+ *                   triangle, a fan that does not close (or that closes
+ *                   although vtri is a boundary half-edge), whose
+ *                   triangles do not chain or whose walk leaves the arrays
  *   RMK_E_NOMEM     fewer than RMK_GRADLIMIT_SCRATCH_BYTES(mesh->nv) bytes left
  *   RMK_E_BUDGET    opt->max_pops pops were not enough
  * `report` may be NULL. */

@@ -517,6 +517,136 @@ static void test_gradlimit_slit_does_not_leak(rmk_test *t)
     RMK_CHECK(t, worst <= 0.005);
 }
 
+/* ------------------------------------------------------------ fans */
+
+/* Point k of n (k <= n) on the arc of radius r around (cx, cy) from angle
+ * 0 to 2 atan(tmax), by the rational parametrisation of the circle (no
+ * trigonometry, the same on every target): t = -t0 + (tmax + t0) k / n. */
+static void gl_arc_point(fx_arrays *a, size_t v, double cx, double cy, double r, double t0, double tmax,
+                         unsigned k, unsigned n)
+{
+    double t = -t0 + (tmax + t0) * (double)k / (double)n;
+    a->xy[2u * v] = (rmk_real)(cx + r * (1.0 - t * t) / (1.0 + t * t));
+    a->xy[2u * v + 1u] = (rmk_real)(cy + r * 2.0 * t / (1.0 + t * t));
+}
+
+/* A wheel: vertex 0 in the middle of a convex polygon of d rim vertices,
+ * triangles (0, r_k, r_{k+1}): vertex 0 has a closed fan of degree d, each
+ * rim vertex an open one of 2 triangles. Or (half) a half wheel: vertex 0
+ * a corner of the polygon, d triangles, an open fan of d + 1 neighbours. */
+static void gl_wheel(fx_arrays *a, unsigned d, bool half)
+{
+    unsigned k;
+    size_t t = 0u;
+    unsigned rim = half ? d + 1u : d;
+    a->xy[0] = RMK_R(0.5);
+    a->xy[1] = (rmk_real)(half ? 0.1 : 0.5);
+    for (k = 0u; k < rim; k++) {
+        if (half) { /* angles 0 .. 2 atan(4) = 152 deg */
+            gl_arc_point(a, 1u + k, 0.5, 0.1, 0.4, 0.0, 4.0, k, d);
+        } else { /* angles -136 .. 136 deg: the largest gap is below 180 */
+            gl_arc_point(a, 1u + k, 0.5, 0.5, 0.4, 2.5, 2.5, k, d);
+        }
+    }
+    for (k = 0u; k < d; k++) {
+        a->tri[3u * t] = 0u;
+        a->tri[3u * t + 1u] = (rmk_index)(1u + k);
+        a->tri[3u * t + 2u] = (rmk_index)(1u + (k + 1u) % rim);
+        t++;
+    }
+    a->nv = 1u + rim;
+    a->nt = t;
+}
+
+/* The edge-graph distance field min_j h0_j + g (shortest path i..j along
+ * edges), by sweeps to convergence (at most nv of them). */
+static void gl_edge_distance(const rmk_mesh2 *m, const rmk_real *h0, double g, double *d)
+{
+    size_t v;
+    size_t sweep;
+    bool changed = true;
+    for (v = 0u; v < m->nv; v++) {
+        d[v] = (double)h0[v];
+    }
+    for (sweep = 0u; sweep < m->nv && changed; sweep++) {
+        size_t e;
+        changed = false;
+        for (e = 0u; e < 3u * (size_t)m->nt; e++) {
+            size_t a = m->tri[e];
+            size_t b = m->tri[rmk_edge_next((rmk_index)e)];
+            double l = g * gl_dist(m, a, b);
+            if (d[a] + l < d[b]) { /* both ways: a boundary edge has one half-edge */
+                d[b] = d[a] + l;
+                changed = true;
+            } else if (d[b] + l < d[a]) {
+                d[a] = d[b] + l;
+                changed = true;
+            } else {
+                /* the edge obeys the limit */
+            }
+        }
+    }
+}
+
+/* Fans of every size, closed (an interior vertex of degree 3 .. 30) and
+ * open (a corner with 1 .. 20 triangles), with the fine size at the
+ * centre or on the rim: the limited field is the brute-force one (the
+ * polygons are convex), and the edge-only method gives the edge-graph
+ * distance, which it would miss if a neighbour of some fan were not
+ * relaxed from it. */
+static void test_gradlimit_fans_of_any_degree(rmk_test *t)
+{
+    static const unsigned closed[8] = { 3u, 4u, 5u, 7u, 8u, 9u, 13u, 30u };
+    static const unsigned open[7] = { 1u, 2u, 3u, 4u, 6u, 9u, 20u };
+    const rmk_real g = RMK_R(0.3);
+    double worst_above = 0.0;
+    double worst_below = 0.0;
+    double worst_edge = 0.0;
+    unsigned c;
+    for (c = 0u; c < 15u; c++) {
+        bool half = c >= 8u;
+        unsigned d = half ? open[c - 8u] : closed[c];
+        unsigned at;
+        gl_wheel(&fx_a, d, half);
+        for (at = 0u; at < 3u; at++) { /* the fine size at the centre, the first and a middle rim vertex */
+            rmk_arena a;
+            rmk_mesh2 m;
+            rmk_gradlimit_report r;
+            size_t v;
+            size_t src = at == 0u ? 0u : (at == 1u ? 1u : 1u + (fx_a.nv - 1u) / 2u);
+            gl_dev dv;
+            if (!RMK_CHECK_INT(t, fx_mesh_from(&a, &m, &fx_a, fx_a.nv, fx_a.nt), RMK_OK)) {
+                return;
+            }
+            for (v = 0u; v < m.nv; v++) {
+                gl_h0[v] = RMK_R(0.5);
+            }
+            gl_h0[src] = RMK_R(0.002);
+            gl_brute_force(&m, gl_h0, (double)g, gl_ref);
+            RMK_CHECK_INT(t, rmk_gradlimit(&m, &a, g, gl_h0, gl_h, &r), RMK_OK);
+            RMK_CHECK(t, r.pops >= m.nv && r.pops <= (size_t)m.nv + r.reopened);
+            dv = gl_deviation(gl_h, gl_ref, m.nv);
+            worst_above = dv.max_above > worst_above ? dv.max_above : worst_above;
+            worst_below = dv.max_below > worst_below ? dv.max_below : worst_below;
+            gl_edge_distance(&m, gl_h0, (double)g, gl_ref);
+            RMK_CHECK_INT(t, gl_run(&m, &a, RMK_GRADLIMIT_EDGE, g, gl_h0, gl_h, &r), RMK_OK);
+            dv = gl_deviation(gl_h, gl_ref, m.nv);
+            worst_edge = dv.max_above > worst_edge ? dv.max_above : worst_edge;
+            worst_edge = dv.max_below > worst_edge ? dv.max_below : worst_edge;
+        }
+    }
+    rmk_test_puts("    fans: above bf max ");
+    rmk_test_putd(100.0 * worst_above, 4);
+    rmk_test_puts("% below max ");
+    rmk_test_putd(100.0 * worst_below, 4);
+    rmk_test_puts("%; edge method against the edge-graph distance ");
+    rmk_test_putd(100.0 * worst_edge, 4);
+    rmk_test_puts("%\n");
+    RMK_CHECK(t, worst_above <= 0.001);
+    RMK_CHECK(t, worst_below <= 1e-5);
+    RMK_CHECK(t, worst_edge <= 1e-5);
+}
+
 /* ------------------------------------------------------------ contracts */
 
 static uint32_t gl_hash(const rmk_real *h, size_t n)
@@ -784,6 +914,7 @@ void suite_gradlimit(rmk_test *t)
     RMK_TEST_RUN(t, test_gradlimit_point_source_within_a_tenth_of_a_percent);
     RMK_TEST_RUN(t, test_gradlimit_error_shrinks_under_refinement);
     RMK_TEST_RUN(t, test_gradlimit_slit_does_not_leak);
+    RMK_TEST_RUN(t, test_gradlimit_fans_of_any_degree);
     RMK_TEST_RUN(t, test_gradlimit_refusals_leave_outputs_untouched);
     RMK_TEST_RUN(t, test_gradlimit_scratch_is_exact_and_returned);
     RMK_TEST_RUN(t, test_gradlimit_skips_deleted_vertices_and_dead_triangles);
