@@ -957,6 +957,29 @@ static void run_motion(move_call *c, int *how)
     *how = RUN_DONE;
 }
 
+/* Moves v by (dx, dy) if the guard accepts it, else by the half, a
+ * quarter, ... (halvings + 1 tries, bound: halvings + 1), else not. */
+static void guarded_move(rmk_mover *m, rmk_index v, rmk_real dx0, rmk_real dy0)
+{
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    rmk_real dx = dx0;
+    rmk_real dy = dy0;
+    unsigned k;
+    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
+        rmk_real q[2];
+        q[0] = p[0] + dx;
+        q[1] = p[1] + dy;
+        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
+            p[0] = q[0];
+            p[1] = q[1];
+            return;
+        }
+        dx *= RMK_R(0.5);
+        dy *= RMK_R(0.5);
+    }
+}
+
 /* One interior vertex takes carry times the mean motion of its
  * neighbours, moved with the guard (halved up to `halvings` times). */
 static void carry_vertex(rmk_mover *m, rmk_index v)
@@ -968,7 +991,6 @@ static void carry_vertex(rmk_mover *m, rmk_index v)
     rmk_real sy = R0;
     rmk_real dx;
     rmk_real dy;
-    rmk_real *p = &mesh->xy[2u * (size_t)v];
     unsigned n = 0u;
     unsigned k;
     for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
@@ -988,18 +1010,7 @@ static void carry_vertex(rmk_mover *m, rmk_index v)
     if (dx == R0 && dy == R0) {
         return;
     }
-    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
-        rmk_real q[2];
-        q[0] = p[0] + dx;
-        q[1] = p[1] + dy;
-        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
-            p[0] = q[0];
-            p[1] = q[1];
-            return;
-        }
-        dx *= RMK_R(0.5);
-        dy *= RMK_R(0.5);
-    }
+    guarded_move(m, v, dx, dy);
 }
 
 /* A boundary vertex slides along the boundary by carry times the mean
@@ -1010,8 +1021,7 @@ static void carry_vertex(rmk_mover *m, rmk_index v)
  * back onto phi = 0. */
 static void carry_boundary_vertex(rmk_mover *m, rmk_index v)
 {
-    rmk_mesh2 *mesh = m->mesh;
-    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    const rmk_mesh2 *mesh = m->mesh;
     rmk_index a;
     rmk_index b;
     rmk_real t[2];
@@ -1019,7 +1029,6 @@ static void carry_boundary_vertex(rmk_mover *m, rmk_index v)
     rmk_real s;
     rmk_real dx;
     rmk_real dy;
-    unsigned k;
     if (!boundary_tangent(mesh, v, &a, &b, t)) {
         return;
     }
@@ -1034,18 +1043,7 @@ static void carry_boundary_vertex(rmk_mover *m, rmk_index v)
     if (dx == R0 && dy == R0) {
         return;
     }
-    for (k = 0u; k <= m->prm.halvings; k++) { /* bound: halvings + 1 tries */
-        rmk_real q[2];
-        q[0] = p[0] + dx;
-        q[1] = p[1] + dy;
-        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
-            p[0] = q[0];
-            p[1] = q[1];
-            return;
-        }
-        dx *= RMK_R(0.5);
-        dy *= RMK_R(0.5);
-    }
+    guarded_move(m, v, dx, dy);
 }
 
 /* The motion of the boundary carried into the mesh: Gauss-Seidel in slot
