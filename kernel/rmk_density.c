@@ -34,9 +34,8 @@ static int size_status(rmk_real h)
     return h > RMK_R(0.0) ? RMK_OK : RMK_E_HRANGE;
 }
 
-/* The size at the midpoint of (a, b). */
-static int size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a, rmk_index b,
-                    rmk_real *h)
+int rmk_density_size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a,
+                         rmk_index b, rmk_real *h)
 {
     if (size->fn == NULL) {
         *h = RMK_R(0.5) * (m->h[a] + m->h[b]); /* the split operator's formula */
@@ -94,7 +93,7 @@ static int classify(const rmk_density *d, rmk_index e, bool split, bool *cand, u
     if (!split && (d->fresh[a] != 0u || d->fresh[b] != 0u)) {
         return RMK_OK; /* never collapse what this pass created */
     }
-    st = size_mid(m, &d->opt.size, a, b, &h);
+    st = rmk_density_size_mid(m, &d->opt.size, a, b, &h);
     if (st != RMK_OK) {
         return st;
     }
@@ -207,15 +206,11 @@ static rmk_index find_edge(const rmk_mesh2 *m, rmk_index a, rmk_index b)
     return RMK_NONE;
 }
 
-/* Would removing u into w (edge half-edge e) give an edge with l > alpha h?
- * Walks u's fan (at most RMK_OPS_MAX_DEGREE triangles); the opposite
- * vertices of e's triangles are already joined to w and are skipped.
- * *too_long = true also when the fan is too long to walk (the operator
- * refuses that anyway). */
-static int makes_long_edge(const rmk_density *d, rmk_index e, rmk_index u, rmk_index w,
-                           bool *too_long)
+/* See rmk_density.h; shared with the mover (rmk_move.c). */
+int rmk_density_collapse_makes_long(const rmk_mesh2 *m, const rmk_density_size *size,
+                                    rmk_real alpha, rmk_index e, rmk_index u, rmk_index w,
+                                    bool *too_long)
 {
-    const rmk_mesh2 *m = d->mesh;
     rmk_index c = m->tri[rmk_edge_prev(e)];
     rmk_index o = m->adj[e];
     rmk_index dd = (o == RMK_NONE) ? RMK_NONE : m->tri[rmk_edge_prev(o)];
@@ -241,11 +236,11 @@ static int makes_long_edge(const rmk_density *d, rmk_index e, rmk_index u, rmk_i
             if (x[i] == w || x[i] == c || x[i] == dd) {
                 continue;
             }
-            st = size_mid(m, &d->opt.size, w, x[i], &h);
+            st = rmk_density_size_mid(m, size, w, x[i], &h);
             if (st != RMK_OK) {
                 return st;
             }
-            s = d->opt.alpha * h;
+            s = alpha * h;
             if (dist2(m, w, x[i]) > s * s) {
                 return RMK_OK;
             }
@@ -278,7 +273,7 @@ static int visit_split(rmk_density *d, rmk_index a, rmk_index b)
         d->report.stale++;
         return RMK_OK;
     }
-    st = size_mid(m, &d->opt.size, a, b, &h);
+    st = rmk_density_size_mid(m, &d->opt.size, a, b, &h);
     if (st != RMK_OK) {
         d->report.index = e;
         return st;
@@ -330,7 +325,8 @@ static int visit_collapse(rmk_density *d, rmk_index a, rmk_index b)
         bool too_long;
         int st = rmk_mesh2_collapse_check(m, e, dir, NULL, &why);
         if (st == RMK_OK) {
-            st = makes_long_edge(d, e, u, w, &too_long);
+            st = rmk_density_collapse_makes_long(m, &d->opt.size, d->opt.alpha, e, u, w,
+                                                 &too_long);
             if (st != RMK_OK) {
                 d->report.index = e;
                 return st;
@@ -604,7 +600,7 @@ int rmk_density_measure(const rmk_mesh2 *mesh, const rmk_density_options *opt,
         }
         a = mesh->tri[he];
         b = mesh->tri[rmk_edge_next(he)];
-        st = size_mid(mesh, &opt->size, a, b, &h);
+        st = rmk_density_size_mid(mesh, &opt->size, a, b, &h);
         if (st != RMK_OK) {
             return st;
         }

@@ -193,4 +193,21 @@ typedef struct rmk_density_stats {
 int rmk_density_measure(const rmk_mesh2 *mesh, const rmk_density_options *opt,
                         rmk_density_stats *stats);
 
+/* The size at the midpoint of (a, b): with vertex sizes the mean of h[a]
+ * and h[b] (the split operator's formula), else size->fn(midpoint).
+ * Returns RMK_OK, RMK_E_NONFINITE or RMK_E_HRANGE for a bad size (*h
+ * holds it). Shared by density control and the mover. */
+int rmk_density_size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a,
+                         rmk_index b, rmk_real *h);
+
+/* Would collapsing half-edge e's edge by removing u into w make an edge
+ * longer than alpha h? Walks u's fan (bound: RMK_OPS_MAX_DEGREE
+ * triangles); the opposite vertices of e's triangles are already joined
+ * to w and are skipped. *too_long is also true when the fan is too long to
+ * walk (the operator refuses that anyway). Returns RMK_OK or the status
+ * of a bad size. Reads only. Shared by density control and the mover. */
+int rmk_density_collapse_makes_long(const rmk_mesh2 *m, const rmk_density_size *size,
+                                    rmk_real alpha, rmk_index e, rmk_index u, rmk_index w,
+                                    bool *too_long);
+
 #endif /* RMK_DENSITY_H */

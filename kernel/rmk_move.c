@@ -61,20 +61,6 @@ static int size_at(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index 
     return size_status(*h);
 }
 
-static int size_mid(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index a, rmk_index b,
-                    rmk_real *h)
-{
-    if (sz->fn == NULL) {
-        *h = RMK_R(0.5) * (mesh->h[a] + mesh->h[b]); /* the split operator's formula */
-    } else {
-        rmk_real p[2];
-        p[0] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a] + mesh->xy[2u * (size_t)b]);
-        p[1] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a + 1u] + mesh->xy[2u * (size_t)b + 1u]);
-        *h = sz->fn(p, sz->ctx);
-    }
-    return size_status(*h);
-}
-
 static rmk_real dist2(const rmk_mesh2 *mesh, rmk_index a, rmk_index b)
 {
     rmk_real dx = mesh->xy[2u * (size_t)a] - mesh->xy[2u * (size_t)b];
@@ -524,57 +510,6 @@ static int legalize(move_call *c, rmk_index v)
     return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
 }
 
-/* Would removing u into w (half-edge e of the edge) give an edge longer
- * than alpha h? The opposite vertices of e's triangles are already joined
- * to w. bound: the fan of u, at most RMK_OPS_MAX_DEGREE triangles; a
- * longer fan counts as too long (the operator refuses it anyway). */
-static int makes_long_edge(const move_call *c, rmk_index e, rmk_index u, rmk_index w,
-                           bool *too_long)
-{
-    const rmk_mesh2 *mesh = c->m->mesh;
-    rmk_index cc = mesh->tri[rmk_edge_prev(e)];
-    rmk_index o = mesh->adj[e];
-    rmk_index dd = (o == RMK_NONE) ? RMK_NONE : mesh->tri[rmk_edge_prev(o)];
-    rmk_index f = mesh->vtri[u];
-    rmk_index start = f;
-    unsigned k;
-    *too_long = true;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        rmk_index x[2];
-        rmk_index pv = rmk_edge_prev(f);
-        rmk_index next = mesh->adj[pv];
-        unsigned n = 1u;
-        unsigned i;
-        x[0] = mesh->tri[rmk_edge_next(f)];
-        if (next == RMK_NONE) {
-            x[1] = mesh->tri[pv];
-            n = 2u;
-        }
-        for (i = 0u; i < n; i++) { /* bound: 2 */
-            rmk_real h;
-            rmk_real s;
-            int st;
-            if (x[i] == w || x[i] == cc || x[i] == dd) {
-                continue;
-            }
-            st = size_mid(mesh, &c->m->prm.size, w, x[i], &h);
-            if (st != RMK_OK) {
-                return st;
-            }
-            s = c->m->prm.alpha * h;
-            if (dist2(mesh, w, x[i]) > s * s) {
-                return RMK_OK;
-            }
-        }
-        if (next == RMK_NONE || next == start) {
-            *too_long = false;
-            return RMK_OK;
-        }
-        f = next;
-    }
-    return RMK_OK;
-}
-
 /* Collapses the short edge of e if one of its ends may go (u into w)
  * without making a long edge. *done says whether it did. */
 static int try_collapse(move_call *c, rmk_index e, bool *done)
@@ -594,7 +529,8 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         if (st != RMK_OK) {
             return st;
         }
-        st = makes_long_edge(c, e, u, w, &too_long);
+        st = rmk_density_collapse_makes_long(mesh, &c->m->prm.size, c->m->prm.alpha, e, u, w,
+                                             &too_long);
         if (st != RMK_OK) {
             return st;
         }
@@ -704,7 +640,7 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
         if (tw != RMK_NONE && tw < e) {
             continue; /* the twin's triangle names this edge */
         }
-        st = size_mid(mesh, &m->prm.size, a, b, &h);
+        st = rmk_density_size_mid(mesh, &m->prm.size, a, b, &h);
         if (st != RMK_OK) {
             c->r.index = (size_t)e;
             return st;
