@@ -13,8 +13,10 @@
  * ellipses the same points also go through a frozen copy of the old
  * bisection (old_ns_per_call) and through rmk_geom_ellipse_dist for the
  * iteration counts, and the largest |new - old| is given in units of
- * eps * max(a, b). One JSON object per primitive, then one for
- * rmk_geom_corner_fn. Host only (libc for timing); the real type is the
+ * eps * max(a, b). The same points also go through rmk_geom_phi and
+ * rmk_geom_phi_grad of the one-node geometry (phi_ns_per_call,
+ * grad_ns_per_call: the whole entry point). One JSON object per
+ * primitive, then one for rmk_geom_corner_fn. Host only (libc for timing); the real type is the
  * tool's (double).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -151,8 +153,10 @@ static int make_points(void)
     return 0;
 }
 
-/* ns per call of phi over the points: best of 5 runs of >= 0.2 s. */
-static double time_calls(int old)
+/* ns per call of phi over the points: best of 5 runs of >= 0.2 s.
+ * what: 0 rmk_geom_node_phi, 1 the old ellipse, 2 rmk_geom_phi,
+ * 3 rmk_geom_phi_grad. */
+static double time_calls(int what)
 {
     const rmk_geom_node *nd = &geom.node[0];
     double best = 1e30;
@@ -164,7 +168,16 @@ static double time_calls(int old)
             unsigned i;
             rmk_real acc = 0;
             for (i = 0u; i < NPTS; i++) {
-                acc += old ? old_ellipse(&nd->u.ellipse, pts + 2u * i) : rmk_geom_node_phi(nd, pts + 2u * i);
+                rmk_real g[2];
+                if (what == 1) {
+                    acc += old_ellipse(&nd->u.ellipse, pts + 2u * i);
+                } else if (what == 2) {
+                    acc += rmk_geom_phi(pts + 2u * i, &geom);
+                } else if (what == 3) {
+                    acc += rmk_geom_phi_grad(pts + 2u * i, g, &geom) + g[0];
+                } else {
+                    acc += rmk_geom_node_phi(nd, pts + 2u * i);
+                }
             }
             sink = acc;
             calls += NPTS;
@@ -186,6 +199,7 @@ static void one(const char *name, int st)
     }
     printf("{\"bench\":\"geom\",\"prim\":\"%s\",\"real\":\"%s\",\"points\":%u,\"ns_per_call\":%.1f",
            name, RMK_REAL_DOUBLE ? "double" : "float", NPTS, time_calls(0));
+    printf(",\"phi_ns_per_call\":%.1f,\"grad_ns_per_call\":%.1f", time_calls(2), time_calls(3));
     if (nd->kind == RMK_GEOM_ELLIPSE) {
         const rmk_geom_ellipse *e = &nd->u.ellipse;
         double worst = 0.0, sum = 0.0, unit_err = (double)RMK_REAL_EPSILON * (double)rmk_max(e->a, e->b);

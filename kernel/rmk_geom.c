@@ -65,6 +65,41 @@ static inline rmk_real seg_dist2(const rmk_real p[2], const rmk_real a[2], const
     return dx * dx + dy * dy;
 }
 
+/* seg_dist2 with the feature always and the vector (*ox, *oy) = p minus
+ * the nearest point, whose squared length it returns: the same operations
+ * in the same order, so the same bits (the gradient entry points use it;
+ * a separate copy so that seg_dist2 stays as cheap for phi; the tests
+ * compare the results bit for bit). */
+static inline rmk_real seg_vec(const rmk_real p[2], const rmk_real a[2], const rmk_real b[2],
+                               unsigned *feature, rmk_real *ox, rmk_real *oy)
+{
+    rmk_real ex = b[0] - a[0];
+    rmk_real ey = b[1] - a[1];
+    rmk_real wx = p[0] - a[0];
+    rmk_real wy = p[1] - a[1];
+    rmk_real dot = wx * ex + wy * ey;
+    rmk_real len2 = ex * ex + ey * ey;
+    rmk_real dx;
+    rmk_real dy;
+    if (dot <= R0 || len2 == R0) {
+        dx = wx;
+        dy = wy;
+        *feature = 0u;
+    } else if (dot >= len2) {
+        dx = p[0] - b[0];
+        dy = p[1] - b[1];
+        *feature = 2u;
+    } else {
+        rmk_real t = dot / len2;
+        dx = wx - t * ex;
+        dy = wy - t * ey;
+        *feature = 1u;
+    }
+    *ox = dx;
+    *oy = dy;
+    return dx * dx + dy * dy;
+}
+
 rmk_real rmk_geom_seg_dist2(const rmk_real p[2], const rmk_real a[2], const rmk_real b[2],
                             unsigned *feature)
 {
@@ -508,9 +543,17 @@ int rmk_geom_finish(rmk_geom *g, size_t *bad_node)
  * step below RMK_GEOM_ELLIPSE_STOP w (the error left is of the order of
  * the square of that), when N - 1 is at the rounding level, on N = 1
  * exactly, or when nothing changes in rmk_real. *steps (may be NULL) =
- * iterates evaluated. */
+ * iterates evaluated.
+ *
+ * nv (may be NULL: phi alone) gets nv[0..1] = the outward normal of the
+ * ellipse at the nearest point X, not normalised, and nv[2] = its length
+ * where it is at hand, else 0. It is the gradient direction of the signed
+ * distance on both sides: P - X = (w - 1) (x0 / (w + c), y0 / w), so the
+ * gradient (P - X) / phi is (x0 / (w + c), y0 / w) over its length, the
+ * vector whose length the distance already needs; for the closed forms,
+ * the direction to (from) the nearest point. */
 static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y0,
-                                 unsigned *steps)
+                                 unsigned *steps, rmk_real nv[3])
 {
     rmk_real z0;
     rmk_real z1;
@@ -534,11 +577,27 @@ static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y
             rmk_real q = xe / a;
             rmk_real ye = b * rmk_sqrt(rmk_max(R0, R1 - q * q));
             rmk_real dx = xe - x0;
-            return -rmk_sqrt(dx * dx + ye * ye);
+            rmk_real d = rmk_sqrt(dx * dx + ye * ye);
+            if (nv != NULL) {
+                nv[0] = dx; /* X - P over the distance (phi < 0); of the nearest points (xe, +-ye) the upper */
+                nv[1] = ye;
+                nv[2] = d;
+            }
+            return -d;
+        }
+        if (nv != NULL) {
+            nv[0] = R1; /* nearest point (a, 0) */
+            nv[1] = R0;
+            nv[2] = R1;
         }
         return x0 - a;
     }
     if (x0 == R0) {
+        if (nv != NULL) {
+            nv[0] = R0; /* nearest point (0, b) */
+            nv[1] = R1;
+            nv[2] = R1;
+        }
         return y0 - b;
     }
     z0 = x0 / a;
@@ -554,6 +613,11 @@ static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y
     {
         rmk_real g = z0 * z0 + z1 * z1 - R1;
         if (g == R0) {
+            if (nv != NULL) { /* on the ellipse: its normal (x0 / a^2, y0 / b^2) times b */
+                nv[0] = z0 * (b / a);
+                nv[1] = z1;
+                nv[2] = R0;
+            }
             return R0;
         }
         if (g < R0) {
@@ -618,7 +682,15 @@ static rmk_real ellipse_quadrant(rmk_real a, rmk_real b, rmk_real x0, rmk_real y
     }
     u = x0 / (w + rm1);
     v = y0 / w;
-    return (w - R1) * rmk_sqrt(u * u + v * v);
+    {
+        rmk_real len = rmk_sqrt(u * u + v * v);
+        if (nv != NULL) {
+            nv[0] = u;
+            nv[1] = v;
+            nv[2] = len;
+        }
+        return (w - R1) * len;
+    }
 }
 
 static rmk_real ellipse_local(rmk_real a, rmk_real b, rmk_real lx, rmk_real ly, unsigned *steps)
@@ -626,9 +698,9 @@ static rmk_real ellipse_local(rmk_real a, rmk_real b, rmk_real lx, rmk_real ly, 
     rmk_real x = rmk_abs(lx);
     rmk_real y = rmk_abs(ly);
     if (a >= b) {
-        return ellipse_quadrant(a, b, x, y, steps);
+        return ellipse_quadrant(a, b, x, y, steps, NULL);
     }
-    return ellipse_quadrant(b, a, y, x, steps);
+    return ellipse_quadrant(b, a, y, x, steps, NULL);
 }
 
 rmk_real rmk_geom_ellipse_dist(rmk_real a, rmk_real b, rmk_real x, rmk_real y, unsigned *steps)
@@ -737,6 +809,315 @@ rmk_real rmk_geom_node_phi(const rmk_geom_node *nd, const rmk_real p[2])
     }
 }
 
+/* ------------------------------------------------------------ gradients */
+
+/* g = (x, y) / l, where l = |(x, y)| if the caller has it (l > 0), else
+ * 0. A zero, non-finite or underflowing vector is scaled first or, if
+ * that cannot help, replaced by (1, 0): g is always finite, and a unit
+ * vector but for rounding. */
+static void set_dir(rmk_real x, rmk_real y, rmk_real l, rmk_real g[2])
+{
+    rmk_real m;
+    rmk_real sx;
+    rmk_real sy;
+    rmk_real sl;
+    if (l > R0 && l <= RMK_REAL_MAX) {
+        g[0] = x / l;
+        g[1] = y / l;
+        return;
+    }
+    m = rmk_max(rmk_abs(x), rmk_abs(y));
+    if (!fin2(x, y) || !(m > R0)) {
+        g[0] = R1;
+        g[1] = R0;
+        return;
+    }
+    sx = x / m;
+    sy = y / m;
+    sl = rmk_sqrt(sx * sx + sy * sy); /* in [1, sqrt 2] */
+    g[0] = sx / sl;
+    g[1] = sy / sl;
+}
+
+/* World gradient from the gradient (gx, gy) of the first-quadrant frame:
+ * the signs of the local coordinates (lx, ly) put back (-0 counts as +),
+ * then the frame's rotation (c, s) undone. */
+static void to_world(rmk_real lx, rmk_real ly, rmk_real c, rmk_real s, rmk_real gx, rmk_real gy,
+                     rmk_real g[2])
+{
+    rmk_real x = lx < R0 ? -gx : gx;
+    rmk_real y = ly < R0 ? -gy : gy;
+    g[0] = c * x - s * y;
+    g[1] = s * x + c * y;
+}
+
+static rmk_real grad_circle(const rmk_geom_circle *c, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real dx = p[0] - c->cx;
+    rmk_real dy = p[1] - c->cy;
+    rmk_real d = rmk_sqrt(dx * dx + dy * dy);
+    set_dir(dx, dy, d, g); /* at the centre: (1, 0) */
+    return d - c->r;
+}
+
+/* The value as phi_ellipse computes it; the gradient is the outward
+ * normal at the nearest point (ellipse_quadrant's nv). */
+static rmk_real grad_ellipse(const rmk_geom_ellipse *e, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real lx;
+    rmk_real ly;
+    rmk_real nv[3];
+    rmk_real q[2];
+    rmk_real phi;
+    to_local(p, e->cx, e->cy, e->c, e->s, &lx, &ly);
+    if (e->a >= e->b) {
+        phi = ellipse_quadrant(e->a, e->b, rmk_abs(lx), rmk_abs(ly), NULL, nv);
+        set_dir(nv[0], nv[1], nv[2], q);
+    } else {
+        phi = ellipse_quadrant(e->b, e->a, rmk_abs(ly), rmk_abs(lx), NULL, nv);
+        set_dir(nv[1], nv[0], nv[2], q);
+    }
+    to_world(lx, ly, e->c, e->s, q[0], q[1], g);
+    return phi;
+}
+
+/* The value as phi_box computes it. Gradient in the first quadrant:
+ * outside (qx > 0 or qy > 0) the direction from the nearest point,
+ * (max(qx, 0), max(qy, 0)) normalised; inside the outward normal of the
+ * nearer side, the x side where both are as near (the diagonal). */
+static rmk_real grad_box(const rmk_geom_box *b, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real lx;
+    rmk_real ly;
+    rmk_real qx;
+    rmk_real qy;
+    rmk_real ox;
+    rmk_real oy;
+    rmk_real len;
+    rmk_real q[2];
+    to_local(p, b->cx, b->cy, b->c, b->s, &lx, &ly);
+    qx = rmk_abs(lx) - b->hx;
+    qy = rmk_abs(ly) - b->hy;
+    ox = rmk_max(qx, R0);
+    oy = rmk_max(qy, R0);
+    len = rmk_sqrt(ox * ox + oy * oy);
+    if (qx > R0 || qy > R0) {
+        set_dir(ox, oy, len, q);
+    } else if (qy > qx) {
+        q[0] = R0;
+        q[1] = R1;
+    } else {
+        q[0] = R1;
+        q[1] = R0;
+    }
+    to_world(lx, ly, b->c, b->s, q[0], q[1], g);
+    return len + rmk_min(rmk_max(qx, qy), R0);
+}
+
+/* Unit normal of the segment [a, b] on its left or, if !left, on its
+ * right (outward for a counter-clockwise polygon). */
+static void seg_normal(const rmk_real *a, const rmk_real *b, bool left, rmk_real g[2])
+{
+    rmk_real ex = b[0] - a[0];
+    rmk_real ey = b[1] - a[1];
+    rmk_real len = rmk_sqrt(ex * ex + ey * ey);
+    if (left) {
+        set_dir(-ey, ex, len, g);
+    } else {
+        set_dir(ey, -ex, len, g);
+    }
+}
+
+/* Is the simple polygon pg clockwise (signed area < 0)? One pass. */
+static bool polygon_cw(const rmk_geom_polygon *pg)
+{
+    rmk_real area2 = R0;
+    size_t i;
+    for (i = 0u; i < pg->n; i++) { /* bound: n edges */
+        const rmk_real *a = pg->xy + 2u * i;
+        const rmk_real *b = pg->xy + 2u * ((i + 1u == pg->n) ? 0u : i + 1u);
+        area2 += a[0] * b[1] - b[0] * a[1];
+    }
+    return area2 < R0;
+}
+
+/* The value as phi_polygon computes it. Gradient, from the first edge k
+ * at the least distance and its nearest feature:
+ *   the open edge: the edge's outward normal (= (p - X) / |p - X|
+ *     outside, its negative inside, but accurate also within rounding of
+ *     the edge); which side is outward from the exact side of p and the
+ *     crossing number, or, with p exactly on the edge's line, from the
+ *     signed area (a second pass);
+ *   a vertex V: (p - V) / |p - V|, negated inside; at V itself the sum
+ *     of the two edges' outward normals, normalised (the pseudo-normal:
+ *     it points out of the polygon at convex and reflex vertices alike;
+ *     signed area pass). */
+static rmk_real grad_polygon(const rmk_geom_polygon *pg, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real best = RMK_REAL_MAX;
+    rmk_real bx = R0;
+    rmk_real by = R0;
+    size_t k = pg->n; /* the nearest edge (n: none yet) */
+    unsigned kf = 1u; /* its nearest feature */
+    bool inside = false;
+    size_t i;
+    for (i = 0u; i < pg->n; i++) { /* bound: n edges */
+        const rmk_real *a = pg->xy + 2u * i;
+        const rmk_real *b = pg->xy + 2u * ((i + 1u == pg->n) ? 0u : i + 1u);
+        rmk_real dx;
+        rmk_real dy;
+        unsigned f;
+        rmk_real d2 = seg_vec(p, a, b, &f, &dx, &dy);
+        if (d2 < best) { /* best = rmk_min(best, d2), as phi_polygon */
+            best = d2;
+            bx = dx;
+            by = dy;
+            k = i;
+            kf = f;
+        }
+        if (a[1] <= p[1] && p[1] < b[1]) {
+            if (rmk_orient2d(a, b, p) > 0) {
+                inside = !inside;
+            }
+        } else if (b[1] <= p[1] && p[1] < a[1]) {
+            if (rmk_orient2d(a, b, p) < 0) {
+                inside = !inside;
+            }
+        } else {
+            /* the edge does not cross the horizontal line through p */
+        }
+    }
+    best = rmk_sqrt(best);
+    if (k >= pg->n) {
+        k = 0u; /* no edge compared below RMK_REAL_MAX: p is NaN; edge 0's normal */
+        kf = 1u;
+    }
+    {
+        const rmk_real *a = pg->xy + 2u * k;
+        const rmk_real *b = pg->xy + 2u * ((k + 1u == pg->n) ? 0u : k + 1u);
+        if (kf == 1u) {
+            int o = rmk_orient2d(a, b, p);
+            bool left = (o != 0) ? ((o > 0) != inside) : polygon_cw(pg);
+            seg_normal(a, b, left, g);
+        } else if (best > R0) {
+            set_dir(inside ? -bx : bx, inside ? -by : by, best, g);
+        } else {
+            /* p is the vertex V = a (feature 0) or b (2): edges (V-, V), (V, V+) */
+            size_t v = (kf == 0u) ? k : ((k + 1u == pg->n) ? 0u : k + 1u);
+            const rmk_real *vp = pg->xy + 2u * ((v == 0u) ? pg->n - 1u : v - 1u);
+            const rmk_real *vv = pg->xy + 2u * v;
+            const rmk_real *vn = pg->xy + 2u * ((v + 1u == pg->n) ? 0u : v + 1u);
+            bool cw = polygon_cw(pg);
+            rmk_real n1[2];
+            rmk_real n2[2];
+            seg_normal(vp, vv, cw, n1);
+            seg_normal(vv, vn, cw, n2);
+            set_dir(n1[0] + n2[0], n1[1] + n2[1], R0, g);
+        }
+    }
+    return inside ? -best : best;
+}
+
+/* The value as phi_capsule computes it. Gradient, from the first nearest
+ * segment: its normal on the side of p (the left one where p is on the
+ * segment's line: the polyline is a medial axis) for the open segment,
+ * (p - V) / |p - V| for an end point V (at V itself the left normal). */
+static rmk_real grad_capsule(const rmk_geom_capsule *c, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real best = RMK_REAL_MAX;
+    rmk_real bx = R0;
+    rmk_real by = R0;
+    size_t k = c->n; /* the nearest segment (n: none yet) */
+    unsigned kf = 1u;
+    size_t i;
+    for (i = 0u; i + 1u < c->n; i++) { /* bound: n - 1 segments */
+        rmk_real dx;
+        rmk_real dy;
+        unsigned f;
+        rmk_real d2 = seg_vec(p, c->xy + 2u * i, c->xy + 2u * i + 2u, &f, &dx, &dy);
+        if (d2 < best) { /* best = rmk_min(best, d2), as phi_capsule */
+            best = d2;
+            bx = dx;
+            by = dy;
+            k = i;
+            kf = f;
+        }
+    }
+    best = rmk_sqrt(best);
+    if (c->n < 2u) {
+        g[0] = R1; /* no segment: a broken node */
+        g[1] = R0;
+    } else {
+        const rmk_real *a;
+        const rmk_real *b;
+        if (k >= c->n) {
+            k = 0u; /* p is NaN */
+            kf = 1u;
+        }
+        a = c->xy + 2u * k;
+        b = c->xy + 2u * k + 2u;
+        if (kf != 1u && best > R0) {
+            set_dir(bx, by, best, g);
+        } else {
+            rmk_real cr = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+            seg_normal(a, b, !(cr < R0), g);
+        }
+    }
+    return best - c->r;
+}
+
+/* The value as phi_naca4 computes it, and its exact gradient (a
+ * polynomial: no differences needed). With u = lx / chord,
+ * v = |ly| / chord, w = v - poly(u): d/dlx = -(2 w poly'(u) + a0^2),
+ * d/dly = 2 w sign(ly) (+ at ly = 0). Not a unit vector: the function is
+ * not a distance. Where it overflows (|p| far beyond the chord) or p is
+ * NaN, the local (1, 0). */
+static rmk_real grad_naca4(const rmk_geom_naca4 *n, const rmk_real p[2], rmk_real g[2])
+{
+    rmk_real lx;
+    rmk_real ly;
+    rmk_real u;
+    rmk_real v;
+    rmk_real k = RMK_R(5.0) * n->t;
+    rmk_real a0 = k * RMK_R(0.2969);
+    rmk_real poly;
+    rmk_real dpoly;
+    rmk_real w;
+    rmk_real gu;
+    rmk_real gv;
+    to_local(p, n->x0, n->y0, n->c, n->s, &lx, &ly);
+    u = lx / n->chord;
+    v = rmk_abs(ly) / n->chord;
+    poly = k * (u * (RMK_R(-0.1260) + u * (RMK_R(-0.3516) + u * (RMK_R(0.2843) + u * RMK_R(-0.1036)))));
+    dpoly = k * (RMK_R(-0.1260) +
+                 u * (RMK_R(-0.7032) + u * (RMK_R(0.8529) + u * RMK_R(-0.4144)))); /* 2, 3, 4 times */
+    w = v - poly;
+    gu = -(RMK_R(2.0) * w * dpoly + a0 * a0);
+    gv = RMK_R(2.0) * w;
+    if (!fin2(gu, gv)) {
+        gu = R1;
+        gv = R0;
+    }
+    to_world(R0, ly, n->c, n->s, gu, gv, g); /* only v is mirrored */
+    return n->chord * (w * w - a0 * a0 * u);
+}
+
+rmk_real rmk_geom_node_phi_grad(const rmk_geom_node *nd, const rmk_real p[2], rmk_real g[2])
+{
+    switch (nd->kind) {
+    case RMK_GEOM_CIRCLE: return grad_circle(&nd->u.circle, p, g);
+    case RMK_GEOM_ELLIPSE: return grad_ellipse(&nd->u.ellipse, p, g);
+    case RMK_GEOM_BOX: return grad_box(&nd->u.box, p, g);
+    case RMK_GEOM_POLYGON: return grad_polygon(&nd->u.polygon, p, g);
+    case RMK_GEOM_CAPSULE: return grad_capsule(&nd->u.capsule, p, g);
+    case RMK_GEOM_NACA4: return grad_naca4(&nd->u.naca4, p, g);
+    default:
+        g[0] = R1;
+        g[1] = R0;
+        return RMK_REAL_MAX;
+    }
+}
+
 /* ------------------------------------------------------------ evaluation */
 
 rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2])
@@ -776,6 +1157,76 @@ rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2])
 rmk_real rmk_geom_phi(const rmk_real p[2], void *ctx)
 {
     return rmk_geom_eval((const rmk_geom *)ctx, p);
+}
+
+/* rmk_geom_eval with a gradient stack beside the value stack: a primitive
+ * pushes its phi and gradient, an operator keeps the operand whose value
+ * it keeps (the same comparisons as rmk_min / rmk_max, so the value is
+ * rmk_geom_eval's bit for bit; on a tie the left operand), the gradient
+ * negated where the value is (the subtrahend of a difference). */
+rmk_real rmk_geom_eval_grad(const rmk_geom *g, const rmk_real p[2], rmk_real grad[2])
+{
+    rmk_real stack[RMK_GEOM_MAX_DEPTH];
+    rmk_real gs[RMK_GEOM_MAX_DEPTH][2];
+    unsigned sp = 0u;
+    size_t i;
+    size_t n = g->n < g->capacity ? g->n : g->capacity;
+    grad[0] = R1; /* for the unreachable exits */
+    grad[1] = R0;
+    for (i = 0u; i < n; i++) { /* bound: n <= capacity nodes, one pass */
+        const rmk_geom_node *nd = &g->node[i];
+        if (is_op(nd->kind)) {
+            rmk_real a;
+            rmk_real b;
+            rmk_real *ga;
+            const rmk_real *gb;
+            if (sp < 2u) {
+                return RMK_REAL_MAX; /* unreachable for a validated geometry */
+            }
+            sp--;
+            b = stack[sp];
+            gb = gs[sp];
+            a = stack[sp - 1u];
+            ga = gs[sp - 1u];
+            if (nd->kind == RMK_GEOM_UNION) {
+                if (b < a) { /* rmk_min(a, b) */
+                    stack[sp - 1u] = b;
+                    ga[0] = gb[0];
+                    ga[1] = gb[1];
+                }
+            } else if (nd->kind == RMK_GEOM_INTERSECTION) {
+                if (b > a) { /* rmk_max(a, b) */
+                    stack[sp - 1u] = b;
+                    ga[0] = gb[0];
+                    ga[1] = gb[1];
+                }
+            } else {
+                rmk_real nb = -b;
+                if (nb > a) { /* rmk_max(a, -b) */
+                    stack[sp - 1u] = nb;
+                    ga[0] = -gb[0];
+                    ga[1] = -gb[1];
+                }
+            }
+        } else {
+            if (sp >= RMK_GEOM_MAX_DEPTH) {
+                return RMK_REAL_MAX; /* unreachable for a validated geometry */
+            }
+            stack[sp] = rmk_geom_node_phi_grad(nd, p, gs[sp]);
+            sp++;
+        }
+    }
+    if (sp != 1u) {
+        return RMK_REAL_MAX;
+    }
+    grad[0] = gs[0][0];
+    grad[1] = gs[0][1];
+    return stack[0];
+}
+
+rmk_real rmk_geom_phi_grad(const rmk_real p[2], rmk_real g[2], void *ctx)
+{
+    return rmk_geom_eval_grad((const rmk_geom *)ctx, p, g);
 }
 
 int rmk_geom_sdf(rmk_geom *g, rmk_sdf *sdf)

@@ -191,6 +191,38 @@ rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2]);
 /* phi of one primitive node (RMK_REAL_MAX for an operator). */
 rmk_real rmk_geom_node_phi(const rmk_geom_node *nd, const rmk_real p[2]);
 
+/* phi and its gradient in one pass (rmk_sdf_grad_fn; ctx = the finished
+ * const rmk_geom *). The returned phi is rmk_geom_phi's at p bit for bit
+ * (the same operations; the gradient is computed beside them), grad =
+ * grad phi, always finite, written on every call:
+ *   circle     (p - c) / |p - c|; at the centre (1, 0)
+ *   ellipse    the outward normal at the nearest point X that the Newton
+ *              iteration finds (= (P - X) / phi), also on the ellipse; at
+ *              the centre (0, +-1) towards the nearer vertex (a circle:
+ *              (1, 0) in its frame)
+ *   box        outside from the nearest point, inside the outward normal
+ *              of the nearer side (the x side on the diagonal)
+ *   polygon    of the first nearest edge: its outward normal where the
+ *              nearest point is inside the edge, (p - V) / |p - V|
+ *              (negated inside) where it is a vertex V; at V itself the
+ *              sum of the two edges' outward normals, normalised
+ *   capsule    of the first nearest segment: its normal on p's side, or
+ *              (p - V) / |p - V| at an end point V; on the polyline the
+ *              segment's left normal
+ *   NACA4      the exact gradient of its polynomial (not unit length)
+ * rotated back to world axes; unit length within a few eps but for the
+ * airfoil. CSG: the gradient of the operand whose value the min / max
+ * keeps (negated for a difference's right operand); on a tie, the left
+ * operand's. On a medial axis, a kink or a corner: one of the one-sided
+ * gradients, chosen as stated. A NaN coordinate gives the phi rmk_geom_phi
+ * gives and some finite unit vector. Same cost bound as rmk_geom_phi;
+ * stack: 3 RMK_GEOM_MAX_DEPTH reals. Bit-identical across targets. */
+rmk_real rmk_geom_phi_grad(const rmk_real p[2], rmk_real g[2], void *ctx);
+rmk_real rmk_geom_eval_grad(const rmk_geom *g, const rmk_real p[2], rmk_real grad[2]);
+/* phi and gradient of one primitive node (RMK_REAL_MAX and (1, 0) for an
+ * operator). */
+rmk_real rmk_geom_node_phi_grad(const rmk_geom_node *nd, const rmk_real p[2], rmk_real g[2]);
+
 /* Signed distance from (x, y) to the ellipse (x/a)^2 + (y/b)^2 = 1 (axes
  * along x and y, centre at the origin; a, b > 0 and x, y finite, not
  * checked): the function RMK_GEOM_ELLIPSE nodes evaluate in their own

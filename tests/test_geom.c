@@ -1230,6 +1230,496 @@ static void test_project_point_refuses_bad_input_and_leaves_output(rmk_test *t)
     RMK_CHECK(t, q[0] == RMK_R(7.0) && q[1] == RMK_R(7.0));
 }
 
+/* ------------------------------------------------------------ phi and gradient */
+
+/* Central-difference step and the tolerances of the gradient tests: the
+ * step about eps^(1/3) (the error of a central difference is then about
+ * eps^(2/3) times the derivatives), the tolerance some hundred times that. */
+#if RMK_REAL_DOUBLE
+#define TG_FD_H 7.62939453125e-06 /* 2^-17 */
+#define TG_FD_TOL 1e-8
+#define TG_UNIT_TOL 1e-14
+#else
+#define TG_FD_H 3.90625e-03 /* 2^-8 */
+#define TG_FD_TOL 2e-4
+#define TG_UNIT_TOL 1e-6
+#endif
+/* The gradient at a point of the stencil differs from the centre's by
+ * more than this: a kink (medial axis, corner, CSG seam) is near, skip. */
+#define TG_KINK 0.1
+
+#define TG_GRAD_CASES 14u
+
+static rmk_real tg_gpoly[20];
+static rmk_real tg_gpoly_cw[20];
+static rmk_real tg_gline[6];
+
+/* Geometry number k of the gradient tests in tg_g; *distance = its phi is
+ * a true distance near its boundary (|grad| = 1, Newton lands in a step). */
+static int tg_grad_case(unsigned k, int *distance)
+{
+    rmk_real s = RMK_R(0.0), c = RMK_R(1.0);
+    rmk_geom *g = &tg_g;
+    unsigned i;
+    int st = rmk_geom_init(g, tg_nodes, 16u);
+    for (i = 0u; i < 20u; i++) {
+        tg_gpoly[i] = (rmk_real)tg_cases_poly[i];
+        tg_gpoly_cw[i] = (rmk_real)tg_cases_poly[(i % 2u == 0u) ? 18u - i : 20u - i];
+    }
+    tg_gline[0] = RMK_R(-1.0); tg_gline[1] = RMK_R(0.0); tg_gline[2] = RMK_R(0.0);
+    tg_gline[3] = RMK_R(0.5); tg_gline[4] = RMK_R(1.0); tg_gline[5] = RMK_R(0.0);
+    *distance = 1;
+    st = st == RMK_OK ? rmk_geom_sincos(RMK_R(0.7), &s, &c) : st;
+    switch (k) {
+    case 0u: st = st == RMK_OK ? rmk_geom_add_circle(g, RMK_R(0.25), RMK_R(-0.5), RMK_R(1.5)) : st; break;
+    case 1u: st = st == RMK_OK ? rmk_geom_add_ellipse(g, RMK_R(0.3), RMK_R(-0.2), 2, 1, RMK_R(0.6), RMK_R(0.8)) : st; break;
+    case 2u: st = st == RMK_OK ? rmk_geom_add_ellipse(g, RMK_R(-0.1), RMK_R(0.2), RMK_R(0.4), RMK_R(1.2), c, s) : st; break;
+    case 3u: st = st == RMK_OK ? rmk_geom_add_box(g, RMK_R(-0.5), RMK_R(-0.65), RMK_R(1.5), RMK_R(0.15)) : st; break;
+    case 4u: st = st == RMK_OK ? rmk_geom_add_rotated_box(g, RMK_R(0.5), RMK_R(-0.25), 1, RMK_R(0.4), RMK_R(0.6), RMK_R(0.8)) : st; break;
+    case 5u: st = st == RMK_OK ? rmk_geom_add_polygon(g, tg_gpoly, 10u) : st; break;
+    case 6u: st = st == RMK_OK ? rmk_geom_add_polygon(g, tg_gpoly_cw, 10u) : st; break;
+    case 7u: st = st == RMK_OK ? rmk_geom_add_capsule(g, tg_gline, 3u, RMK_R(0.2)) : st; break;
+    case 8u: st = st == RMK_OK ? rmk_geom_add_capsule(g, tg_gline, 3u, RMK_R(0.0)) : st; break;
+    case 9u:
+        *distance = 0;
+        st = st == RMK_OK ? rmk_geom_add_naca4(g, RMK_R(-0.2), RMK_R(0.1), RMK_R(1.5), RMK_R(0.12), c, s) : st;
+        break;
+    case 10u: /* the rotating-ellipse domain of demo/rmk_demo_move.c */
+        st = st == RMK_OK ? rmk_geom_add_box(g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0)) : st;
+        st = st == RMK_OK ? rmk_geom_add_ellipse(g, RMK_R(0.0), RMK_R(0.0), RMK_R(0.5), RMK_R(0.2), c, s) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_DIFFERENCE) : st;
+        break;
+    case 11u: /* (box | circle) & polygon, right-deep: depth 3 */
+        st = st == RMK_OK ? rmk_geom_add_polygon(g, tg_gpoly, 10u) : st;
+        st = st == RMK_OK ? rmk_geom_add_box(g, RMK_R(-0.5), RMK_R(-0.65), RMK_R(1.5), RMK_R(0.15)) : st;
+        st = st == RMK_OK ? rmk_geom_add_circle(g, RMK_R(0.2), RMK_R(0.5), RMK_R(0.6)) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_UNION) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_INTERSECTION) : st;
+        break;
+    case 12u: /* the NACA case: a far-field disc minus the airfoil */
+        *distance = 0;
+        st = st == RMK_OK ? rmk_geom_add_circle(g, RMK_R(2.0), RMK_R(0.0), RMK_R(4.0)) : st;
+        st = st == RMK_OK ? rmk_geom_add_naca4(g, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0), RMK_R(0.12), RMK_R(1.0), RMK_R(0.0)) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_DIFFERENCE) : st;
+        break;
+    default: /* ((rotated box \ ellipse) | capsule) \ circle */
+        st = st == RMK_OK ? rmk_geom_add_rotated_box(g, RMK_R(0.5), RMK_R(-0.25), 1, RMK_R(0.4), RMK_R(0.6), RMK_R(0.8)) : st;
+        st = st == RMK_OK ? rmk_geom_add_ellipse(g, RMK_R(0.6), RMK_R(-0.3), RMK_R(0.3), RMK_R(0.15), c, s) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_DIFFERENCE) : st;
+        st = st == RMK_OK ? rmk_geom_add_capsule(g, tg_gline, 3u, RMK_R(0.1)) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_UNION) : st;
+        st = st == RMK_OK ? rmk_geom_add_circle(g, RMK_R(-0.6), RMK_R(0.1), RMK_R(0.25)) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(g, RMK_GEOM_DIFFERENCE) : st;
+        break;
+    }
+    return st == RMK_OK ? rmk_geom_finish(g, NULL) : st;
+}
+
+/* Do a and b have the same bits (NaNs and signed zeros included)? */
+static int tg_same_bits(rmk_real a, rmk_real b)
+{
+    const unsigned char *x = (const unsigned char *)&a;
+    const unsigned char *y = (const unsigned char *)&b;
+    size_t i;
+    for (i = 0u; i < sizeof a; i++) {
+        if (x[i] != y[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* A point of the bounding box of tg_g grown by half its size. */
+static void tg_grad_point(rmk_rng *rng, const rmk_real box[4], rmk_real p[2])
+{
+    double w = (double)(box[2] - box[0]), h = (double)(box[3] - box[1]);
+    p[0] = (rmk_real)tg_uniform(rng, (double)box[0] - 0.5 * w, (double)box[2] + 0.5 * w);
+    p[1] = (rmk_real)tg_uniform(rng, (double)box[1] - 0.5 * h, (double)box[3] + 0.5 * h);
+}
+
+static int tg_grad_finite(const rmk_real g[2]) { return rmk_isfinite(g[0]) && rmk_isfinite(g[1]); }
+
+static double tg_grad_len(const rmk_real g[2])
+{
+    return tg_sqrt((double)g[0] * (double)g[0] + (double)g[1] * (double)g[1]);
+}
+
+static void test_geom_grad_value_is_phi_bit_for_bit(rmk_test *t)
+{
+    rmk_sdf_grad_fn fn = rmk_geom_phi_grad; /* the signature of rmk_sdf.h */
+    rmk_rng rng;
+    unsigned k, i, j, n = tg_samples(t, 4000u), bad = 0u, bad_node = 0u, nonfinite = 0u, calls = 0u;
+    rmk_real box[4];
+    rmk_real p[2], g[2], gn[2];
+    int dist;
+    rmk_rng_seed(&rng, 91u);
+    for (k = 0u; k < TG_GRAD_CASES; k++) {
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+        for (i = 0u; i < n + tg_g.n; i++) {
+            if (i < n) {
+                tg_grad_point(&rng, box, p);
+                if (i % 4u == 1u) { /* on the grid of the parameters: ties, axes, centres */
+                    p[0] = (rmk_real)(0.05 * (double)(int)(20.0 * (double)p[0]));
+                    p[1] = (rmk_real)(0.05 * (double)(int)(20.0 * (double)p[1]));
+                }
+            } else { /* the nodes' own centres and first points */
+                const rmk_geom_node *nd = &tg_g.node[i - n];
+                p[0] = RMK_R(0.0);
+                p[1] = RMK_R(0.0);
+                if (nd->kind == RMK_GEOM_CIRCLE) { p[0] = nd->u.circle.cx; p[1] = nd->u.circle.cy; }
+                if (nd->kind == RMK_GEOM_ELLIPSE) { p[0] = nd->u.ellipse.cx; p[1] = nd->u.ellipse.cy; }
+                if (nd->kind == RMK_GEOM_BOX) { p[0] = nd->u.box.cx; p[1] = nd->u.box.cy; }
+                if (nd->kind == RMK_GEOM_POLYGON) { p[0] = nd->u.polygon.xy[0]; p[1] = nd->u.polygon.xy[1]; }
+                if (nd->kind == RMK_GEOM_CAPSULE) { p[0] = nd->u.capsule.xy[2]; p[1] = nd->u.capsule.xy[3]; }
+                if (nd->kind == RMK_GEOM_NACA4) { p[0] = nd->u.naca4.x0; p[1] = nd->u.naca4.y0; }
+            }
+            g[0] = g[1] = RMK_R(-7.0);
+            bad += tg_same_bits(rmk_geom_eval_grad(&tg_g, p, g), rmk_geom_eval(&tg_g, p)) ? 0u : 1u;
+            nonfinite += tg_grad_finite(g) ? 0u : 1u;
+            bad += tg_same_bits(fn(p, gn, &tg_g), rmk_geom_phi(p, &tg_g)) ? 0u : 1u;
+            bad += (tg_same_bits(gn[0], g[0]) && tg_same_bits(gn[1], g[1])) ? 0u : 1u;
+            for (j = 0u; j < tg_g.n; j++) { /* bound: nodes */
+                if (!(tg_g.node[j].kind >= RMK_GEOM_UNION)) {
+                    bad_node += tg_same_bits(rmk_geom_node_phi_grad(&tg_g.node[j], p, gn),
+                                             rmk_geom_node_phi(&tg_g.node[j], p)) ? 0u : 1u;
+                    nonfinite += tg_grad_finite(gn) ? 0u : 1u;
+                }
+            }
+            calls++;
+        }
+    }
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, bad_node, 0);
+    RMK_CHECK_INT(t, nonfinite, 0);
+    RMK_CHECK(t, calls >= TG_GRAD_CASES * n);
+    /* an operator node: RMK_REAL_MAX and (1, 0), as documented */
+    RMK_CHECK(t, rmk_geom_node_phi_grad(&tg_g.node[tg_g.n - 1u], p, g) == RMK_REAL_MAX);
+    RMK_CHECK(t, g[0] == RMK_R(1.0) && g[1] == RMK_R(0.0));
+}
+
+/* The gradient against central differences of rmk_geom_eval at points
+ * whose stencil has no kink (the gradients at the four stencil points
+ * within TG_KINK of the centre's); |grad| = 1 for the distances. */
+static void test_geom_grad_matches_differences_of_phi(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned k, i, n = tg_samples(t, 3000u), compared, not_unit = 0u, bad = 0u, caught = 0u, all = 0u;
+    double worst = 0.0, worst_unit = 0.0;
+    rmk_real box[4];
+    int dist;
+    rmk_rng_seed(&rng, 92u);
+    for (k = 0u; k < TG_GRAD_CASES; k++) {
+        double size;
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+        size = (double)rmk_max(box[2] - box[0], box[3] - box[1]);
+        compared = 0u;
+        for (i = 0u; i < n; i++) {
+            rmk_real p[2], g[2], q[2], gq[2];
+            rmk_real h = (rmk_real)(TG_FD_H * size);
+            double fd[2], kink = 0.0, tol, err, glen;
+            rmk_real phi;
+            unsigned d;
+            tg_grad_point(&rng, box, p);
+            phi = rmk_geom_eval_grad(&tg_g, p, g);
+            if (dist) {
+                double e = tg_abs(tg_grad_len(g) - 1.0);
+                worst_unit = e > worst_unit ? e : worst_unit;
+                not_unit += e > TG_UNIT_TOL ? 1u : 0u;
+            }
+            for (d = 0u; d < 2u; d++) {
+                rmk_real lo, hi;
+                double fl, fh;
+                q[0] = p[0];
+                q[1] = p[1];
+                q[d] = p[d] + h;
+                hi = q[d];
+                fh = (double)rmk_geom_eval_grad(&tg_g, q, gq);
+                kink = tg_abs((double)(gq[0] - g[0])) + tg_abs((double)(gq[1] - g[1])) > kink ?
+                       tg_abs((double)(gq[0] - g[0])) + tg_abs((double)(gq[1] - g[1])) : kink;
+                q[d] = p[d] - h;
+                lo = q[d];
+                fl = (double)rmk_geom_eval_grad(&tg_g, q, gq);
+                kink = tg_abs((double)(gq[0] - g[0])) + tg_abs((double)(gq[1] - g[1])) > kink ?
+                       tg_abs((double)(gq[0] - g[0])) + tg_abs((double)(gq[1] - g[1])) : kink;
+                fd[d] = (fh - fl) / (double)(hi - lo);
+            }
+            /* a kink near: the gradient changes across the stencil by much
+             * more than the curvature explains (relative: the airfoil's
+             * gradients are small near its leading edge) */
+            glen = tg_grad_len(g);
+            if (kink > TG_KINK * glen) {
+                continue;
+            }
+            compared++;
+            /* a central difference of a C1 function is off by up to about
+             * half the gradient's change across the stencil; rounding adds
+             * eps |phi| / h */
+            tol = TG_FD_TOL * (glen + tg_abs((double)phi) / size) + 0.5 * kink;
+            err = tg_abs(fd[0] - (double)g[0]) + tg_abs(fd[1] - (double)g[1]);
+            { /* the test's power: a gradient turned by 1 degree must fail it */
+                double tx = 0.99984769515639 * (double)g[0] - 0.01745240643728 * (double)g[1];
+                double ty = 0.01745240643728 * (double)g[0] + 0.99984769515639 * (double)g[1];
+                caught += tg_abs(fd[0] - tx) + tg_abs(fd[1] - ty) > tol ? 1u : 0u;
+            }
+            worst = err / tol > worst ? err / tol : worst;
+            bad += err > tol ? 1u : 0u;
+            if (TG_VERBOSE && err > tol) {
+                rmk_test_puts("grad vs differences fails: case ");
+                rmk_test_putu(k);
+                rmk_test_puts(" err/tol ");
+                rmk_test_putd(err / tol, 3);
+                rmk_test_puts(" kink ");
+                rmk_test_putd(kink, 6);
+                rmk_test_puts(" at ");
+                rmk_test_putd((double)p[0], 6);
+                rmk_test_puts(" ");
+                rmk_test_putd((double)p[1], 6);
+                rmk_test_puts("\n");
+            }
+        }
+        RMK_CHECK(t, compared > n / 2u); /* most points are away from kinks */
+        all += compared;
+    }
+    RMK_CHECK(t, caught > all - all / 20u);
+    RMK_CHECK_INT(t, bad, 0);
+    RMK_CHECK_INT(t, not_unit, 0);
+    if (TG_VERBOSE) {
+        rmk_test_puts("grad vs differences: worst err/tol ");
+        rmk_test_putd(worst, 3);
+        rmk_test_puts(", worst ||g| - 1| ");
+        rmk_test_putd(worst_unit * 1e9, 3);
+        rmk_test_puts("e-9, a 1-degree error caught at ");
+        rmk_test_putu(caught);
+        rmk_test_puts(" of ");
+        rmk_test_putu(all);
+        rmk_test_puts("\n");
+    }
+}
+
+/* x <- x - phi g / |g|^2 from points within 5% of the size of the
+ * boundary: on phi = 0 (to rounding) in 1-2 steps for the distances. */
+static void test_geom_grad_newton_lands_on_the_boundary(rmk_test *t)
+{
+    rmk_rng rng;
+    unsigned k, i, n = tg_samples(t, 2000u), tried, failed = 0u, steps_max[TG_GRAD_CASES];
+    unsigned one_step = 0u, total = 0u;
+    rmk_real box[4];
+    int dist;
+    rmk_rng_seed(&rng, 93u);
+    for (k = 0u; k < TG_GRAD_CASES; k++) {
+        double size;
+        rmk_real tol;
+        steps_max[k] = 0u;
+        if (k == 11u || k == 13u) {
+            continue; /* unions and intersections: near a seam a step can land inside the other operand */
+        }
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+        size = (double)rmk_max(box[2] - box[0], box[3] - box[1]);
+        tol = (rmk_real)(64.0 * (double)RMK_REAL_EPSILON * (size + 4.0));
+        tried = 0u;
+        for (i = 0u; i < 40u * n && tried < n; i++) { /* rejection: near the boundary */
+            rmk_real p[2], g[2], phi;
+            unsigned s;
+            if (dist) {
+                tg_grad_point(&rng, box, p);
+            } else { /* the airfoil's function is no distance: start within 1% of the chord of the profile */
+                const rmk_geom_naca4 *a = &tg_g.node[k == 9u ? 0u : 1u].u.naca4;
+                double x = tg_uniform(&rng, 0.05, 0.95);
+                double yt = 0.6 * (0.2969 * tg_sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+                                   0.1036 * x * x * x * x);
+                double y = (i % 2u == 0u ? 1.0 : -1.0) * (yt + tg_uniform(&rng, -0.01, 0.01));
+                double ch = (double)a->chord;
+                p[0] = (rmk_real)((double)a->x0 + ch * ((double)a->c * x - (double)a->s * y));
+                p[1] = (rmk_real)((double)a->y0 + ch * ((double)a->s * x + (double)a->c * y));
+            }
+            phi = rmk_geom_eval_grad(&tg_g, p, g);
+            if (!(tg_abs((double)phi) < 0.05 * size) || phi == RMK_R(0.0) || k == 8u) {
+                continue; /* (the capsule of radius 0 has no zero set to land on but itself) */
+            }
+            tried++;
+            for (s = 1u; s <= 8u; s++) {
+                rmk_real g2 = g[0] * g[0] + g[1] * g[1];
+                p[0] = p[0] - phi * g[0] / g2;
+                p[1] = p[1] - phi * g[1] / g2;
+                phi = rmk_geom_eval_grad(&tg_g, p, g);
+                if (rmk_abs(phi) <= tol) {
+                    break;
+                }
+            }
+            if (s > 8u || (dist && s > 2u)) {
+                failed++;
+                if (TG_VERBOSE) {
+                    rmk_test_puts("grad Newton fails: case ");
+                    rmk_test_putu(k);
+                    rmk_test_puts(" phi ");
+                    rmk_test_putd((double)phi * 1e12, 3);
+                    rmk_test_puts("e-12 at ");
+                    rmk_test_putd((double)p[0], 6);
+                    rmk_test_puts(" ");
+                    rmk_test_putd((double)p[1], 6);
+                    rmk_test_puts("\n");
+                }
+                continue;
+            }
+            steps_max[k] = s > steps_max[k] ? s : steps_max[k];
+            one_step += s == 1u ? 1u : 0u;
+            total++;
+        }
+        RMK_CHECK(t, k == 8u || tried == n);
+    }
+    RMK_CHECK_INT(t, failed, 0);
+    RMK_CHECK(t, one_step > total / 2u);
+    RMK_CHECK(t, steps_max[9] <= 6u && steps_max[12] <= 6u); /* the airfoil: Newton on a polynomial */
+    if (TG_VERBOSE) {
+        rmk_test_puts("grad Newton max steps per case:");
+        for (k = 0u; k < TG_GRAD_CASES; k++) {
+            rmk_test_puts(" ");
+            rmk_test_putu(steps_max[k]);
+        }
+        rmk_test_puts(", one step ");
+        rmk_test_putu(one_step);
+        rmk_test_puts(" of ");
+        rmk_test_putu(total);
+        rmk_test_puts("\n");
+    }
+}
+
+/* The documented choices where phi has no gradient, and NaN input. */
+static void test_geom_grad_kinks_centres_and_nan_are_defined(rmk_test *t)
+{
+    volatile rmk_real zero = RMK_R(0.0);
+    rmk_real nan = zero / zero;
+    rmk_real p[2], g[2];
+    unsigned k, j;
+    int dist;
+    /* circle centre: (1, 0) */
+    RMK_CHECK_INT(t, tg_grad_case(0u, &dist), RMK_OK);
+    p[0] = tg_g.node[0].u.circle.cx;
+    p[1] = tg_g.node[0].u.circle.cy;
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK(t, g[0] == RMK_R(1.0) && g[1] == RMK_R(0.0));
+    /* the box [-1, 3] x [-1, 1]: at the centre the nearer (y) side; on the
+     * diagonal, where the sides tie, the x side; outside a corner, the
+     * direction from it */
+    RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 1u), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_add_box(&tg_g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(3.0), RMK_R(1.0)), RMK_OK);
+    RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+    p[0] = RMK_R(1.0);
+    p[1] = RMK_R(0.0);
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK(t, g[0] == RMK_R(0.0) && g[1] == RMK_R(1.0));
+    p[0] = RMK_R(2.5);
+    p[1] = RMK_R(-0.5);
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK(t, g[0] == RMK_R(1.0) && g[1] == RMK_R(0.0));
+    p[0] = RMK_R(-0.5);
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK(t, g[0] == RMK_R(-1.0) && g[1] == RMK_R(0.0));
+    p[0] = RMK_R(4.0);
+    p[1] = RMK_R(2.0);
+    RMK_CHECK_NEAR(t, rmk_geom_eval_grad(&tg_g, p, g), 1.4142135623730951, 4.0 * TG_TOL);
+    RMK_CHECK_NEAR(t, g[0], 0.70710678118654752, TG_UNIT_TOL);
+    RMK_CHECK_NEAR(t, g[1], 0.70710678118654752, TG_UNIT_TOL);
+    /* rotated ellipse centre: towards the nearer vertex, the minor axis, rotated */
+    RMK_CHECK_INT(t, tg_grad_case(1u, &dist), RMK_OK);
+    p[0] = tg_g.node[0].u.ellipse.cx;
+    p[1] = tg_g.node[0].u.ellipse.cy;
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK_NEAR(t, g[0], -(double)tg_g.node[0].u.ellipse.s, 1e-6);
+    RMK_CHECK_NEAR(t, g[1], (double)tg_g.node[0].u.ellipse.c, 1e-6);
+    /* on the boundary of a polygon: the outward normal, both orientations */
+    for (k = 5u; k <= 6u; k++) {
+        const rmk_real *v;
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        v = tg_g.node[0].u.polygon.xy;
+        for (j = 0u; j < 10u; j++) { /* each vertex and each edge's midpoint */
+            const rmk_real *a = v + 2u * j, *b = v + 2u * ((j + 1u) % 10u);
+            rmk_real q[2], phi_out;
+            RMK_CHECK(t, rmk_geom_eval_grad(&tg_g, a, g) == RMK_R(0.0));
+            RMK_CHECK(t, tg_abs(tg_grad_len(g) - 1.0) < TG_UNIT_TOL);
+            /* a small step along it leaves the polygon */
+            q[0] = a[0] + RMK_R(0.01) * g[0];
+            q[1] = a[1] + RMK_R(0.01) * g[1];
+            RMK_CHECK(t, rmk_geom_eval(&tg_g, q) > RMK_R(0.0));
+            p[0] = RMK_R(0.5) * (a[0] + b[0]);
+            p[1] = RMK_R(0.5) * (a[1] + b[1]);
+            phi_out = rmk_geom_eval_grad(&tg_g, p, g);
+            q[0] = p[0] + RMK_R(0.01) * g[0];
+            q[1] = p[1] + RMK_R(0.01) * g[1];
+            RMK_CHECK(t, tg_abs((double)phi_out) < 1e-5);
+            RMK_CHECK(t, rmk_geom_eval(&tg_g, q) > RMK_R(0.009));
+        }
+    }
+    /* CSG ties: the left operand's gradient. Discs at (-1, 0) and (1, 0)
+     * of radius 0.5 tie at the origin (union, intersection); the unit disc
+     * minus the disc of radius 0.5 ties at (0.75, 0). */
+    for (k = 0u; k < 3u; k++) {
+        rmk_geom_kind op = k == 0u ? RMK_GEOM_UNION : (k == 1u ? RMK_GEOM_INTERSECTION : RMK_GEOM_DIFFERENCE);
+        RMK_CHECK_INT(t, rmk_geom_init(&tg_g, tg_nodes, 3u), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, k < 2u ? RMK_R(-1.0) : RMK_R(0.0), RMK_R(0.0),
+                                             k < 2u ? RMK_R(0.5) : RMK_R(1.0)), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_circle(&tg_g, k < 2u ? RMK_R(1.0) : RMK_R(0.0), RMK_R(0.0), RMK_R(0.5)), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_add_op(&tg_g, op), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_finish(&tg_g, NULL), RMK_OK);
+        p[0] = k < 2u ? RMK_R(0.0) : RMK_R(0.75);
+        p[1] = RMK_R(0.0);
+        RMK_CHECK(t, tg_abs((double)rmk_geom_node_phi(&tg_g.node[0], p)) ==
+                     tg_abs((double)rmk_geom_node_phi(&tg_g.node[1], p))); /* the premise */
+        (void)rmk_geom_eval_grad(&tg_g, p, g);
+        RMK_CHECK(t, g[0] == RMK_R(1.0) && g[1] == RMK_R(0.0));
+    }
+    /* on the polyline of a capsule: a unit normal of the segment */
+    RMK_CHECK_INT(t, tg_grad_case(7u, &dist), RMK_OK);
+    p[0] = RMK_R(0.5);
+    p[1] = RMK_R(0.25);
+    (void)rmk_geom_eval_grad(&tg_g, p, g);
+    RMK_CHECK(t, tg_abs(tg_grad_len(g) - 1.0) < TG_UNIT_TOL);
+    RMK_CHECK(t, tg_abs((double)(g[0] * RMK_R(1.0) + g[1] * RMK_R(-0.5))) < 1e-6); /* orthogonal to (1, -0.5) */
+    /* NaN coordinates: rmk_geom_phi's value, a finite unit vector */
+    for (k = 0u; k < TG_GRAD_CASES; k++) {
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        for (j = 0u; j < 3u; j++) {
+            p[0] = j != 1u ? nan : RMK_R(0.1);
+            p[1] = j != 0u ? nan : RMK_R(0.1);
+            g[0] = g[1] = nan;
+            RMK_CHECK(t, tg_same_bits(rmk_geom_eval_grad(&tg_g, p, g), rmk_geom_eval(&tg_g, p)));
+            RMK_CHECK(t, tg_grad_finite(g));
+            RMK_CHECK(t, tg_abs(tg_grad_len(g) - 1.0) < TG_UNIT_TOL);
+        }
+        /* far away: still finite */
+        p[0] = (rmk_real)1e15;
+        p[1] = (rmk_real)-3e14;
+        (void)rmk_geom_eval_grad(&tg_g, p, g);
+        RMK_CHECK(t, tg_grad_finite(g));
+    }
+}
+
+/* The same phi and gradients on every target of one real type. */
+static void test_geom_grad_bits_are_the_same_everywhere(rmk_test *t)
+{
+    rmk_rng rng;
+    uint32_t h = 2166136261u;
+    unsigned k, i;
+    rmk_real box[4];
+    int dist;
+    rmk_rng_seed(&rng, 94u);
+    for (k = 0u; k < TG_GRAD_CASES; k++) {
+        RMK_CHECK_INT(t, tg_grad_case(k, &dist), RMK_OK);
+        RMK_CHECK_INT(t, rmk_geom_bbox(&tg_g, box), RMK_OK);
+        for (i = 0u; i < 32u; i++) {
+            rmk_real p[2], g[2];
+            tg_grad_point(&rng, box, p);
+            h = tg_hash(h, rmk_geom_eval_grad(&tg_g, p, g));
+            h = tg_hash(h, g[0]);
+            h = tg_hash(h, g[1]);
+        }
+    }
+    rmk_test_bits("geom_grad", h);
+}
+
 void suite_geom(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_circle_phi_is_distance_to_the_circle);
@@ -1255,4 +1745,9 @@ void suite_geom(rmk_test *t)
     RMK_TEST_RUN(t, test_corner_fn_bits_are_the_same_everywhere);
     RMK_TEST_RUN(t, test_project_point_lands_on_the_boundary_in_few_steps);
     RMK_TEST_RUN(t, test_project_point_refuses_bad_input_and_leaves_output);
+    RMK_TEST_RUN(t, test_geom_grad_value_is_phi_bit_for_bit);
+    RMK_TEST_RUN(t, test_geom_grad_matches_differences_of_phi);
+    RMK_TEST_RUN(t, test_geom_grad_newton_lands_on_the_boundary);
+    RMK_TEST_RUN(t, test_geom_grad_kinks_centres_and_nan_are_defined);
+    RMK_TEST_RUN(t, test_geom_grad_bits_are_the_same_everywhere);
 }

@@ -15,6 +15,13 @@
  * they are the same bits on every target of one real type. One JSON line
  * per primitive: mean instructions near / away from the boundary, mean
  * and max over all points.
+ *
+ * The same points also go through rmk_geom_phi and rmk_geom_phi_grad of
+ * the one-node geometry (phi_instr_*, grad_instr_*: the whole entry point,
+ * the CSG pass included), with grad_same_phi = 1 if the two returned the
+ * same bits everywhere; and both are measured on the rotating-ellipse
+ * domain of demo/rmk_demo_move.c ([-1, 1]^2 minus the ellipse 0.5 x 0.2,
+ * at 8 angles of its turn, 96 points each).
  */
 #include "bench_target.h"
 #include "rmk_geom.h"
@@ -174,7 +181,10 @@ static void bg_add(bg_stats *s, uint32_t i, uint32_t instr)
     s->max = instr > s->max ? instr : s->max;
 }
 
-static void bg_measure(bg_stats *s, int old)
+/* What bg_measure times. */
+enum { BG_NODE_PHI = 0, BG_OLD_ELLIPSE = 1, BG_PHI = 2, BG_PHI_GRAD = 3 };
+
+static void bg_measure(bg_stats *s, int what)
 {
     uint32_t i;
     const rmk_geom_node *nd = &bg_g.node[0];
@@ -187,10 +197,20 @@ static void bg_measure(bg_stats *s, int old)
         const rmk_real *p = bg_pts + 2u * i;
         uint32_t instr;
         rmk_real phi;
-        if (old) {
+        if (what == BG_OLD_ELLIPSE) {
             bench_start();
             phi = bg_old_ellipse(&nd->u.ellipse, p);
             instr = bench_stop();
+        } else if (what == BG_PHI) {
+            bench_start();
+            phi = rmk_geom_phi(p, &bg_g);
+            instr = bench_stop();
+        } else if (what == BG_PHI_GRAD) {
+            rmk_real g[2];
+            bench_start();
+            phi = rmk_geom_phi_grad(p, g, &bg_g);
+            instr = bench_stop();
+            bg_sink = g[0] + g[1];
         } else {
             bench_start();
             phi = rmk_geom_node_phi(nd, p);
@@ -228,6 +248,26 @@ static void bg_json_stats(const char *prefix, const bg_stats *s)
     }
 }
 
+/* 1 if rmk_geom_phi_grad returns rmk_geom_phi's bits at every point. */
+static uint32_t bg_grad_same(void)
+{
+    uint32_t i;
+    for (i = 0u; i < BG_NPTS; i++) {
+        rmk_real g[2];
+        volatile rmk_real a = rmk_geom_phi(bg_pts + 2u * i, &bg_g);
+        volatile rmk_real b = rmk_geom_phi_grad(bg_pts + 2u * i, g, &bg_g);
+        const volatile unsigned char *x = (const volatile unsigned char *)&a;
+        const volatile unsigned char *y = (const volatile unsigned char *)&b;
+        uint32_t k;
+        for (k = 0u; k < sizeof(rmk_real); k++) { /* bound: the bytes of a real */
+            if (x[k] != y[k]) {
+                return 0u;
+            }
+        }
+    }
+    return 1u;
+}
+
 /* Largest |new - old| of the ellipse over the points, in units of
  * RMK_REAL_EPSILON times the larger semi-axis (rounded up). */
 static uint32_t bg_ellipse_diff(void)
@@ -252,13 +292,18 @@ static void bg_case(const char *name, int st)
         bench_fail("geom", name);
         return;
     }
-    bg_measure(&s, 0);
+    bg_measure(&s, BG_NODE_PHI);
     bench_json_begin("geom");
     bench_json_str("prim", name);
     bench_json_u32("points", BG_NPTS);
     bg_json_stats("instr_", &s);
+    bg_measure(&s, BG_PHI);
+    bg_json_stats("phi_instr_", &s);
+    bg_measure(&s, BG_PHI_GRAD);
+    bg_json_stats("grad_instr_", &s);
+    bench_json_u32("grad_same_phi", bg_grad_same());
     if (bg_g.node[0].kind == RMK_GEOM_ELLIPSE) {
-        bg_measure(&old, 1);
+        bg_measure(&old, BG_OLD_ELLIPSE);
         bg_json_stats("old_instr_", &old);
         bench_json_u32("max_diff_eps_a", bg_ellipse_diff());
     }
@@ -328,6 +373,57 @@ static void bg_corner_case(void)
     }
 }
 
+/* rmk_geom_phi and rmk_geom_phi_grad on the rotating-ellipse domain of
+ * demo/rmk_demo_move.c at 8 angles (k / 8 of a half turn; the ellipse is
+ * symmetric), the points as for the primitives (from the domain's
+ * bounding box, a third projected near its boundary, outer or hole). */
+static void bg_demo_case(void)
+{
+    bg_stats phi_s;
+    bg_stats grad_s;
+    bg_stats s;
+    uint32_t k;
+    uint32_t same = 1u;
+    phi_s.near_sum = phi_s.far_sum = grad_s.near_sum = grad_s.far_sum = 0u;
+    phi_s.near_n = phi_s.far_n = grad_s.near_n = grad_s.far_n = 0u;
+    phi_s.max = grad_s.max = 0u;
+    for (k = 0u; k < 8u; k++) { /* bound: 8 angles */
+        rmk_real sn;
+        rmk_real cs;
+        int st = rmk_geom_sincos(RMK_R(0.39269908169872414) * (rmk_real)k, &sn, &cs); /* k pi / 8 */
+        st = st == RMK_OK ? rmk_geom_init(&bg_g, bg_nodes, 8u) : st;
+        st = st == RMK_OK ? rmk_geom_add_box(&bg_g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0)) : st;
+        st = st == RMK_OK ? rmk_geom_add_ellipse(&bg_g, RMK_R(0.0), RMK_R(0.0), RMK_R(0.5), RMK_R(0.2),
+                                                 cs, sn) : st;
+        st = st == RMK_OK ? rmk_geom_add_op(&bg_g, RMK_GEOM_DIFFERENCE) : st;
+        if (st != RMK_OK || rmk_geom_finish(&bg_g, NULL) != RMK_OK || bg_points() != 0) {
+            bench_fail("geom_grad", "demo domain set-up failed");
+            return;
+        }
+        bg_measure(&s, BG_PHI);
+        phi_s.near_sum += s.near_sum;
+        phi_s.far_sum += s.far_sum;
+        phi_s.near_n += s.near_n;
+        phi_s.far_n += s.far_n;
+        phi_s.max = s.max > phi_s.max ? s.max : phi_s.max;
+        bg_measure(&s, BG_PHI_GRAD);
+        grad_s.near_sum += s.near_sum;
+        grad_s.far_sum += s.far_sum;
+        grad_s.near_n += s.near_n;
+        grad_s.far_n += s.far_n;
+        grad_s.max = s.max > grad_s.max ? s.max : grad_s.max;
+        same = bg_grad_same() != 0u ? same : 0u;
+    }
+    bench_json_begin("geom_grad");
+    bench_json_str("domain", "rotating_ellipse");
+    bench_json_u32("nodes", (uint32_t)bg_g.n);
+    bench_json_u32("points", 8u * BG_NPTS);
+    bg_json_stats("phi_instr_", &phi_s);
+    bg_json_stats("grad_instr_", &grad_s);
+    bench_json_u32("grad_same_phi", same);
+    bench_json_end();
+}
+
 void bench_geom(void)
 {
     rmk_geom *g = &bg_g;
@@ -357,4 +453,5 @@ void bench_geom(void)
     st = rmk_geom_init(g, bg_nodes, 8u);
     bg_case("naca0012", st == RMK_OK ? rmk_geom_add_naca4(g, 0, 0, 1, RMK_R(0.12), 1, 0) : st);
     bg_corner_case();
+    bg_demo_case();
 }
