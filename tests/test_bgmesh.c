@@ -848,6 +848,89 @@ static void test_a_remesh_against_the_background_follows_its_size(rmk_test *t)
     RMK_CHECK(t, ms.min_q >= RMK_R(0.5));
 }
 
+/* The half-edge a -> b of tb_mesh's live triangles, or RMK_NONE. */
+static rmk_index tb_half_edge(rmk_index a, rmk_index b)
+{
+    rmk_index e;
+    for (e = 0u; e < 3u * (rmk_index)tb_mesh.nt; e++) {
+        if (rmk_mesh2_triangle_live(&tb_mesh, rmk_edge_tri(e)) && tb_mesh.tri[e] == a &&
+            rmk_edge_dest(&tb_mesh, e) == b) {
+            return e;
+        }
+    }
+    return RMK_NONE;
+}
+
+/* A linear field > 0 on the three triangles below. */
+static rmk_real tb_positive(const rmk_real *p)
+{
+    return RMK_R(4.0) + p[0] + p[1];
+}
+
+/* The walk's step cap (nt steps). Three triangles in a row, T1 = (a, b, c)
+ * (the only seed: one grid cell), T2 = (b, a, d), T3 = (b, d, x), and p =
+ * T3's centroid; the background's adjacency is then broken so that T2's
+ * edge d -> b leads back into T1 and T1's edge b -> c into T2: the line
+ * from T1's centroid to p never reaches p, the walk turns between T1 and
+ * T2 until its nt steps are spent, and the exact fallback (every triangle
+ * tested) finds T3. The answer is the intact background's, bit for bit;
+ * the intact one walks there in 2 steps without the fallback. */
+static void test_a_walk_that_turns_in_a_circle_stops_at_nt_steps(rmk_test *t)
+{
+    static const double pts[5][2] = { { -1.0, 0.0 }, { 1.0, -1.0 }, { 1.0, 1.0 }, { 2.0, -0.5 },
+                                      { 3.0, 1.0 } }; /* c a b d x */
+    static const rmk_index tris[9] = { 1u, 2u, 0u, 2u, 1u, 3u, 2u, 3u, 4u };
+    rmk_bgmesh_hit hit;
+    rmk_bgmesh_hit ref;
+    rmk_real p[2] = { RMK_R(2.0), RMK_R(0.5) };
+    rmk_index db;
+    rmk_index ab;
+    rmk_index bc;
+    rmk_index ba;
+    size_t k;
+    fx_a.nv = 5u;
+    fx_a.nt = 3u;
+    for (k = 0u; k < 5u; k++) {
+        fx_a.xy[2u * k] = (rmk_real)pts[k][0];
+        fx_a.xy[2u * k + 1u] = (rmk_real)pts[k][1];
+    }
+    for (k = 0u; k < 9u; k++) {
+        fx_a.tri[k] = tris[k];
+    }
+    if (!tb_load(t, fx_a.nv, fx_a.nt, tb_positive) ||
+        !RMK_CHECK_INT(t, rmk_bgmesh_init(&tb_bg, &tb_arena, &tb_mesh, tb_h, &tb_bsdf, 1u),
+                       RMK_OK) ||
+        !RMK_CHECK_INT(t, rmk_bgmesh_init(&tb_bg2, &tb_arena, &tb_mesh, tb_h, &tb_bsdf, 1u),
+                       RMK_OK)) {
+        return;
+    }
+    db = tb_half_edge(3u, 2u);
+    ab = tb_half_edge(1u, 2u);
+    bc = tb_half_edge(2u, 0u);
+    ba = tb_half_edge(2u, 1u);
+    if (!RMK_CHECK(t, db != RMK_NONE && ab != RMK_NONE && bc != RMK_NONE && ba != RMK_NONE) ||
+        !RMK_CHECK(t, tb_bg.nx * tb_bg.ny == 1u && tb_bg.seed[0] == rmk_edge_tri(ab))) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_bgmesh_locate(&tb_bg2, p, &ref), RMK_OK);
+    RMK_CHECK_INT(t, ref.steps, 2);
+    RMK_CHECK_INT(t, ref.scanned, 0);
+    RMK_CHECK(t, tb_contains(&tb_mesh, ref.triangle, p));
+    tb_bg.adj[db] = ab;
+    tb_bg.adj[bc] = ba;
+    if (!RMK_CHECK_INT(t, rmk_bgmesh_locate(&tb_bg, p, &hit), RMK_OK)) {
+        return;
+    }
+    RMK_CHECK_INT(t, hit.steps, tb_bg.nt);
+    RMK_CHECK_INT(t, hit.walks, 1);
+    RMK_CHECK_INT(t, hit.boundary, 0);
+    RMK_CHECK_INT(t, hit.scanned, 3);
+    RMK_CHECK_INT(t, hit.triangle, ref.triangle);
+    RMK_CHECK_INT(t, hit.how, ref.how);
+    RMK_CHECK(t, tb_same(hit.h, ref.h));
+    RMK_CHECK(t, tb_same(rmk_bgmesh_size(p, &tb_bg), ref.h));
+}
+
 void suite_bgmesh(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_a_linear_field_is_reproduced_inside_the_containing_triangle);
@@ -859,4 +942,5 @@ void suite_bgmesh(rmk_test *t)
     RMK_TEST_RUN(t, test_a_small_arena_is_refused_at_every_size_and_nothing_taken);
     RMK_TEST_RUN(t, test_bytes_per_old_vertex_follow_the_formula);
     RMK_TEST_RUN(t, test_a_remesh_against_the_background_follows_its_size);
+    RMK_TEST_RUN(t, test_a_walk_that_turns_in_a_circle_stops_at_nt_steps);
 }

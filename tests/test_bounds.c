@@ -521,6 +521,209 @@ static void test_density_bins_saturate_on_a_huge_edge(rmk_test *t)
     RMK_CHECK_INT(t, rmk_mesh2_check(&tb_m, NULL), RMK_OK);
 }
 
+/* ------------------------------------- the springs' projection step cap */
+
+/* The mirror phi of tb_phi_mirror with a call counter and the last point
+ * and value it gave. */
+typedef struct tb_counted {
+    rmk_real c;
+    unsigned calls;
+    rmk_real last[2];
+    rmk_real last_phi;
+} tb_counted;
+
+static rmk_real tb_phi_counted(const rmk_real p[2], void *ctx)
+{
+    tb_counted *k = (tb_counted *)ctx;
+    rmk_real d = tb_phi_mirror(p, &k->c);
+    k->calls++;
+    k->last[0] = p[0];
+    k->last[1] = p[1];
+    k->last_phi = d;
+    return d;
+}
+
+/* One spring iteration in which only boundary vertex 1 of a 2 x 2 grid may
+ * move, against a phi whose Newton step never converges: with forward
+ * differences (project_forward) and with central ones (rmk_project_point)
+ * the projection runs all project_steps steps (1 + 3 resp. 1 + 5 phi calls
+ * per step count, the documented worst case), its last iterate is the
+ * candidate (the vertex ends there, at a halved step towards it, or stays),
+ * the projection counts as done, not failed, and the mesh stays valid. */
+static void test_spring_projection_stops_at_its_step_cap(rmk_test *t)
+{
+    static tb_counted k;
+    rmk_sdf sdf;
+    unsigned diff;
+    sdf.phi = tb_phi_counted;
+    sdf.ctx = &k;
+    for (diff = 0u; diff < 2u; diff++) {
+        unsigned steps;
+        for (steps = 1u; steps <= RMK_PROJECT_MAX_ITER; steps += RMK_PROJECT_MAX_ITER - 1u) {
+            rmk_smooth_params prm;
+            rmk_smooth_report rep;
+            rmk_mesh2_stats stats;
+            rmk_real p[2];
+            rmk_real dx;
+            rmk_real dy;
+            unsigned per_step = diff == 0u ? RMK_PROJECT_PHI_PER_STEP : 3u;
+            unsigned j;
+            bool on_path = false;
+            size_t v;
+            fx_grid(&fx_a, 2u, 2u);
+            if (!RMK_CHECK_INT(t, fx_mesh_from(&tb_a, &tb_m, &fx_a, fx_a.nv, fx_a.nt), RMK_OK)) {
+                return;
+            }
+            tb_sizes(RMK_R(1.0));
+            for (v = 0u; v < (size_t)tb_m.nv; v++) {
+                if (v != 1u) {
+                    tb_m.vflag[v] |= RMK_VF_FIXED;
+                }
+            }
+            RMK_CHECK(t, (tb_m.vflag[1] & RMK_VF_BOUNDARY) != 0u);
+            p[0] = tb_m.xy[2];
+            p[1] = tb_m.xy[3];
+            k.c = RMK_R(1.25);
+            k.calls = 0u;
+            (void)rmk_smooth_defaults(&prm);
+            prm.sdf = &sdf;
+            prm.project_steps = steps;
+            prm.project_diff = diff == 0u ? RMK_SMOOTH_DIFF_CENTRAL : RMK_SMOOTH_DIFF_FORWARD;
+            if (!RMK_CHECK_INT(t, rmk_smooth_iteration(&tb_m, &tb_a, &prm, &rep), RMK_OK)) {
+                return;
+            }
+            RMK_CHECK_INT(t, k.calls, 1u + per_step * steps);
+            RMK_CHECK(t, rmk_abs(k.last_phi) > RMK_R(0.1)); /* far from converged */
+            RMK_CHECK_INT(t, rep.projected, 1);
+            RMK_CHECK_INT(t, rep.project_failed, 0);
+            RMK_CHECK_INT(t, rep.moved + rep.held, 1);
+            /* where the vertex ended: p + (last - p) / 2^j, j <= halvings, or p */
+            dx = k.last[0] - p[0];
+            dy = k.last[1] - p[1];
+            for (j = 0u; j <= prm.halvings; j++) {
+                if (tb_m.xy[2] == p[0] + dx && tb_m.xy[3] == p[1] + dy) {
+                    on_path = true;
+                }
+                dx *= RMK_R(0.5);
+                dy *= RMK_R(0.5);
+            }
+            if (rep.held == 1u) {
+                RMK_CHECK(t, tb_m.xy[2] == p[0] && tb_m.xy[3] == p[1]);
+            } else {
+                RMK_CHECK(t, on_path);
+            }
+            RMK_CHECK_INT(t, rmk_mesh2_check(&tb_m, NULL), RMK_OK);
+            (void)rmk_mesh2_stats_compute(&tb_m, &stats);
+            RMK_CHECK_INT(t, stats.inverted + stats.degenerate, 0);
+        }
+    }
+}
+
+/* ----------------------------------------- the polish's fan quality cap */
+
+/* A hub (vertex 0 at the origin) with 4k spokes to a square rim of
+ * half-size 1 (k rim vertices per side, 2 .. 4k + 1, counter-clockwise
+ * from (1, -1)), a strip of triangles around the rim out to half-size 1.3
+ * (outer vertices 4k + 2 .. 8k + 1), and, in the strip's place at the rim
+ * edge `gap` (mid-side 0), one flat triangle: boundary vertex 1 just
+ * outside that edge's midpoint. Every vertex fixed. */
+static void tb_hub_with_ear(fx_arrays *a, unsigned k)
+{
+    unsigned n = 4u * k;
+    unsigned gap = k / 2u;
+    unsigned j;
+    size_t t = 0u;
+    tb_wheel(a, k, RMK_R(0.0), RMK_R(0.0), 0);
+    /* rim vertex i of the wheel (1 + i) becomes 2 + i: make room for vertex 1 */
+    for (j = n; j >= 1u; j--) {
+        a->xy[2u * (j + 1u)] = a->xy[2u * j];
+        a->xy[2u * (j + 1u) + 1u] = a->xy[2u * j + 1u];
+    }
+    for (j = 0u; j < n; j++) {
+        a->xy[2u * (n + 2u + j)] = RMK_R(1.3) * a->xy[2u * (2u + j)];
+        a->xy[2u * (n + 2u + j) + 1u] = RMK_R(1.3) * a->xy[2u * (2u + j) + 1u];
+    }
+    /* the flat ear's apex: 1 % of the edge's length outside its midpoint (x = 1) */
+    a->xy[2] = RMK_R(1.0) + RMK_R(0.01) * (a->xy[2u * (3u + gap) + 1u] - a->xy[2u * (2u + gap) + 1u]);
+    a->xy[3] = RMK_R(0.5) * (a->xy[2u * (2u + gap) + 1u] + a->xy[2u * (3u + gap) + 1u]);
+    for (j = 0u; j < n; j++) {
+        rmk_index r0 = (rmk_index)(2u + j);
+        rmk_index r1 = (rmk_index)(2u + (j + 1u) % n);
+        rmk_index o0 = (rmk_index)(n + 2u + j);
+        rmk_index o1 = (rmk_index)(n + 2u + (j + 1u) % n);
+        a->tri[3u * t] = 0u; a->tri[3u * t + 1u] = r0; a->tri[3u * t + 2u] = r1; t++;
+        if (j == gap) {
+            a->tri[3u * t] = r1; a->tri[3u * t + 1u] = r0; a->tri[3u * t + 2u] = 1u; t++;
+        } else {
+            a->tri[3u * t] = r1; a->tri[3u * t + 1u] = r0; a->tri[3u * t + 2u] = o0; t++;
+            a->tri[3u * t] = r1; a->tri[3u * t + 1u] = o0; a->tri[3u * t + 2u] = o1; t++;
+        }
+    }
+    a->nv = 2u * (size_t)n + 2u;
+    a->nt = t;
+}
+
+/* Does the mesh have the edge a - b? */
+static bool tb_has_edge(rmk_index a, rmk_index b)
+{
+    return tb_half_edge(a, b) != RMK_NONE || tb_half_edge(b, a) != RMK_NONE;
+}
+
+/* The polish's flip relaxation at boundary vertex 1 (one flat triangle)
+ * would flip the rim edge under it to the edge 1 - hub: the two halves of
+ * the spoke replace the flat triangle and the spoke, the four fans' min q
+ * rises, their sum of q falls. With 40 spokes it is kept (the min rose).
+ * With 80 the hub's fan is longer than RMK_OPS_MAX_DEGREE and counts as
+ * q = 0 before and after, so only the sum decides: not kept, the flat
+ * triangle stays. Nothing else may change anything (all vertices fixed,
+ * no density control, the flip sweeps' quality rule with a margin no flip
+ * meets); the mesh stays valid either way. */
+static void test_polish_flip_relaxation_at_a_hub_above_the_cap_decides_by_the_sum(rmk_test *t)
+{
+    unsigned k;
+    for (k = 10u; k <= 20u; k += 10u) {
+        rmk_remesh_params rp;
+        rmk_remesh_report rr;
+        rmk_real q_ear;
+        size_t v;
+        tb_hub_with_ear(&fx_a, k);
+        if (!RMK_CHECK_INT(t, fx_mesh_from(&tb_a, &tb_m, &fx_a, fx_a.nv + 8u, fx_a.nt + 16u),
+                           RMK_OK)) {
+            return;
+        }
+        tb_sizes(RMK_R(1.0));
+        for (v = 0u; v < (size_t)tb_m.nv; v++) {
+            tb_m.vflag[v] |= RMK_VF_FIXED;
+        }
+        RMK_CHECK(t, (tb_m.vflag[1] & RMK_VF_BOUNDARY) != 0u);
+        RMK_CHECK(t, rmk_edge_turn_ccw(&tb_m, tb_m.vtri[1]) == RMK_NONE); /* one triangle */
+        RMK_CHECK(t, !tb_has_edge(0u, 1u));
+        {
+            const rmk_index *c = &tb_m.tri[3u * (size_t)rmk_edge_tri(tb_m.vtri[1])];
+            q_ear = rmk_tri_quality(&tb_m.xy[2u * (size_t)c[0]], &tb_m.xy[2u * (size_t)c[1]],
+                                    &tb_m.xy[2u * (size_t)c[2]]);
+        }
+        (void)rmk_remesh_defaults(&rp, NULL);
+        rp.density_until = 0u;
+        rp.flip_rule = RMK_FLIP_QUALITY;
+        rp.flip_margin = RMK_R(2.0);
+        rp.polish_rounds = 1u;
+        if (!RMK_CHECK_INT(t, rmk_remesh_run(&tb_m, &tb_a, &rp, &rr), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tb_m, NULL), RMK_OK);
+        RMK_CHECK_INT(t, rr.splits + rr.collapses, 0);
+        if (4u * k > RMK_OPS_MAX_DEGREE) {
+            RMK_CHECK(t, !tb_has_edge(0u, 1u));
+            RMK_CHECK(t, rmk_edge_turn_ccw(&tb_m, tb_m.vtri[1]) == RMK_NONE);
+        } else {
+            /* the control: the flip is kept, and the worst triangle is better than the ear */
+            RMK_CHECK(t, tb_has_edge(0u, 1u));
+            RMK_CHECK(t, rr.min_q > q_ear);
+        }
+    }
+}
+
 static void tb_generate_params(rmk_generate_params *gp, const rmk_sdf *sdf)
 {
     gp->sdf = sdf;
@@ -600,6 +803,94 @@ static void test_generation_prefit_stops_at_its_round_cap(rmk_test *t)
     RMK_CHECK_INT(t, at, 1);
 }
 
+/* ------------------------------------------- the graded refinement rounds */
+
+/* h = max(floor, |p| / 2): every edge at the vertex nearest the origin is
+ * longer than alpha h at its midpoint (alpha / 4 < 1) until h reaches the
+ * floor there, so each refinement round splits there again. */
+static rmk_real tb_size_cone(const rmk_real p[2], void *ctx)
+{
+    rmk_real r = rmk_sqrt(p[0] * p[0] + p[1] * p[1]);
+    return rmk_max(*(const rmk_real *)ctx, RMK_R(0.5) * r);
+}
+
+/* The largest l / h_mid over the live edges (vertex sizes) and the
+ * distance of the vertex nearest the origin. */
+static void tb_refinement(rmk_real *ratio, rmk_real *nearest)
+{
+    size_t e;
+    size_t v;
+    *ratio = RMK_R(0.0);
+    *nearest = RMK_REAL_MAX;
+    for (e = 0u; e < 3u * (size_t)tb_m.nt; e++) {
+        rmk_index a = tb_m.tri[e];
+        rmk_index b;
+        rmk_real dx;
+        rmk_real dy;
+        if (!rmk_mesh2_triangle_live(&tb_m, rmk_edge_tri((rmk_index)e))) {
+            continue;
+        }
+        b = rmk_edge_dest(&tb_m, (rmk_index)e);
+        dx = tb_m.xy[2u * (size_t)a] - tb_m.xy[2u * (size_t)b];
+        dy = tb_m.xy[2u * (size_t)a + 1u] - tb_m.xy[2u * (size_t)b + 1u];
+        *ratio = rmk_max(*ratio, RMK_R(2.0) * rmk_sqrt(dx * dx + dy * dy) /
+                                     (tb_m.h[a] + tb_m.h[b]));
+    }
+    for (v = 0u; v < (size_t)tb_m.nv; v++) {
+        if (rmk_mesh2_vertex_live(&tb_m, (rmk_index)v)) {
+            const rmk_real *p = &tb_m.xy[2u * v];
+            *nearest = rmk_min(*nearest, rmk_sqrt(p[0] * p[0] + p[1] * p[1]));
+        }
+    }
+}
+
+/* A graded start whose size has a cone tip of h = 1e-20 at the origin:
+ * every refinement round splits there (about 20 splits a round, the mesh
+ * far from full), so the rounds stop at RMK_GENERATE_REFINE_ROUNDS with
+ * the tip unresolved; the cut of that mesh is returned: RMK_OK, graded, a
+ * valid mesh with no inverted or flat triangle. The control, floor 0.02,
+ * ends its rounds by itself with every edge near its size. */
+static void test_generation_refinement_stops_at_its_round_cap(rmk_test *t)
+{
+    static rmk_real floor_h;
+    unsigned pass;
+    for (pass = 0u; pass < 2u; pass++) {
+        rmk_sdf sdf;
+        rmk_generate_params gp;
+        rmk_generate_info info;
+        rmk_mesh2_stats stats;
+        rmk_real ratio;
+        rmk_real nearest;
+        floor_h = pass == 0u ? RMK_R(1e-20) : RMK_R(0.02);
+        if (!RMK_CHECK_INT(t, tb_disc(&sdf), RMK_OK) ||
+            !RMK_CHECK_INT(t, rmk_arena_init(&tb_a, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK) ||
+            !RMK_CHECK_INT(t, rmk_mesh2_init(&tb_m, &tb_a, 600u, 1200u), RMK_OK)) {
+            return;
+        }
+        tb_generate_params(&gp, &sdf);
+        gp.size.fn = tb_size_cone;
+        gp.size.ctx = &floor_h;
+        if (!RMK_CHECK_INT(t, rmk_generate_start(&tb_m, &tb_a, &gp, &info), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK(t, info.graded);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tb_m, NULL), RMK_OK);
+        (void)rmk_mesh2_stats_compute(&tb_m, &stats);
+        RMK_CHECK_INT(t, stats.inverted + stats.degenerate, 0);
+        tb_refinement(&ratio, &nearest);
+        if (pass == 0u) {
+            /* the cone's tip is not resolved: the edges at the vertex
+             * nearest the origin are still about 4 h long, and h there
+             * is far above the floor */
+            RMK_CHECK(t, ratio > RMK_R(2.0) * RMK_DENSITY_ALPHA);
+            RMK_CHECK(t, RMK_R(0.5) * nearest > RMK_R(1e6) * floor_h);
+        } else {
+            /* the control: with a floor the rounds end by themselves */
+            RMK_CHECK(t, ratio < RMK_R(2.0) * RMK_DENSITY_ALPHA);
+        }
+    }
+}
+
 /* The driver at its iteration cap (it cannot settle: dptol is tiny and
  * density control stays on): RMK_OK, stop = RMK_REMESH_ITER_CAP, exactly
  * max_iter iterations; one flip sweep per iteration and one polish round. */
@@ -652,4 +943,7 @@ void suite_bounds(rmk_test *t)
     RMK_TEST_RUN(t, test_generation_gives_up_after_its_growth_cap);
     RMK_TEST_RUN(t, test_generation_prefit_stops_at_its_round_cap);
     RMK_TEST_RUN(t, test_remesh_stops_at_its_iteration_cap);
+    RMK_TEST_RUN(t, test_spring_projection_stops_at_its_step_cap);
+    RMK_TEST_RUN(t, test_polish_flip_relaxation_at_a_hub_above_the_cap_decides_by_the_sum);
+    RMK_TEST_RUN(t, test_generation_refinement_stops_at_its_round_cap);
 }

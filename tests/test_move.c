@@ -536,6 +536,435 @@ static void test_demos_run_the_same_on_every_target(rmk_test *t)
     tm_run_demo(t, RMK_DEMO_MOVE_PISTON, "move_demo_piston");
 }
 
+/* ------------------------------------------------ the caps of the mover */
+
+/* The corner at the origin wants to go (0.5, 0.5) = 2 h into the mesh,
+ * past its neighbours; the other corners stay. */
+static int tm_corner_inward(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                            void *ctx)
+{
+    (void)radius;
+    (void)ctx;
+    *found = p[0] == RMK_R(0.0) && p[1] == RMK_R(0.0);
+    if (*found) {
+        out[0] = p[0] + RMK_R(0.5);
+        out[1] = p[1] + RMK_R(0.5);
+    }
+    return RMK_OK;
+}
+
+/* A corner whose move would fold its fan, with no halving allowed: every
+ * sub-step's one try is refused, so the corner waits where it is and the
+ * sub-steps run to max_substeps (RMK_MOVE_MAX_SUBSTEPS, the longest
+ * cycle); the call returns RMK_OK with the corner lagging, not caught up,
+ * within its work bound, the mesh valid. The control, 4 halvings and one
+ * sub-step: the corner moves by the wanted step halved j times, 1 <= j <= 4. */
+static void test_corner_that_cannot_move_waits_at_its_halving_cap(rmk_test *t)
+{
+    unsigned pass;
+    for (pass = 0u; pass < 2u; pass++) {
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        rmk_real dx = RMK_R(0.5);
+        rmk_real dy = RMK_R(0.5);
+        bool halved = false;
+        unsigned j;
+        RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+        RMK_CHECK(t, tm_mesh.xy[0] == RMK_R(0.0) && tm_mesh.xy[1] == RMK_R(0.0));
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.corner = tm_corner_inward;
+        prm.max_step = RMK_R(4.0); /* the whole 2.8 h in one try */
+        prm.halvings = pass == 0u ? 0u : 4u;
+        prm.max_substeps = pass == 0u ? RMK_MOVE_MAX_SUBSTEPS : 1u;
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK_INT(t, (int64_t)r.corners_lagging, 1);
+        RMK_CHECK(t, !r.caught_up);
+        RMK_CHECK_INT(t, (int64_t)r.substeps, (int64_t)prm.max_substeps);
+        RMK_CHECK(t, r.work <= rmk_mover_max_units(&prm, tm_mover.ncorners, tm_mesh.nv, tm_mesh.nt));
+        if (pass == 0u) {
+            RMK_CHECK(t, tm_mesh.xy[0] == RMK_R(0.0) && tm_mesh.xy[1] == RMK_R(0.0));
+        } else {
+            for (j = 1u; j <= prm.halvings; j++) {
+                dx *= RMK_R(0.5);
+                dy *= RMK_R(0.5);
+                if (tm_mesh.xy[0] == dx && tm_mesh.xy[1] == dy) {
+                    halved = true;
+                }
+            }
+            RMK_CHECK(t, halved);
+        }
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+}
+
+/* Is the interior edge e not locally Delaunay? */
+static size_t tm_non_delaunay(void)
+{
+    size_t n = 0u;
+    rmk_index e;
+    for (e = 0u; e < 3u * (rmk_index)tm_mesh.nt; e++) {
+        bool wanted = false;
+        if (rmk_mesh2_triangle_live(&tm_mesh, rmk_edge_tri(e)) && tm_mesh.adj[e] != RMK_NONE &&
+            e < tm_mesh.adj[e] && rmk_mesh2_flip_wanted_delaunay(&tm_mesh, e, &wanted) == RMK_OK &&
+            wanted) {
+            n++;
+        }
+    }
+    return n;
+}
+
+/* The regular n-gon (n = 6 or 12) on the unit circle, triangulated as a
+ * fan from vertex 0 (every triangle on the same circle), sizes h. */
+static int tm_polygon_fan(unsigned n, rmk_real h)
+{
+    static const double c12[12] = { 1.0, 0.8660254037844386, 0.5, 0.0, -0.5, -0.8660254037844386,
+                                    -1.0, -0.8660254037844386, -0.5, 0.0, 0.5, 0.8660254037844386 };
+    unsigned step = 12u / n;
+    unsigned i;
+    size_t v;
+    int st;
+    fx_a.nv = n;
+    fx_a.nt = n - 2u;
+    for (i = 0u; i < n; i++) {
+        fx_a.xy[2u * i] = (rmk_real)c12[(i * step) % 12u];
+        fx_a.xy[2u * i + 1u] = (rmk_real)c12[(i * step + 9u) % 12u]; /* sin = cos(a - 90) */
+    }
+    for (i = 0u; i + 2u < n; i++) {
+        fx_a.tri[3u * i] = 0u;
+        fx_a.tri[3u * i + 1u] = (rmk_index)(i + 1u);
+        fx_a.tri[3u * i + 2u] = (rmk_index)(i + 2u);
+    }
+    st = fx_mesh_from(&tm_arena, &tm_mesh, &fx_a, TM_MAX_V, TM_MAX_T);
+    for (v = 0u; v < fx_a.nv; v++) {
+        tm_mesh.h[v] = h;
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_init(&tm_geom, tm_nodes, 2u);
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_add_circle(&tm_geom, RMK_R(0.0), RMK_R(0.0), RMK_R(1.0));
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_finish(&tm_geom, NULL);
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_sdf(&tm_geom, &tm_sdf);
+    }
+    return st;
+}
+
+/* A split inside a fan of one circle: every edge of the new vertex's link
+ * that is not on the boundary wants a Delaunay flip, one after the other.
+ * In the 12-gon (8 flips to finish) the clean-up stops at
+ * RMK_MOVE_LEGALIZE flips, non-Delaunay edges stay for later cycles, the
+ * call is RMK_OK and the mesh valid; in the hexagon (2 flips) it finishes.
+ * One split per cycle (max_ops 1: the sweep adds at most one flip). */
+static void test_split_clean_up_stops_at_its_flip_cap(rmk_test *t)
+{
+    unsigned n;
+    for (n = 6u; n <= 12u; n += 6u) {
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        rmk_mesh2_stats stats;
+        /* diagonal (0, 2) longer than alpha h, the sides neither long nor short */
+        rmk_real h = n == 6u ? RMK_R(1.0) : RMK_R(0.5);
+        if (!RMK_CHECK_INT(t, tm_polygon_fan(n, h), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.max_ops = 1u;
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        (void)rmk_mesh2_stats_compute(&tm_mesh, &stats);
+        RMK_CHECK_INT(t, stats.inverted + stats.degenerate, 0);
+        RMK_CHECK_INT(t, (int64_t)r.splits, 1);
+        RMK_CHECK(t, r.flips <= RMK_MOVE_LEGALIZE + prm.max_ops);
+        if (n == 12u) {
+            RMK_CHECK(t, r.flips >= RMK_MOVE_LEGALIZE);
+            RMK_CHECK(t, tm_non_delaunay() > 0u);
+        } else {
+            RMK_CHECK(t, r.flips < RMK_MOVE_LEGALIZE);
+            RMK_CHECK_INT(t, (int64_t)tm_non_delaunay(), 0);
+        }
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+}
+
+/* Triangles around v (a walk of its fan, at most nt steps). */
+static size_t tm_degree(rmk_index v)
+{
+    rmk_index e0 = tm_mesh.vtri[v];
+    rmk_index e = e0;
+    size_t n = 0u;
+    size_t k;
+    for (k = 0u; k < (size_t)tm_mesh.nt; k++) {
+        n++;
+        e = rmk_edge_turn_ccw(&tm_mesh, e);
+        if (e == RMK_NONE || e == e0) {
+            break;
+        }
+    }
+    return n;
+}
+
+/* Size 1 within 0.75 of the origin, *ctx (the rim's) from 0.95 on,
+ * linear between: the hubs' spokes are neither long nor short, nor are
+ * the rim's edges. */
+static rmk_real tm_hub_size(const rmk_real p[2], void *ctx)
+{
+    rmk_real r = rmk_sqrt(p[0] * p[0] + p[1] * p[1]);
+    rmk_real rim = *(const rmk_real *)ctx;
+    if (r <= RMK_R(0.75)) {
+        return RMK_R(1.0);
+    }
+    if (r >= RMK_R(0.95)) {
+        return rim;
+    }
+    return RMK_R(1.0) - (RMK_R(1.0) - rim) * (r - RMK_R(0.75)) / RMK_R(0.2);
+}
+
+static rmk_index tm_max_degree_vertex(void)
+{
+    rmk_index best = 0u;
+    size_t most = 0u;
+    rmk_index v;
+    for (v = 0u; v < (rmk_index)tm_mesh.nv; v++) {
+        if (rmk_mesh2_vertex_live(&tm_mesh, v) && tm_degree(v) > most) {
+            most = tm_degree(v);
+            best = v;
+        }
+    }
+    return best;
+}
+
+/* The box [-1, 1] x [y0, 1] as the domain, its corners flagged. */
+static int tm_box(rmk_real y0)
+{
+    size_t v;
+    int st = rmk_geom_init(&tm_geom, tm_nodes, 2u);
+    if (st == RMK_OK) {
+        st = rmk_geom_add_box(&tm_geom, RMK_R(-1.0), y0, RMK_R(1.0), RMK_R(1.0));
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_finish(&tm_geom, NULL);
+    }
+    if (st == RMK_OK) {
+        st = rmk_geom_sdf(&tm_geom, &tm_sdf);
+    }
+    for (v = 0u; v < (size_t)tm_mesh.nv; v++) {
+        const rmk_real *p = &tm_mesh.xy[2u * v];
+        if ((p[0] == RMK_R(-1.0) || p[0] == RMK_R(1.0)) && (p[1] == y0 || p[1] == RMK_R(1.0))) {
+            tm_mesh.vflag[v] |= RMK_VF_CORNER;
+        }
+    }
+    return st;
+}
+
+/* Rim point i of 4k on the square [-1, 1]^2, counter-clockwise from (1, -1). */
+static void tm_rim(unsigned k, unsigned i, rmk_real *p)
+{
+    rmk_real s = (rmk_real)(i % k) * RMK_R(2.0) / (rmk_real)k - RMK_R(1.0);
+    switch ((i / k) % 4u) {
+    case 0u: p[0] = RMK_R(1.0); p[1] = s; break;
+    case 1u: p[0] = -s; p[1] = RMK_R(1.0); break;
+    case 2u: p[0] = RMK_R(-1.0); p[1] = -s; break;
+    default: p[0] = s; p[1] = RMK_R(-1.0); break;
+    }
+}
+
+/* Two hubs A = 0 at (-0.01, 0) and B = 1 at (0.01, 0) inside a square
+ * rim of 4k vertices (2 ..): B takes the rim's right half, A the left,
+ * the edge A - B is in the two triangles listed first (to the rim's top
+ * and bottom middle). Each hub has 2k + 2 triangles. */
+static void tm_two_hubs(unsigned k)
+{
+    unsigned n = 4u * k;
+    unsigned top = k + k / 2u;
+    unsigned bottom = 3u * k + k / 2u;
+    unsigned i;
+    size_t t = 0u;
+    fx_a.nv = n + 2u;
+    fx_a.xy[0] = RMK_R(-0.01);
+    fx_a.xy[1] = RMK_R(0.0);
+    fx_a.xy[2] = RMK_R(0.01);
+    fx_a.xy[3] = RMK_R(0.0);
+    for (i = 0u; i < n; i++) {
+        tm_rim(k, i, &fx_a.xy[2u * (i + 2u)]);
+    }
+    fx_a.tri[0] = 0u; fx_a.tri[1] = 1u; fx_a.tri[2] = (rmk_index)(2u + top);
+    fx_a.tri[3] = 1u; fx_a.tri[4] = 0u; fx_a.tri[5] = (rmk_index)(2u + bottom);
+    t = 2u;
+    for (i = 0u; i < n; i++) {
+        /* the edge (i, i + 1) is B's from the bottom middle to the top middle */
+        bool right = i >= bottom || i < top;
+        fx_a.tri[3u * t] = right ? 1u : 0u;
+        fx_a.tri[3u * t + 1u] = (rmk_index)(2u + i);
+        fx_a.tri[3u * t + 2u] = (rmk_index)(2u + (i + 1u) % n);
+        t++;
+    }
+    fx_a.nt = t;
+}
+
+/* Fans at and above RMK_OPS_MAX_DEGREE in the mover; the sweep does
+ * density control only (flip_q 0: no flips, no polish), the springs
+ * hardly move (dt 1e-4), the domain's top rises 0.001 per period, so the
+ * boundary moves and the carry has motion to spread. (k = 16) The short
+ * edge between two hubs of 34 triangles is collapsed into a fan of
+ * exactly RMK_OPS_MAX_DEGREE: the clean-up walk after the collapse
+ * (legalize) and, in the next cycles, the carry's walk of that fan run
+ * their whole RMK_OPS_MAX_DEGREE steps. (k = 17) Hubs of 36: the merged
+ * fan would have 68, the collapse refuses (its degree cap) and the sweep
+ * goes on. (boundary) A boundary vertex of 72 triangles: its tangent
+ * walk stops at the cap, so the carry does not slide it and its motion is
+ * kept whole. (interior) A hub of 80 spokes: the carry's walk of its fan
+ * stops at the cap, the hub takes the mean motion of its first
+ * RMK_OPS_MAX_DEGREE neighbours. Every call RMK_OK, every mesh valid. */
+static void test_fans_at_the_degree_cap_keep_the_mover_valid(rmk_test *t)
+{
+    static rmk_real rim;
+    unsigned part;
+    for (part = 0u; part < 4u; part++) {
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        size_t bad = 0u;
+        size_t k;
+        size_t v;
+        if (part < 2u) {
+            tm_two_hubs(part == 0u ? 16u : 17u);
+        } else if (part == 3u) {
+            unsigned i;
+            unsigned n = 80u;
+            fx_a.nv = n + 1u;
+            fx_a.nt = n;
+            fx_a.xy[0] = RMK_R(0.0);
+            fx_a.xy[1] = RMK_R(0.0);
+            for (i = 0u; i < n; i++) {
+                tm_rim(n / 4u, i, &fx_a.xy[2u * (i + 1u)]);
+                fx_a.tri[3u * i] = 0u;
+                fx_a.tri[3u * i + 1u] = (rmk_index)(i + 1u);
+                fx_a.tri[3u * i + 2u] = (rmk_index)((i + 1u) % n + 1u);
+            }
+        } else {
+            /* hub 0 at the origin on the bottom side of [-1, 1] x [0, 1],
+             * the rim (1, 0) -> (1, 1) -> (-1, 1) -> (-1, 0) in 72 pieces */
+            unsigned i;
+            unsigned m = 18u;
+            fx_a.nv = 4u * m + 2u;
+            fx_a.nt = 4u * m;
+            fx_a.xy[0] = RMK_R(0.0);
+            fx_a.xy[1] = RMK_R(0.0);
+            for (i = 0u; i <= 4u * m; i++) {
+                rmk_real *p = &fx_a.xy[2u * (i + 1u)];
+                rmk_real s = (rmk_real)(i % m) / (rmk_real)m;
+                if (i < m) {
+                    p[0] = RMK_R(1.0); p[1] = s;
+                } else if (i < 3u * m) {
+                    p[0] = RMK_R(1.0) - (rmk_real)(i - m) / (rmk_real)m; p[1] = RMK_R(1.0);
+                } else {
+                    p[0] = RMK_R(-1.0); p[1] = RMK_R(1.0) - (rmk_real)(i - 3u * m) / (rmk_real)m;
+                }
+                if (i < 4u * m) {
+                    fx_a.tri[3u * i] = 0u;
+                    fx_a.tri[3u * i + 1u] = (rmk_index)(i + 1u);
+                    fx_a.tri[3u * i + 2u] = (rmk_index)(i + 2u);
+                }
+            }
+        }
+        if (!RMK_CHECK_INT(t, fx_mesh_from(&tm_arena, &tm_mesh, &fx_a, TM_MAX_V, TM_MAX_T),
+                           RMK_OK) ||
+            !RMK_CHECK_INT(t, tm_box(part == 2u ? RMK_R(0.0) : RMK_R(-1.0)), RMK_OK)) {
+            return;
+        }
+        /* rim edges 2 / k (1 / 18 for the boundary hub): within [beta h, alpha h] */
+        rim = part == 2u ? RMK_R(0.08) : RMK_R(0.1);
+        for (v = 0u; v < fx_a.nv; v++) {
+            tm_mesh.h[v] = tm_hub_size(&tm_mesh.xy[2u * v], &rim);
+        }
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.size.fn = tm_hub_size;
+        prm.size.ctx = &rim;
+        prm.dt = RMK_R(1e-4);
+        prm.carry = RMK_R(0.9); /* the carry's walks are the point */
+        prm.flip_q = RMK_R(0.0);
+        prm.polish_q = RMK_R(0.0);
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        if (part < 2u) {
+            RMK_CHECK_INT(t, tm_degree(0u), tm_degree(1u));
+            RMK_CHECK(t, tm_degree(0u) < RMK_OPS_MAX_DEGREE);
+        } else {
+            RMK_CHECK(t, tm_degree(0u) > RMK_OPS_MAX_DEGREE);
+            RMK_CHECK(t, ((tm_mesh.vflag[0] & RMK_VF_BOUNDARY) != 0u) == (part == 2u));
+        }
+        for (k = 0u; k < 3u; k++) {
+            int st;
+            tm_nodes[0].u.box.cy += RMK_R(0.0005);
+            tm_nodes[0].u.box.hy += RMK_R(0.0005);
+            st = rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r);
+            if (!RMK_CHECK_INT(t, st, RMK_OK)) {
+                break;
+            }
+            if (rmk_mesh2_check(&tm_mesh, NULL) != RMK_OK) {
+                bad++;
+            }
+            if (k == 0u && part == 0u) {
+                /* the hubs are one, with their 64 triangles */
+                RMK_CHECK(t, r.collapses >= 1u);
+                RMK_CHECK_INT(t, tm_degree(tm_max_degree_vertex()), RMK_OPS_MAX_DEGREE);
+            }
+        }
+        if (part == 1u) {
+            RMK_CHECK(t, rmk_mesh2_vertex_live(&tm_mesh, 0u) && rmk_mesh2_vertex_live(&tm_mesh, 1u));
+        }
+        if (part >= 2u) {
+            RMK_CHECK(t, tm_degree(0u) > RMK_OPS_MAX_DEGREE); /* still a hub at the end */
+        }
+        RMK_CHECK_INT(t, (int64_t)bad, 0);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+}
+
+/* The spring stage's chunks: with a deadline (one that never runs out)
+ * every spring iteration is run in chunks of RMK_MOVE_CHUNK units, many
+ * passes of run_springs' loop; without one in a single pass. The loop's
+ * pass cap (one pass per unit of an iteration, plus one) is never met:
+ * both runs end every call with RMK_OK, and give the same mesh. */
+static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
+{
+    uint32_t h[2];
+    unsigned pass;
+    for (pass = 0u; pass < 2u; pass++) {
+        rmk_mover_params prm;
+        size_t k;
+        size_t out = 0u;
+        RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+        prm.deadline = pass == 0u ? 0u : 0xFFFFFFFFu;
+        RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK);
+        for (k = 0u; k < 10u; k++) {
+            rmk_mover_report r;
+            tm_set_length(RMK_R(3.0) - RMK_R(0.02) * (rmk_real)(k + 1u));
+            RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+            if (r.deadline_out || r.budget_out) {
+                out++;
+            }
+        }
+        RMK_CHECK_INT(t, (int64_t)out, 0);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        h[pass] = tm_live_hash(&tm_mesh);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+    RMK_CHECK(t, h[0] == h[1]);
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -546,4 +975,8 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
     RMK_TEST_RUN(t, test_deadline_stops_the_call);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
+    RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
+    RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);
+    RMK_TEST_RUN(t, test_fans_at_the_degree_cap_keep_the_mover_valid);
+    RMK_TEST_RUN(t, test_spring_chunks_give_the_same_mesh);
 }
