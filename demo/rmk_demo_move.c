@@ -303,6 +303,7 @@ int rmk_demo_move_setup(rmk_demo_move *d, rmk_demo_move_case kind, rmk_real scal
         }
     }
     d->prm.sdf = &d->sdf;
+    d->prm.grad = rmk_geom_phi_grad; /* one call per Newton step of the projection */
     d->prm.size.fn = NULL; /* the vertex sizes: uniform h */
     d->prm.size.ctx = NULL;
     d->prm.corner = rmk_demo_move_corner;

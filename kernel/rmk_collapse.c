@@ -69,6 +69,90 @@ static bool in_edge_triangles(const collapse_plan *p, rmk_index h)
     return t == rmk_edge_tri(p->et[0]) || (p->n_tri == 2u && t == rmk_edge_tri(p->et[1]));
 }
 
+/* How often the fan of vertex z winds around it (corners covering +x,
+ * rmk_slots_corner_east). bound: a fan has at most nt triangles. */
+static unsigned fan_wraps(const rmk_mesh2 *m, rmk_index z)
+{
+    rmk_index e0 = m->vtri[z];
+    rmk_index e = e0;
+    const rmk_real *pz = &m->xy[2u * (size_t)z];
+    unsigned wraps = 0u;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
+        wraps += rmk_slots_corner_east(pz, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
+                                       &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            break;
+        }
+    }
+    return wraps;
+}
+
+/* The far end z of a boundary edge of u, whose corner (z, a, b) in a kept
+ * triangle of u's fan has u as a or b: with u renamed w (at w's place)
+ * that corner turns; z's count changes by the corner's after - before,
+ * and only a corner turning on costs a walk of z's fan. */
+static bool end_ok(const rmk_mesh2 *m, const collapse_plan *p, rmk_index z, rmk_index a,
+                   rmk_index b)
+{
+    const rmk_real *pz = &m->xy[2u * (size_t)z];
+    const rmk_real *pw = &m->xy[2u * (size_t)p->w];
+    const rmk_real *pa = &m->xy[2u * (size_t)a];
+    const rmk_real *pb = &m->xy[2u * (size_t)b];
+    unsigned before = rmk_slots_corner_east(pz, pa, pb);
+    unsigned after = rmk_slots_corner_east(pz, a == p->u ? pw : pa, b == p->u ? pw : pb);
+    return after <= before || fan_wraps(m, z) + after - before <= 1u;
+}
+
+/* Which fans can change their winding (as for a vertex move,
+ * rmk_slots_move_ok): w's merged fan, counted over its kept triangles and
+ * u's kept triangles with w at the apex (once if it is closed, at most
+ * once if open); a neighbour joined to u by an interior edge keeps its
+ * count (the kept corners at it still cover the one sector, of less than
+ * 2 pi, they covered before; so do the opposite vertices of the removed
+ * triangles); only the far ends of u's boundary edges need a test.
+ * bound: the two fans of the plan, two corner tests, at most two walks. */
+static bool windings_ok(const rmk_mesh2 *m, const collapse_plan *p)
+{
+    const rmk_real *pw = &m->xy[2u * (size_t)p->w];
+    unsigned wraps = 0u;
+    unsigned i;
+    bool open = (m->vflag[p->w] & RMK_VF_BOUNDARY) != 0u;
+    for (i = 0u; i < p->nw; i++) { /* bound: nw <= RMK_OPS_MAX_DEGREE */
+        rmk_index h = p->fan_w[i];
+        if (!in_edge_triangles(p, h)) {
+            wraps += rmk_slots_corner_east(pw, &m->xy[2u * (size_t)rmk_edge_dest(m, h)],
+                                           &m->xy[2u * (size_t)m->tri[rmk_edge_prev(h)]]);
+        }
+    }
+    for (i = 0u; i < p->nu; i++) { /* bound: nu <= RMK_OPS_MAX_DEGREE */
+        rmk_index h = p->fan_u[i];
+        if (!in_edge_triangles(p, h)) {
+            wraps += rmk_slots_corner_east(pw, &m->xy[2u * (size_t)rmk_edge_dest(m, h)],
+                                           &m->xy[2u * (size_t)m->tri[rmk_edge_prev(h)]]);
+        }
+    }
+    if (open ? wraps > 1u : wraps != 1u) {
+        return false;
+    }
+    if (p->open_u) {
+        rmk_index h0 = p->fan_u[0];               /* u -> b1, a boundary edge */
+        rmk_index hl = p->fan_u[p->nu - 1u];      /* u -> bl; cl -> u is the boundary */
+        rmk_index b1 = rmk_edge_dest(m, h0);
+        rmk_index c1 = m->tri[rmk_edge_prev(h0)];
+        rmk_index bl = rmk_edge_dest(m, hl);
+        rmk_index cl = m->tri[rmk_edge_prev(hl)];
+        if (b1 != p->w && !in_edge_triangles(p, h0) && !end_ok(m, p, b1, c1, p->u)) {
+            return false;
+        }
+        if (cl != p->w && !in_edge_triangles(p, hl) && !end_ok(m, p, cl, p->u, bl)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan *p, rmk_op_why *why)
 {
     rmk_index o;
@@ -155,6 +239,12 @@ static int plan(const rmk_mesh2 *m, rmk_index e, bool remove_org, collapse_plan 
                          &m->xy[2u * (size_t)m->tri[rmk_edge_prev(h)]]) <= 0) {
             return rmk_slots_result(why, RMK_WHY_INVERTS, RMK_E_REFUSED);
         }
+    }
+    /* 7. No fan folds: every triangle counter-clockwise does not rule out
+     * a fan that winds twice (found by the mover under a small work
+     * budget). */
+    if (!windings_ok(m, p)) {
+        return rmk_slots_result(why, RMK_WHY_INVERTS, RMK_E_REFUSED);
     }
     return rmk_slots_result(why, RMK_WHY_NONE, RMK_OK);
 }

@@ -103,12 +103,13 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
         return RMK_E_ARG;
     }
     prm->sdf = sdf;
+    prm->grad = NULL;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->corner = NULL;
     prm->corner_ctx = NULL;
     prm->corner_radius = RMK_R(4.0);
-    prm->carry = RMK_R(0.9);
+    prm->carry = RMK_R(0.0);
     prm->max_substeps = 4u;
     prm->spring_iters = 1u;
     prm->max_step = RMK_R(0.25);
@@ -131,6 +132,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
 static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
 {
     to->sdf = from->sdf;
+    to->grad = from->grad;
     to->size.fn = from->size.fn;
     to->size.ctx = from->size.ctx;
     to->corner = from->corner;
@@ -200,6 +202,9 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
     /* forward differences: 1 + 3 steps phi calls per boundary vertex, not
      * 1 + 5 steps (measured on the demos: cheaper and no worse) */
     sp->project_diff = RMK_SMOOTH_DIFF_FORWARD;
+    /* phi for the interior moves only next to the boundary (rmk_smooth.h) */
+    sp->inside = RMK_SMOOTH_INSIDE_NEAR;
+    sp->grad = p->grad;
     sp->size = p->size;
     sp->sdf = p->sdf;
 }
@@ -301,7 +306,7 @@ int rmk_mover_end(rmk_mover *m)
 /* May the call start a chunk of work? Reads the cycle counter when there
  * is a deadline: not when the cycles spent plus the longest chunk so far
  * would pass it. */
-static bool may_start(move_call *c)
+static bool may_start_slow(move_call *c)
 {
     uint32_t spent;
     if (c->used >= c->budget) {
@@ -317,6 +322,15 @@ static bool may_start(move_call *c)
         return false;
     }
     return true;
+}
+
+/* The common case inline: budget left and no deadline. */
+static inline bool may_start(move_call *c)
+{
+    if (c->used < c->budget && c->m->prm.deadline == 0u) {
+        return true;
+    }
+    return may_start_slow(c);
 }
 
 /* Records how long a chunk took (deadline only). */
@@ -807,6 +821,10 @@ static void run_save(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
+    if (m->prm.carry == R0) {
+        *how = RUN_DONE; /* the positions are for the carry's motion only */
+        return;
+    }
     while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
         size_t v = m->cursor;
         if (!may_start(c)) {
@@ -878,6 +896,10 @@ static void run_motion(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
+    if (m->prm.carry == R0) {
+        *how = RUN_DONE; /* the motion is for the carry only */
+        return;
+    }
     while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
         size_t v = m->cursor;
         if (!may_start(c)) {
@@ -916,8 +938,10 @@ static void guarded_move(rmk_mover *m, rmk_index v, rmk_real dx0, rmk_real dy0)
     }
 }
 
-/* One interior vertex takes carry times the mean motion of its
- * neighbours, moved with the guard (halved up to `halvings` times). */
+/* One interior vertex's carry: carry times the mean motion of its
+ * neighbours, stored as its motion (vel); the first spring iteration of
+ * the cycle adds it to the vertex's candidate (rmk_smooth_set_drift), so
+ * the carry and the springs share one guard. */
 static void carry_vertex(rmk_mover *m, rmk_index v)
 {
     rmk_mesh2 *mesh = m->mesh;
@@ -941,12 +965,9 @@ static void carry_vertex(rmk_mover *m, rmk_index v)
     }
     dx = m->prm.carry * sx / (rmk_real)n;
     dy = m->prm.carry * sy / (rmk_real)n;
+    /* the next spring iteration adds it to v's candidate (drift): one guard */
     m->vel[2u * (size_t)v] = dx;
     m->vel[2u * (size_t)v + 1u] = dy;
-    if (dx == R0 && dy == R0) {
-        return;
-    }
-    guarded_move(m, v, dx, dy);
 }
 
 /* A boundary vertex slides along the boundary by carry times the mean
@@ -1087,9 +1108,14 @@ static int run_cycle(move_call *c, int *how)
             m->stage = ST_SPRING_START;
             break;
         case ST_SPRING_START:
-            st = rmk_smooth_restart(&m->smooth);
+            /* the scale from the last iteration's force sweep: no sums sweep */
+            st = rmk_smooth_restart_lagged(&m->smooth);
             if (st == RMK_OK) {
                 st = rmk_smooth_skip_quality(&m->smooth); /* ST_QUALITY measures */
+            }
+            if (st == RMK_OK && m->sub == 0u && m->iter == 0u && m->prm.carry > R0) {
+                /* the carry of the interior vertices (run_carry left it in vel) */
+                st = rmk_smooth_set_drift(&m->smooth, m->vel);
             }
             if (st != RMK_OK) {
                 return st;

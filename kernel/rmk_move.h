@@ -21,12 +21,16 @@
  *      corner function gives for it, by at most max_step h per sub-step,
  *      only if its fan stays counter-clockwise and winds once (else the
  *      move is halved up to `halvings` times, else it waits);
- *   3. (first sub-step only) carry: each interior vertex takes carry times
- *      the mean motion of its neighbours in the last cycle (the boundary
- *      vertices' motion is what the geometry did to them), Gauss-Seidel in
- *      slot order, with the same guard. The boundary's motion so spreads
- *      into the mesh, towards its harmonic extension (a piston compresses
- *      the whole channel evenly, not only the first layer of triangles);
+ *   3. (first sub-step only, carry > 0 only) carry: each interior vertex
+ *      gets carry times the mean motion of its neighbours in the last
+ *      cycle (the boundary vertices' motion is what the geometry did to
+ *      them), Gauss-Seidel in slot order, as a drift the first spring
+ *      iteration adds to its candidate (rmk_smooth_set_drift: one guard
+ *      for the carry and the springs); a boundary vertex slides along the
+ *      boundary by its boundary neighbours' slide, guarded. The boundary's
+ *      motion so spreads into the mesh, towards its harmonic extension.
+ *      Off by default (carry 0; docs/move.md has the measurements); then
+ *      the save and motion stages are skipped too;
  *   4. (first sub-step only) sweep: the triangle slots, continuing where
  *      the last sweep stopped (a rolling cursor): an edge longer than
  *      alpha h is split (then the edges opposite the new vertex get their
@@ -41,9 +45,13 @@
  *      cycle; with sweep_slots the sweep visits only that many slots per
  *      cycle (the rolling cursor goes on from there next time);
  *   5. spring_iters spring iterations (rmk_smooth): push-only springs,
- *      forward Euler, boundary vertices projected onto the moved phi = 0,
- *      the per-vertex guard that never inverts a triangle. The last one
- *      measures min q and mean q of the result.
+ *      forward Euler, boundary vertices projected onto the moved phi = 0
+ *      (Newton with forward differences, or one call of prm.grad per
+ *      step), the per-vertex guard that never inverts a triangle. The
+ *      scale of the springs comes from the previous iteration's force
+ *      sweep (rmk_smooth_restart_lagged; the sweep's splits and collapses
+ *      in between change it a little), and only interior vertices next to
+ *      the boundary are tested against phi (RMK_SMOOTH_INSIDE_NEAR).
  *   A new sub-step follows while the motion is not caught up: a corner is
  *   still away from its place, or the last spring iteration moved a
  *   boundary vertex by more than max_step / 2 h (the geometry still
@@ -53,8 +61,8 @@
  *   6. motion: the motion of each boundary vertex over the cycle, for the
  *      next cycle's carry.
  *
- * Work units: a vertex slot in save, carry (one fan walk, at most
- * halvings + 1 guarded tries) and motion; a corner (one corner function
+ * Work units: a vertex slot in save, carry (one fan walk; a boundary
+ * vertex at most halvings + 1 guarded tries) and motion; a corner (one corner function
  * call, at most halvings + 1 guarded tries); a triangle slot of the sweep
  * (three edges, at most 3 size evaluations, 3 flip tests); each split,
  * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; and
@@ -130,12 +138,14 @@ typedef int (*rmk_corner_fn)(const rmk_real p[2], rmk_real radius, rmk_real out[
 
 typedef struct rmk_mover_params {
     const rmk_sdf *sdf;        /* the domain now; required (read at every call) */
+    rmk_sdf_grad_fn grad;      /* phi with its gradient for sdf (same ctx), or NULL:
+                                  the projection takes differences of phi */
     rmk_density_size size;     /* the wanted size (fn NULL: the vertex sizes mesh->h) */
     rmk_corner_fn corner;      /* NULL: corners stay where they are */
     void *corner_ctx;
     rmk_real corner_radius;    /* search radius of the corner function, in h; 4 */
     rmk_real carry;            /* motion an interior vertex takes from its neighbours'
-                                  mean motion of the last period, 0 .. 1; 0.5 */
+                                  mean motion of the last period, 0 .. 1; 0 */
     unsigned max_substeps;     /* 1 .. RMK_MOVE_MAX_SUBSTEPS; 4 */
     unsigned spring_iters;     /* per sub-step, 1 .. RMK_MOVE_MAX_ITERS; 1 */
     rmk_real max_step;         /* largest corner move per sub-step, in h, > 0; 0.25 */
@@ -150,7 +160,8 @@ typedef struct rmk_mover_params {
                                   there in the next cycle */
     rmk_real fscale, dt;       /* springs: 1.2, 0.2 */
     unsigned halvings;         /* guard halvings: 4 */
-    unsigned project_steps;    /* Newton steps of the boundary projection: 2 */
+    unsigned project_steps;    /* Newton steps of the boundary projection, 1 ..
+                                  RMK_PROJECT_MAX_ITER: 2 */
     uint32_t deadline;         /* cycles of rmk_port_cycles() per call; 0 = none */
 } rmk_mover_params;
 

@@ -94,44 +94,27 @@ const char *rmk_op_why_str(rmk_op_why why)
     }
 }
 
-bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
-{
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* a fan has at most nt triangles */
-        rmk_index b = rmk_edge_dest(m, e);
-        rmk_index c = m->tri[rmk_edge_prev(e)];
-        if (rmk_orient2d(q, &m->xy[2u * (size_t)b], &m->xy[2u * (size_t)c]) <= 0) {
-            return false;
-        }
-        e = rmk_edge_turn_ccw(m, e);
-        if ((e == RMK_NONE) || (e == e0)) {
-            return true;
-        }
-    }
-    return false;
-}
-
 /* The position of vertex x when vertex v is tried at q. */
-static const rmk_real *slots_pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v,
-                                      const rmk_real q[2])
+static const rmk_real *pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v, const rmk_real q[2])
 {
     return x == v ? q : &m->xy[2u * (size_t)x];
 }
 
-/* Does the fan of w wind once (interior) or at most once (boundary) with
- * v at q? */
-static bool slots_winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_real q[2])
+/* Does the fan of w wind around it exactly once (interior) or at most once
+ * (boundary) with v at q? The corners covering +x from w are counted with
+ * comparisons only, as the checker does (RMK_MF_WINDING): every triangle
+ * turning counter-clockwise does not rule out a fan that wraps twice. At
+ * most nt steps. */
+static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_real q[2])
 {
     rmk_index e0 = m->vtri[w];
     rmk_index e = e0;
-    const rmk_real *pw = slots_pos_with(m, w, v, q);
+    const rmk_real *pw = pos_with(m, w, v, q);
     unsigned wraps = 0u;
     size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
-        const rmk_real *a = slots_pos_with(m, rmk_edge_dest(m, e), v, q);
-        const rmk_real *b = slots_pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
+    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
+        const rmk_real *a = pos_with(m, rmk_edge_dest(m, e), v, q);
+        const rmk_real *b = pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
         wraps += rmk_slots_corner_east(pw, a, b);
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE) {
@@ -144,39 +127,136 @@ static bool slots_winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const
     return false;
 }
 
-bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+/* Every triangle (v, b, c) of v's fan strictly counter-clockwise with v at
+ * q? One walk from vtri[v]: b - q is formed once per neighbour (c of one
+ * triangle is b of the next), the orientation of (b, c, q) - a cyclic
+ * shift, so the same exact sign - is decided by rmk_orient2d_filter, and
+ * only an uncertain one by the exact rmk_orient2d. With `count`, *wraps
+ * gets the number of corners covering +x from q (rmk_slots_corner_east);
+ * (*lb, *lc) are b and c of the last triangle of the walk. At most nt
+ * steps. */
+static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool count,
+                          unsigned *wraps, rmk_index *lb, rmk_index *lc, unsigned *nflags)
 {
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
+    const rmk_index *tri = m->tri;
+    const rmk_index *adj = m->adj;
+    const rmk_real *xy = m->xy;
+    size_t nt = (size_t)m->nt;
+    size_t e0 = (size_t)m->vtri[v];
+    size_t e = e0;
+    rmk_real qx = q[0];
+    rmk_real qy = q[1];
+    rmk_index b = tri[e % 3u == 2u ? e - 2u : e + 1u];
+    const rmk_real *pb = &xy[2u * (size_t)b];
+    rmk_real bx = pb[0] - qx;
+    rmk_real by = pb[1] - qy;
+    unsigned w = 0u;
+    unsigned nf = 0u;
     size_t k;
-    if (!rmk_slots_fan_ccw_at(m, v, q)) {
-        return false;
-    }
-    if ((m->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
-        /* An interior vertex whose fan stays counter-clockwise sees every
-         * edge of its link (a closed polygon) counter-clockwise, so it lies
-         * in the link's kernel and its fan winds once; each neighbour is
-         * joined to it by an interior edge, and only two triangles of the
-         * neighbour's fan change, each angle staying in (0, pi), so the
-         * neighbour's angle sum cannot change by 2 pi: its count stays. */
-        return true;
-    }
-    if (!slots_winds_once(m, v, v, q)) {
-        return false;
-    }
-    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
-        rmk_index next;
-        if (!slots_winds_once(m, rmk_edge_dest(m, e), v, q)) {
+    for (k = 0u; k < nt; k++) { /* bound: a fan has at most nt triangles */
+        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge c -> v */
+        rmk_index c = tri[pe];
+        nf |= (unsigned)m->vflag[c];
+        const rmk_real *pc = &xy[2u * (size_t)c];
+        rmk_real cx = pc[0] - qx;
+        rmk_real cy = pc[1] - qy;
+        rmk_index next = adj[pe];
+        int o = rmk_orient2d_filter(bx, by, cx, cy);
+        if (o == 0) {
+            o = rmk_orient2d(q, pb, pc);
+        }
+        if (o <= 0) {
             return false;
         }
-        next = rmk_edge_turn_ccw(m, e);
-        if (next == e0) {
+        if (count) {
+            w += rmk_slots_corner_east(q, pb, pc);
+        }
+        if (next == RMK_NONE || (size_t)next == e0) {
+            *wraps = w;
+            *lb = b;
+            *lc = c;
+            *nflags = nf;
             return true;
         }
-        if (next == RMK_NONE) { /* a boundary fan: its last neighbour too */
-            return slots_winds_once(m, m->tri[rmk_edge_prev(e)], v, q);
-        }
-        e = next;
+        e = (size_t)next;
+        b = c;
+        pb = pc;
+        bx = cx;
+        by = cy;
     }
     return false;
+}
+
+/* The fan of w, joined to boundary vertex v by a boundary edge, with v
+ * moved from its place in the mesh to q: only w's corner (w, a, b) in the
+ * triangle on that edge (v is a or b) turned, so w's count of corners
+ * covering +x changed by corner_east with v at q minus with v in place.
+ * It was at most 1; it can only pass 1 if that corner went from 0 to 1,
+ * and only then is w's fan walked. */
+static bool edge_neighbour_ok(const rmk_mesh2 *m, rmk_index w, rmk_index a, rmk_index b,
+                              rmk_index v, const rmk_real q[2])
+{
+    const rmk_real *pw = &m->xy[2u * (size_t)w];
+    unsigned before = rmk_slots_corner_east(pw, &m->xy[2u * (size_t)a], &m->xy[2u * (size_t)b]);
+    unsigned after = rmk_slots_corner_east(pw, pos_with(m, a, v, q), pos_with(m, b, v, q));
+    return after <= before || winds_once(m, w, v, q);
+}
+
+/* The counts that can change when boundary vertex v moves to q (see
+ * move_ok): v's own (wraps, from the walk at q) and those of its first
+ * neighbour b1 and last neighbour cl, the far ends of its boundary edges,
+ * in the first triangle (v, b1, c1) and the last (v, bl, cl). If b1 and
+ * cl are one vertex (a boundary loop of two edges), both its corners
+ * changed: then its whole fan is walked. */
+bool rmk_slots_boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                    unsigned wraps, rmk_index bl, rmk_index cl)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index b1 = rmk_edge_dest(m, e0);
+    rmk_index c1 = m->tri[rmk_edge_prev(e0)];
+    if (wraps > 1u) {
+        return false;
+    }
+    if (b1 == cl) {
+        return winds_once(m, b1, v, q);
+    }
+    /* at b1 the first triangle's corner is (b1, c1, v), at cl the last's (cl, v, bl) */
+    return edge_neighbour_ok(m, b1, c1, v, v, q) && edge_neighbour_ok(m, cl, v, bl, v, q);
+}
+
+/* May v move to q? Every triangle of v's fan must stay strictly
+ * counter-clockwise, and no fan may wind around its vertex more than
+ * rmk_mesh2_check allows (once inside, at most once on the boundary),
+ * which orientations alone do not rule out: a move can fold a boundary
+ * fan, or jump far enough to wrap one. Which fans can change (the mesh
+ * valid before, all of v's triangles counter-clockwise after):
+ *   - interior v: its link (the neighbours' polygon) is simple and
+ *     star-shaped from v (a fan of counter-clockwise triangles that winds
+ *     once); a point that sees every link edge counter-clockwise lies in
+ *     that polygon's kernel, so the fan winds once again;
+ *   - a neighbour w joined to v by an interior edge: the two triangles on
+ *     that edge cover, at w, the angle from one outer neighbour to the
+ *     other, in (0, 2 pi) before and after, so w's angle sum, first and
+ *     last directions, hence its count, stay;
+ *   - so only a boundary v and the two neighbours joined to it by
+ *     boundary edges (the first and the last of its fan) need recounting.
+ * Interior v: one walk. Boundary v: one walk, two corner tests before
+ * and after, and a neighbour's walk only where a corner turns 0 -> 1. */
+bool rmk_slots_move_ok_flags(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                             unsigned *nbr_flags)
+{
+    bool boundary = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+    unsigned wraps;
+    rmk_index bl;
+    rmk_index cl;
+    if (!fan_ccw_wraps(m, v, q, boundary, &wraps, &bl, &cl, nbr_flags)) {
+        return false;
+    }
+    return !boundary || rmk_slots_boundary_windings_ok(m, v, q, wraps, bl, cl);
+}
+
+bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
+{
+    unsigned nbr_flags;
+    return rmk_slots_move_ok_flags(m, v, q, &nbr_flags);
 }

@@ -42,20 +42,34 @@ static inline unsigned rmk_slots_corner_east(const rmk_real *v, const rmk_real *
     return (a[1] <= v[1] && b[1] > v[1]) ? 1u : 0u;
 }
 
-/* Would every triangle around v stay strictly counter-clockwise (exact
- * rmk_orient2d) with v at q? Walks from vtri[v] counter-clockwise; at most
- * nt steps. Reads only. */
-bool rmk_slots_fan_ccw_at(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
-
 /* May vertex v move to q? Every triangle of its fan stays strictly
- * counter-clockwise (rmk_slots_fan_ccw_at) and the fans of v and of each
- * neighbour wind once (interior) or at most once (boundary), counted with
+ * counter-clockwise (rmk_orient2d_filter, the exact rmk_orient2d where it
+ * is unsure) and no fan winds around its vertex more than rmk_mesh2_check
+ * allows (once inside, at most once on the boundary), counted with
  * rmk_slots_corner_east: a move can fold a boundary fan, or jump far
- * enough to wrap one, while every triangle stays counter-clockwise. For
- * an interior v the counter-clockwise fan implies the rest (rmk_slots.c).
- * bound: deg(v) + 2 fan walks of at most nt steps each (one for an
- * interior v). Reads only. */
+ * enough to wrap one, while every triangle stays counter-clockwise. Which
+ * fans can change is argued in rmk_slots.c: for an interior v one walk of
+ * its fan decides; for a boundary v that walk counts v's own winding, and
+ * only the two neighbours at the far ends of its boundary edges are
+ * recounted, each with two corner tests, a walk of its fan only where a
+ * corner turns from 0 to 1. bound: three fan walks of at most nt steps.
+ * The one guard of every single-vertex move (springs, carry, corners,
+ * generation's snap); tests/test_smooth.c checks it against
+ * rmk_mesh2_check on meshes whose boundary fans fold. Reads only. */
 bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
+/* rmk_slots_move_ok that also gives, when it says yes, the bitwise OR of
+ * the vflag of v's neighbours (all of them for an interior v; for a
+ * boundary v all but the first): a move that is allowed tells whether v
+ * touches the boundary (RMK_VF_BOUNDARY) at no extra walk. */
+bool rmk_slots_move_ok_flags(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                             unsigned *nbr_flags);
+/* The winding part of rmk_slots_move_ok for a boundary vertex v tried at
+ * q, after a walk of v's fan at q found every triangle counter-clockwise:
+ * wraps is the walk's count of v's corners covering +x (rmk_slots_corner_east),
+ * (bl, cl) the last triangle's other corners. For walks that compute more
+ * than the guard (rmk_smooth_vertex_opt's fan quality). */
+bool rmk_slots_boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                    unsigned wraps, rmk_index bl, rmk_index cl);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 

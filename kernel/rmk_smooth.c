@@ -19,6 +19,8 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->project_steps = RMK_SMOOTH_PROJECT_STEPS;
     prm->project_diff = RMK_SMOOTH_DIFF_CENTRAL;
+    prm->inside = RMK_SMOOTH_INSIDE_ALL;
+    prm->grad = NULL;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->sdf = NULL;
@@ -32,6 +34,7 @@ static bool params_ok(const rmk_smooth_params *p)
            p->project_steps >= 1u && p->project_steps <= RMK_PROJECT_MAX_ITER &&
            (p->project_diff == RMK_SMOOTH_DIFF_CENTRAL ||
             p->project_diff == RMK_SMOOTH_DIFF_FORWARD) &&
+           (p->inside == RMK_SMOOTH_INSIDE_ALL || p->inside == RMK_SMOOTH_INSIDE_NEAR) &&
            (p->sdf == NULL || p->sdf->phi != NULL);
 }
 
@@ -88,161 +91,6 @@ static int size_ok(rmk_real h)
     return RMK_OK;
 }
 
-/* The position of vertex x when vertex v is tried at q. */
-static const rmk_real *pos_with(const rmk_mesh2 *m, rmk_index x, rmk_index v, const rmk_real q[2])
-{
-    return x == v ? q : &m->xy[2u * (size_t)x];
-}
-
-/* Does the fan of w wind around it exactly once (interior) or at most once
- * (boundary) with v at q? The corners covering +x from w are counted with
- * comparisons only, as the checker does (RMK_MF_WINDING): every triangle
- * turning counter-clockwise does not rule out a fan that wraps twice. At
- * most nt steps. */
-static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_real q[2])
-{
-    rmk_index e0 = m->vtri[w];
-    rmk_index e = e0;
-    const rmk_real *pw = pos_with(m, w, v, q);
-    unsigned wraps = 0u;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* at most nt triangles in a fan */
-        const rmk_real *a = pos_with(m, rmk_edge_dest(m, e), v, q);
-        const rmk_real *b = pos_with(m, m->tri[rmk_edge_prev(e)], v, q);
-        wraps += rmk_slots_corner_east(pw, a, b);
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE) {
-            return wraps <= 1u;
-        }
-        if (e == e0) {
-            return wraps == 1u;
-        }
-    }
-    return false;
-}
-
-/* Every triangle (v, b, c) of v's fan strictly counter-clockwise with v at
- * q? One walk from vtri[v]: b - q is formed once per neighbour (c of one
- * triangle is b of the next), the orientation of (b, c, q) - a cyclic
- * shift, so the same exact sign - is decided by rmk_orient2d_filter, and
- * only an uncertain one by the exact rmk_orient2d. With `count`, *wraps
- * gets the number of corners covering +x from q (rmk_slots_corner_east);
- * (*lb, *lc) are b and c of the last triangle of the walk. At most nt
- * steps. */
-static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool count,
-                          unsigned *wraps, rmk_index *lb, rmk_index *lc)
-{
-    const rmk_index *tri = m->tri;
-    const rmk_index *adj = m->adj;
-    const rmk_real *xy = m->xy;
-    size_t nt = (size_t)m->nt;
-    size_t e0 = (size_t)m->vtri[v];
-    size_t e = e0;
-    rmk_real qx = q[0];
-    rmk_real qy = q[1];
-    rmk_index b = tri[e % 3u == 2u ? e - 2u : e + 1u];
-    const rmk_real *pb = &xy[2u * (size_t)b];
-    rmk_real bx = pb[0] - qx;
-    rmk_real by = pb[1] - qy;
-    unsigned w = 0u;
-    size_t k;
-    for (k = 0u; k < nt; k++) { /* bound: a fan has at most nt triangles */
-        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge c -> v */
-        rmk_index c = tri[pe];
-        const rmk_real *pc = &xy[2u * (size_t)c];
-        rmk_real cx = pc[0] - qx;
-        rmk_real cy = pc[1] - qy;
-        rmk_index next = adj[pe];
-        int o = rmk_orient2d_filter(bx, by, cx, cy);
-        if (o == 0) {
-            o = rmk_orient2d(q, pb, pc);
-        }
-        if (o <= 0) {
-            return false;
-        }
-        if (count) {
-            w += rmk_slots_corner_east(q, pb, pc);
-        }
-        if (next == RMK_NONE || (size_t)next == e0) {
-            *wraps = w;
-            *lb = b;
-            *lc = c;
-            return true;
-        }
-        e = (size_t)next;
-        b = c;
-        pb = pc;
-        bx = cx;
-        by = cy;
-    }
-    return false;
-}
-
-/* The fan of w, joined to boundary vertex v by a boundary edge, with v
- * moved from its place in the mesh to q: only w's corner (w, a, b) in the
- * triangle on that edge (v is a or b) turned, so w's count of corners
- * covering +x changed by corner_east with v at q minus with v in place.
- * It was at most 1; it can only pass 1 if that corner went from 0 to 1,
- * and only then is w's fan walked. */
-static bool edge_neighbour_ok(const rmk_mesh2 *m, rmk_index w, rmk_index a, rmk_index b,
-                              rmk_index v, const rmk_real q[2])
-{
-    const rmk_real *pw = &m->xy[2u * (size_t)w];
-    unsigned before = rmk_slots_corner_east(pw, &m->xy[2u * (size_t)a], &m->xy[2u * (size_t)b]);
-    unsigned after = rmk_slots_corner_east(pw, pos_with(m, a, v, q), pos_with(m, b, v, q));
-    return after <= before || winds_once(m, w, v, q);
-}
-
-/* The counts that can change when boundary vertex v moves to q (see
- * move_ok): v's own (wraps, from the walk at q) and those of its first
- * neighbour b1 and last neighbour cl, the far ends of its boundary edges,
- * in the first triangle (v, b1, c1) and the last (v, bl, cl). If b1 and
- * cl are one vertex (a boundary loop of two edges), both its corners
- * changed: then its whole fan is walked. */
-static bool boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
-                                 unsigned wraps, rmk_index bl, rmk_index cl)
-{
-    rmk_index e0 = m->vtri[v];
-    rmk_index b1 = rmk_edge_dest(m, e0);
-    rmk_index c1 = m->tri[rmk_edge_prev(e0)];
-    if (wraps > 1u) {
-        return false;
-    }
-    if (b1 == cl) {
-        return winds_once(m, b1, v, q);
-    }
-    /* at b1 the first triangle's corner is (b1, c1, v), at cl the last's (cl, v, bl) */
-    return edge_neighbour_ok(m, b1, c1, v, v, q) && edge_neighbour_ok(m, cl, v, bl, v, q);
-}
-
-/* May v move to q? Every triangle of v's fan must stay strictly
- * counter-clockwise, and no fan may wind around its vertex more than
- * rmk_mesh2_check allows (once inside, at most once on the boundary),
- * which orientations alone do not rule out: a move can fold a boundary
- * fan, or jump far enough to wrap one. Which fans can change (the mesh
- * valid before, all of v's triangles counter-clockwise after):
- *   - interior v: its link (the neighbours' polygon) is simple and
- *     star-shaped from v (a fan of counter-clockwise triangles that winds
- *     once); a point that sees every link edge counter-clockwise lies in
- *     that polygon's kernel, so the fan winds once again;
- *   - a neighbour w joined to v by an interior edge: the two triangles on
- *     that edge cover, at w, the angle from one outer neighbour to the
- *     other, in (0, 2 pi) before and after, so w's angle sum, first and
- *     last directions, hence its count, stay;
- *   - so only a boundary v and the two neighbours joined to it by
- *     boundary edges (the first and the last of its fan) need recounting.
- * Interior v: one walk. Boundary v: one walk, two corner tests before
- * and after, and a neighbour's walk only where a corner turns 0 -> 1. */
-static bool move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool boundary)
-{
-    unsigned wraps;
-    rmk_index bl;
-    rmk_index cl;
-    if (!fan_ccw_wraps(m, v, q, boundary, &wraps, &bl, &cl)) {
-        return false;
-    }
-    return !boundary || boundary_windings_ok(m, v, q, wraps, bl, cl);
-}
 
 /* Finite and within RMK_MESH2_COORD_MAX (false for NaN and infinities). */
 static bool coord_ok(rmk_real x)
@@ -257,6 +105,15 @@ int rmk_smooth_restart_lagged(rmk_smooth *s)
         s->lagged = true;
     }
     return st;
+}
+
+int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift)
+{
+    if (s == NULL || s->mesh == NULL || s->force == NULL) {
+        return RMK_E_ARG;
+    }
+    s->drift = drift;
+    return RMK_OK;
 }
 
 int rmk_smooth_skip_quality(rmk_smooth *s)
@@ -275,6 +132,7 @@ int rmk_smooth_restart(rmk_smooth *s)
     }
     s->lagged = false;
     s->no_quality = false;
+    s->drift = NULL;
     s->phase = PH_CLEAR;
     s->cursor = 0u;
     s->sum_l2 = R0;
@@ -306,6 +164,8 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.halvings = prm->halvings;
     s->prm.project_steps = prm->project_steps;
     s->prm.project_diff = prm->project_diff;
+    s->prm.inside = prm->inside;
+    s->prm.grad = prm->grad;
     s->prm.size.fn = prm->size.fn;
     s->prm.size.ctx = prm->size.ctx;
     s->prm.sdf = prm->sdf;
@@ -391,6 +251,45 @@ static bool project_forward(const rmk_sdf *sdf, rmk_real q[2], rmk_real h, rmk_r
     return true;
 }
 
+/* Newton's method on phi with the gradient from grad (one call per step,
+ * with sdf's ctx):
+ * the same stop |phi| <= tol and at most max_iter steps as the others, at
+ * most 1 + max_iter calls. q is written only on success. */
+static bool project_grad(rmk_sdf_grad_fn grad, const rmk_sdf *sdf, rmk_real q[2], rmk_real tol,
+                         unsigned max_iter)
+{
+    rmk_real x[2];
+    rmk_real g[2];
+    rmk_real d;
+    unsigned k;
+    x[0] = q[0];
+    x[1] = q[1];
+    if (!rmk_isfinite(x[0]) || !rmk_isfinite(x[1]) || !rmk_isfinite(tol)) {
+        return false;
+    }
+    d = grad(x, g, sdf->ctx);
+    k = 0u;
+    while (k < max_iter && rmk_isfinite(d) && rmk_abs(d) > tol) { /* bound: max_iter steps */
+        rmk_real g2 = g[0] * g[0] + g[1] * g[1];
+        if (!(g2 > R0) || !rmk_isfinite(g2)) {
+            return false;
+        }
+        x[0] -= d * g[0] / g2;
+        x[1] -= d * g[1] / g2;
+        if (!rmk_isfinite(x[0]) || !rmk_isfinite(x[1])) {
+            return false;
+        }
+        d = grad(x, g, sdf->ctx);
+        k++;
+    }
+    if (!rmk_isfinite(d)) {
+        return false;
+    }
+    q[0] = x[0];
+    q[1] = x[1];
+    return true;
+}
+
 /* Projects the candidate q of boundary vertex v (size hv) onto phi = 0;
  * returns false when the projection failed. */
 static bool project_candidate(rmk_smooth *s, rmk_real hv, rmk_real q[2])
@@ -401,7 +300,11 @@ static bool project_candidate(rmk_smooth *s, rmk_real hv, rmk_real q[2])
     /* |phi| down to a few ulps of the coordinates and of h. */
     pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hv + rmk_abs(q[0]) + rmk_abs(q[1]));
     pp.max_iter = s->prm.project_steps;
-    if (s->prm.project_diff == RMK_SMOOTH_DIFF_FORWARD) {
+    if (s->prm.grad != NULL) {
+        if (!project_grad(s->prm.grad, s->prm.sdf, q, pp.tol, pp.max_iter)) {
+            return false;
+        }
+    } else if (s->prm.project_diff == RMK_SMOOTH_DIFF_FORWARD) {
         if (!project_forward(s->prm.sdf, q, pp.h, pp.tol, pp.max_iter)) {
             return false;
         }
@@ -423,6 +326,8 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     void *ctx = s->prm.size.ctx;
     rmk_real dt = s->prm.dt;
     unsigned halvings = s->prm.halvings;
+    bool near_only = s->prm.inside == RMK_SMOOTH_INSIDE_NEAR;
+    const rmk_real *drift = s->drift;
     rmk_smooth_report *r = &s->report;
     size_t moved = r->moved;
     size_t shortened = r->shortened;
@@ -461,6 +366,10 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
             if (want > max_move) {
                 max_move = want;
             }
+            if (drift != NULL) {
+                q[0] += drift[2u * v];
+                q[1] += drift[2u * v + 1u];
+            }
         } else if (sdf != NULL && !project_candidate(s, hv, q)) {
             r->project_failed++;
             continue;
@@ -476,9 +385,14 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
             rmk_real c[2];
             c[0] = p[0] + dx;
             c[1] = p[1] + dy;
-            if (coord_ok(c[0]) && coord_ok(c[1]) &&
-                (boundary || sdf == NULL || sdf->phi(c, sdf->ctx) < R0) && /* false for NaN */
-                move_ok(m, (rmk_index)v, c, boundary)) {
+            unsigned nf = 0u;
+            /* the guard first: it gives the neighbours' flags, so with
+             * RMK_SMOOTH_INSIDE_NEAR a vertex away from the boundary needs
+             * no phi call (both tests are pure: the order changes nothing
+             * else) */
+            if (coord_ok(c[0]) && coord_ok(c[1]) && rmk_slots_move_ok_flags(m, (rmk_index)v, c, &nf) &&
+                (boundary || sdf == NULL || (near_only && (nf & RMK_VF_BOUNDARY) == 0u) ||
+                 sdf->phi(c, sdf->ctx) < R0)) { /* false for NaN */
                 rmk_real len = rmk_sqrt(dx * dx + dy * dy) / hv;
                 p[0] = c[0];
                 p[1] = c[1];
@@ -818,9 +732,9 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
         if (e == RMK_NONE || e == e0) {
             *qmin = lo;
             *qsum = sum;
-            /* which fans can change: see move_ok */
+            /* which fans can change: see rmk_slots_move_ok */
             return (m->vflag[v] & RMK_VF_BOUNDARY) == 0u ||
-                   boundary_windings_ok(m, v, p, wraps, bi, ci);
+                   rmk_slots_boundary_windings_ok(m, v, p, wraps, bi, ci);
         }
     }
     return false;

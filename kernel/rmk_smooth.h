@@ -13,9 +13,11 @@
  *      with force (l0 - l) (k = 1; longer edges pull nothing); the forces
  *      are summed at the nodes (Jacobi: all from the positions at step 1);
  *   3. each vertex that is neither RMK_VF_FIXED nor RMK_VF_CORNER, in
- *      increasing slot order, gets the candidate p' = p + dt F; with a
+ *      increasing slot order, gets the candidate p' = p + dt F (an
+ *      interior one plus the caller's drift, rmk_smooth_set_drift); with a
  *      domain (sdf) a RMK_VF_BOUNDARY vertex's candidate is projected onto
- *      phi = 0 (Newton, difference step sqrt(eps) h, at most
+ *      phi = 0 (Newton; with a gradient function prm.grad one call per
+ *      step, at most 1 + project_steps; else difference step sqrt(eps) h, at most
  *      project_steps steps, stop at |phi| <= 16 eps (h + |x| + |y|)):
  *      by default with rmk_project_point's central differences (at most
  *      1 + 5 project_steps phi calls), with project_diff =
@@ -29,7 +31,14 @@
  *      neighbours at their current positions: vertices earlier in the
  *      order have already moved), no fan winds around its vertex more
  *      than rmk_mesh2_check allows, and, for an interior vertex with a
- *      domain, the new point is strictly inside (phi < 0); otherwise d is
+ *      domain, the new point is strictly inside (phi < 0; with inside =
+ *      RMK_SMOOTH_INSIDE_NEAR only for a vertex with a boundary neighbour:
+ *      one that has none moves inside the polygon of its neighbours, all
+ *      interior, so inside the mesh, which leaves the domain only between
+ *      a boundary edge and the curve it cuts, in the triangles on the
+ *      boundary edges while the boundary is resolved: sagitta below the
+ *      height of those triangles; the guard runs first and names the
+ *      neighbours' flags, so such a vertex costs no phi call); otherwise d is
  *      halved up to `halvings` times, and if no fraction works the vertex
  *      stays. Each accepted move leaves a mesh that passes rmk_mesh2_check,
  *      so the mesh is valid after every vertex.
@@ -113,6 +122,10 @@
 /* Gradients of the boundary projection (rmk_smooth_params.project_diff). */
 #define RMK_SMOOTH_DIFF_CENTRAL 0u /* rmk_project_point: <= 1 + 5 project_steps phi calls */
 #define RMK_SMOOTH_DIFF_FORWARD 1u /* forward differences: <= 1 + 3 project_steps */
+/* Which interior vertices must stay strictly inside (phi < 0)
+ * (rmk_smooth_params.inside). */
+#define RMK_SMOOTH_INSIDE_ALL 0u  /* every one: one phi call per interior move */
+#define RMK_SMOOTH_INSIDE_NEAR 1u /* those with a boundary neighbour only (see step 4) */
 #define RMK_SMOOTH_NO_BUDGET ((size_t)-1)
 
 /* Bytes rmk_smooth_begin takes: the force per vertex slot. */
@@ -126,8 +139,11 @@ typedef struct rmk_smooth_params {
     unsigned halvings;       /* tries with d/2, d/4, ...: 0 .. RMK_SMOOTH_MAX_HALVINGS; 4 */
     unsigned project_steps;  /* Newton steps, 1 .. RMK_PROJECT_MAX_ITER; 3 */
     unsigned project_diff;   /* RMK_SMOOTH_DIFF_CENTRAL (default) or _FORWARD */
+    unsigned inside;         /* RMK_SMOOTH_INSIDE_ALL (default) or _NEAR */
     rmk_density_size size;   /* the size field */
     const rmk_sdf *sdf;      /* the domain, or NULL: no projection at all */
+    rmk_sdf_grad_fn grad;    /* phi with its gradient for the same domain (sdf->ctx),
+                                or NULL (default): difference quotients */
 } rmk_smooth_params;
 
 typedef struct rmk_smooth_report {
@@ -162,6 +178,7 @@ typedef struct rmk_smooth {
     rmk_real next_scale;     /* scale of the positions at the last force sweep (0: none) */
     bool lagged;             /* this iteration takes next_scale, no sums sweep */
     bool no_quality;         /* this iteration skips the quality sweep */
+    const rmk_real *drift;   /* [2 max_vertices] added to interior candidates, or NULL */
     rmk_real sum_q;
     rmk_smooth_report report;
 } rmk_smooth;
@@ -198,6 +215,15 @@ int rmk_smooth_restart_lagged(rmk_smooth *s);
  * report's min_q, mean_q and triangles stay 0). For a caller that needs q
  * only now and then (the driver). Errors: RMK_E_ARG. */
 int rmk_smooth_skip_quality(rmk_smooth *s);
+
+/* After a restart: this iteration adds drift[2 v], drift[2 v + 1] to the
+ * candidate p + dt F of every interior vertex v (not boundary, fixed or
+ * corner vertices) before the guard, so a motion the caller wants on top
+ * of the springs (the mover's carry) costs no guard of its own; the
+ * halvings halve the sum. The array (2 reals per vertex slot, finite) is
+ * the caller's and must stay unchanged until the iteration is complete;
+ * NULL (what a restart sets) adds nothing. Errors: RMK_E_ARG. */
+int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift);
 
 /* Goes on for at most `budget` units (see above; budget 0 does no unit
  * but may finish an iteration whose slots are all done). Returns RMK_OK when the

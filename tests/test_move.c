@@ -965,6 +965,45 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
     RMK_CHECK(t, h[0] == h[1]);
 }
 
+/* The piston at scale 2 for 1000 periods of 100 units each (the cycle
+ * spread over many calls, the mesh lagging far behind the geometry): every
+ * period ends with a valid mesh. Found this way: a boundary split whose
+ * projected midpoint folded the fan of an end of the split edge, every
+ * triangle counter-clockwise (rmk_mesh2_split now counts the windings). */
+static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
+{
+    rmk_arena arena;
+    size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_PISTON, RMK_R(2.0));
+    size_t k;
+    size_t bad = 0u;
+    size_t cut = 0u;
+    RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
+    if (bytes == 0u || bytes > FX_ARENA_BYTES) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_PISTON, RMK_R(2.0), 1000u, NULL,
+                                         &arena),
+                  RMK_OK);
+    for (k = 0u; k < 1000u; k++) {
+        rmk_mover_report r;
+        int st = rmk_demo_move_step(&tm_demo, 100u, &r);
+        if (st != RMK_OK && st != RMK_E_BUDGET) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        if (st == RMK_E_BUDGET) {
+            cut++;
+        }
+        if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK(t, cut > 500u); /* the budget did cut most calls */
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -979,4 +1018,5 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);
     RMK_TEST_RUN(t, test_fans_at_the_degree_cap_keep_the_mover_valid);
     RMK_TEST_RUN(t, test_spring_chunks_give_the_same_mesh);
+    RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
 }

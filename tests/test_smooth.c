@@ -26,6 +26,10 @@ static rmk_real ts_square(const rmk_real p[2], void *ctx)
     return dx > dy ? dx : dy;
 }
 
+/* The square [0, c]^2 of a ts_disc's c (ts_square's phi), counting calls. */
+typedef struct ts_disc ts_disc;
+static rmk_real ts_count_square(const rmk_real p[2], void *ctx);
+
 /* A jittered n x n grid with sizes that vary by 4x, corners flagged. */
 static int ts_setup(unsigned n, uint32_t seed, double jitter)
 {
@@ -341,11 +345,11 @@ static void test_guard_accepts_exactly_the_moves_the_checker_accepts(rmk_test *t
 }
 
 /* A disc of radius r about (c, c) as a signed distance, counting its calls. */
-typedef struct ts_disc {
+struct ts_disc {
     rmk_real c;
     rmk_real r;
     size_t calls;
-} ts_disc;
+};
 
 static rmk_real ts_disc_phi(const rmk_real p[2], void *ctx)
 {
@@ -376,6 +380,13 @@ static int ts_disc_setup(unsigned n, uint32_t seed, ts_disc *d)
         p[1] = d->c + dy * k;
     }
     return st == RMK_OK ? rmk_mesh2_check(&ts_mesh, NULL) : st;
+}
+
+static rmk_real ts_count_square(const rmk_real p[2], void *ctx)
+{
+    ts_disc *d = (ts_disc *)ctx;
+    d->calls++;
+    return ts_square(p, &d->c);
 }
 
 /* The largest |phi| over the boundary vertices that may move. */
@@ -433,6 +444,203 @@ static void test_forward_differences_project_with_fewer_phi_calls(rmk_test *t)
     RMK_CHECK(t, calls[1] <= (size_t)ts_mesh.nv * (1u + prm.halvings) +
                                  rep[1].projected * (1u + 3u * prm.project_steps));
     RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
+}
+
+/* The disc's phi with its exact gradient (d - c) / |d - c|, counting calls. */
+static rmk_real ts_disc_grad(const rmk_real p[2], rmk_real g[2], void *ctx)
+{
+    ts_disc *d = (ts_disc *)ctx;
+    rmk_real dx = p[0] - d->c;
+    rmk_real dy = p[1] - d->c;
+    rmk_real len = rmk_sqrt(dx * dx + dy * dy);
+    d->calls++;
+    g[0] = len > RMK_R(0.0) ? dx / len : RMK_R(1.0);
+    g[1] = len > RMK_R(0.0) ? dy / len : RMK_R(0.0);
+    return len - d->r;
+}
+
+/* A gradient function (prm.grad) projects the boundary with one call per
+ * Newton step: the same projections as with differences (none failed,
+ * every boundary vertex that may move as close to phi = 0), at most
+ * 1 + project_steps calls of grad per projection and no phi call for
+ * them. */
+static void test_gradient_projection_needs_one_call_per_step(rmk_test *t)
+{
+    unsigned n = 8u;
+    ts_disc disc;
+    ts_disc gdisc;
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth_report rep[2];
+    size_t calls[2];
+    size_t gcalls = 0u;
+    rmk_real worst[2];
+    unsigned k;
+    sdf.phi = ts_disc_phi;
+    for (k = 0u; k < 2u; k++) { /* differences, gradient */
+        rmk_smooth_defaults(&prm);
+        prm.sdf = &sdf;
+        prm.project_diff = RMK_SMOOTH_DIFF_FORWARD;
+        if (!RMK_CHECK_INT(t, ts_disc_setup(n, 31u, &disc), RMK_OK)) {
+            return;
+        }
+        gdisc = disc;
+        sdf.ctx = &disc;
+        if (k == 1u) {
+            /* the same disc, its calls counted apart: grad gets sdf.ctx */
+            prm.grad = ts_disc_grad;
+            sdf.ctx = &gdisc;
+        }
+        RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep[k]), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        calls[k] = k == 0u ? disc.calls : gdisc.calls;
+        worst[k] = ts_disc_worst(&disc);
+        gcalls = gdisc.calls;
+    }
+    RMK_CHECK(t, rep[1].projected > 0u && rep[1].projected == rep[0].projected);
+    RMK_CHECK_INT(t, rep[1].project_failed, 0u);
+    RMK_CHECK(t, calls[1] < calls[0]);
+    /* the interior tries call phi of gdisc too (the sdf's ctx): at most
+     * 1 + halvings each; the projections at most 1 + project_steps each */
+    RMK_CHECK(t, gcalls <= (size_t)ts_mesh.nv * (1u + prm.halvings) +
+                              rep[1].projected * (1u + prm.project_steps));
+    RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
+}
+
+/* A gradient function whose Newton step never converges (phi 1 and
+ * gradient (h, 0) everywhere: each step moves 1 / h to the left, phi
+ * stays 1): every projection stops at its cap, exactly 1 + project_steps
+ * calls, and the vertex ends where the guard allows, the mesh valid. */
+static size_t ts_grad_calls;
+
+static rmk_real ts_grad_never(const rmk_real p[2], rmk_real g[2], void *ctx)
+{
+    const ts_disc *d = (const ts_disc *)ctx;
+    (void)p;
+    ts_grad_calls++;
+    g[0] = d->r;
+    g[1] = RMK_R(0.0);
+    return RMK_R(1.0);
+}
+
+static void test_gradient_projection_stops_at_its_step_cap(rmk_test *t)
+{
+    unsigned n = 8u;
+    unsigned steps;
+    for (steps = 1u; steps <= 3u; steps += 2u) {
+        ts_disc disc;
+        rmk_sdf sdf;
+        rmk_smooth_params prm;
+        rmk_smooth_report rep;
+        if (!RMK_CHECK_INT(t, ts_disc_setup(n, 31u, &disc), RMK_OK)) {
+            return;
+        }
+        ts_grad_calls = 0u;
+        sdf.phi = ts_disc_phi;
+        sdf.ctx = &disc;
+        rmk_smooth_defaults(&prm);
+        prm.sdf = &sdf;
+        prm.grad = ts_grad_never;
+        prm.project_steps = steps;
+        prm.inside = RMK_SMOOTH_INSIDE_NEAR;
+        RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        RMK_CHECK(t, rep.projected > 0u);
+        RMK_CHECK_INT(t, rep.project_failed, 0u);
+        RMK_CHECK_INT(t, (int64_t)ts_grad_calls, (int64_t)(rep.projected * (1u + steps)));
+    }
+}
+
+/* RMK_SMOOTH_INSIDE_NEAR on the square (straight sides: an interior
+ * vertex can only leave the domain across a boundary edge, so only a
+ * vertex with a boundary neighbour can): the same bits as the default
+ * test of every interior move, for fewer phi calls. */
+static void test_inside_test_near_the_boundary_only_gives_the_same_mesh(rmk_test *t)
+{
+    unsigned n = 10u;
+    rmk_real side = (rmk_real)n;
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    size_t calls[2];
+    uint32_t bits[2];
+    unsigned k;
+    for (k = 0u; k < 2u; k++) {
+        unsigned it;
+        ts_disc sq;
+        if (!RMK_CHECK_INT(t, ts_setup(n, 5u, 0.3), RMK_OK)) {
+            return;
+        }
+        sq.c = side; /* the square [0, n]^2, its calls counted */
+        sq.r = RMK_R(0.0);
+        sq.calls = 0u;
+        sdf.phi = ts_count_square;
+        sdf.ctx = &sq;
+        rmk_smooth_defaults(&prm);
+        prm.sdf = &sdf;
+        prm.inside = k == 0u ? RMK_SMOOTH_INSIDE_ALL : RMK_SMOOTH_INSIDE_NEAR;
+        for (it = 0u; it < 5u; it++) {
+            RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, NULL), RMK_OK);
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        calls[k] = sq.calls;
+        bits[k] = fx_mesh_hash(&ts_mesh);
+    }
+    RMK_CHECK(t, bits[0] == bits[1]);
+    RMK_CHECK(t, calls[1] < calls[0]);
+}
+
+/* A drift (rmk_smooth_set_drift) adds to the candidate of every interior
+ * vertex and of no other: with a small drift that no guard halves, each
+ * interior vertex ends exactly at (its place without drift) + drift, the
+ * boundary, fixed and corner vertices where they end without it. */
+static void test_drift_moves_interior_vertices_on_top_of_the_springs(rmk_test *t)
+{
+    static rmk_real drift[2u * FX_MAX_V];
+    unsigned n = 8u;
+    rmk_smooth s;
+    rmk_smooth_params prm;
+    rmk_smooth_report rep[2];
+    size_t v;
+    size_t moved = 0u;
+    bool exact = true;
+    unsigned k;
+    for (k = 0u; k < 2u; k++) {
+        if (!RMK_CHECK_INT(t, ts_setup(n, 9u, 0.1), RMK_OK)) {
+            return;
+        }
+        rmk_smooth_defaults(&prm);
+        if (!RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
+            return;
+        }
+        if (k == 1u) {
+            for (v = 0u; v < 2u * (size_t)ts_mesh.nv; v++) {
+                drift[v] = RMK_R(0.01) * (rmk_real)((v * 7u) % 5u) - RMK_R(0.02);
+            }
+            RMK_CHECK_INT(t, rmk_smooth_set_drift(&s, drift), RMK_OK);
+        }
+        RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep[k]), RMK_OK);
+        RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        if (k == 0u) {
+            ts_save();
+        }
+    }
+    RMK_CHECK_INT(t, rep[1].shortened, 0u);
+    RMK_CHECK_INT(t, rep[1].held, 0u);
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        bool interior = (ts_mesh.vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) == 0u;
+        rmk_real ex = interior ? ts_xy0[2u * v] + drift[2u * v] : ts_xy0[2u * v];
+        rmk_real ey = interior ? ts_xy0[2u * v + 1u] + drift[2u * v + 1u] : ts_xy0[2u * v + 1u];
+        if (ts_mesh.xy[2u * v] != ex || ts_mesh.xy[2u * v + 1u] != ey) {
+            exact = false;
+        }
+        if (interior && (drift[2u * v] != RMK_R(0.0) || drift[2u * v + 1u] != RMK_R(0.0))) {
+            moved++;
+        }
+    }
+    RMK_CHECK(t, exact);
+    RMK_CHECK(t, moved > 0u);
+    RMK_CHECK_INT(t, rmk_smooth_set_drift(NULL, drift), RMK_E_ARG);
 }
 
 static void test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero(rmk_test *t)
@@ -678,6 +886,10 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_spring_iterations_never_invert_a_triangle);
     RMK_TEST_RUN(t, test_guard_accepts_exactly_the_moves_the_checker_accepts);
     RMK_TEST_RUN(t, test_forward_differences_project_with_fewer_phi_calls);
+    RMK_TEST_RUN(t, test_gradient_projection_needs_one_call_per_step);
+    RMK_TEST_RUN(t, test_gradient_projection_stops_at_its_step_cap);
+    RMK_TEST_RUN(t, test_inside_test_near_the_boundary_only_gives_the_same_mesh);
+    RMK_TEST_RUN(t, test_drift_moves_interior_vertices_on_top_of_the_springs);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);

@@ -24,7 +24,7 @@
 
 const char rmk_usage_move[] =
     "usage: rmk move CASE --steps N [--budget B] [-s SCALE] [--every K]\n"
-    "                [--substeps S] [--iters I] -o DIR\n"
+    "                [--substeps S] [--iters I] [--carry C] [--sweep N] -o DIR\n"
     "\n"
     "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, then\n"
     "N control periods of the mover (rmk_mover_period), the geometry moving over\n"
@@ -46,6 +46,9 @@ const char rmk_usage_move[] =
     "  --every K      an SVG frame every K steps, K >= 1 (default 1)\n"
     "  --substeps S   the mover's max_substeps (1 .. 64; default 4)\n"
     "  --iters I      the mover's spring iterations per sub-step (1 .. 64; default 1)\n"
+    "  --carry C      the mover's carry, 0 .. 1 (default: the demo's)\n"
+    "  --sweep N      triangle slots the mover's sweep visits per cycle, N >= 1\n"
+    "                 (default: the demo's; 0 in rmk_mover_params = all)\n"
     "\n"
     "Exit status 1 if a mesh fails its check or the mover fails.\n"
     "\n"
@@ -115,7 +118,7 @@ static int write_frame(const char *dir, const rmk_demo_move *d, FILE *err)
 int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     const char *name = NULL, *dir = NULL;
-    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0;
+    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0;
     double t_periods = 0.0, min_q = 2.0, sum_work = 0.0;
     int i, have_steps = 0, st, ret = 0;
     rmk_demo_move_case kind;
@@ -158,6 +161,12 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         } else if (strcmp(a, "--iters") == 0 && nx) {
             if (!parse_count(argv[++i], 1.0, (double)RMK_MOVE_MAX_ITERS, &iters))
                 return move_usage(err, "--iters needs a whole number from 1 to 64, not", argv[i]);
+        } else if (strcmp(a, "--carry") == 0 && nx) {
+            if (!parse_real(argv[++i], &carry) || !(carry >= 0.0) || !(carry <= 1.0))
+                return move_usage(err, "--carry needs a number from 0 to 1, not", argv[i]);
+        } else if (strcmp(a, "--sweep") == 0 && nx) {
+            if (!parse_count(argv[++i], 1.0, MOVE_MAX_STEPS, &sweep))
+                return move_usage(err, "--sweep needs a whole number N >= 1, not", argv[i]);
         } else if (strcmp(a, "-o") == 0 && nx) {
             dir = argv[++i];
         } else if (a[0] == '-') {
@@ -199,6 +208,8 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     }
     if (substeps > 0.0) prm.max_substeps = (unsigned)substeps;
     if (iters > 0.0) prm.spring_iters = (unsigned)iters;
+    if (carry >= 0.0) prm.carry = (rmk_real)carry;
+    if (sweep > 0.0) prm.sweep_slots = (size_t)sweep;
     if (st == RMK_OK) st = rmk_demo_move_setup(d, kind, (rmk_real)scale, n, &prm, &arena);
     if (st != RMK_OK) {
         fprintf(err, "rmk: %s: setting the demo up failed: %s\n", name, rmk_status_str(st));
