@@ -303,7 +303,11 @@ int rmk_demo_move_setup(rmk_demo_move *d, rmk_demo_move_case kind, rmk_real scal
         }
     }
     d->prm.sdf = &d->sdf;
-    d->prm.grad = rmk_geom_phi_grad; /* one call per Newton step of the projection */
+    /* phi and its gradient in one call; the domain is a true distance, so
+     * one Newton step p - phi grad phi lands on phi = 0 (the second step
+     * never ran on the demos): one call per boundary vertex */
+    d->prm.grad = rmk_geom_phi_grad;
+    d->prm.project_steps = 1u;
     d->prm.size.fn = NULL; /* the vertex sizes: uniform h */
     d->prm.size.ctx = NULL;
     d->prm.corner = rmk_demo_move_corner;

@@ -654,7 +654,14 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
         if (tw != RMK_NONE && tw < e) {
             continue; /* the twin's triangle names this edge */
         }
-        st = rmk_density_size_mid(mesh, &m->prm.size, a, b, &h);
+        if (m->prm.size.fn == NULL) {
+            /* rmk_density_size_mid's vertex-size formula, inline: the sweep
+             * visits every edge of the mesh each cycle */
+            h = RMK_R(0.5) * (mesh->h[a] + mesh->h[b]);
+            st = size_status(h);
+        } else {
+            st = rmk_density_size_mid(mesh, &m->prm.size, a, b, &h);
+        }
         if (st != RMK_OK) {
             c->r.index = (size_t)e;
             return st;

@@ -252,9 +252,11 @@ static bool project_forward(const rmk_sdf *sdf, rmk_real q[2], rmk_real h, rmk_r
 }
 
 /* Newton's method on phi with the gradient from grad (one call per step,
- * with sdf's ctx):
- * the same stop |phi| <= tol and at most max_iter steps as the others, at
- * most 1 + max_iter calls. q is written only on success. */
+ * with sdf's ctx): the same stop |phi| <= tol and at most max_iter steps
+ * as the others, but the point after the last allowed step is not
+ * evaluated (no further step could use it): at most max_iter calls, so
+ * one step (exact for a true distance: p - phi grad phi is the nearest
+ * boundary point) is one call. q is written only on success. */
 static bool project_grad(rmk_sdf_grad_fn grad, const rmk_sdf *sdf, rmk_real q[2], rmk_real tol,
                          unsigned max_iter)
 {
@@ -279,8 +281,11 @@ static bool project_grad(rmk_sdf_grad_fn grad, const rmk_sdf *sdf, rmk_real q[2]
         if (!rmk_isfinite(x[0]) || !rmk_isfinite(x[1])) {
             return false;
         }
-        d = grad(x, g, sdf->ctx);
         k++;
+        if (k == max_iter) {
+            break; /* the last step is not evaluated: nothing would follow it */
+        }
+        d = grad(x, g, sdf->ctx);
     }
     if (!rmk_isfinite(d)) {
         return false;

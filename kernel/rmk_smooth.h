@@ -17,7 +17,8 @@
  *      interior one plus the caller's drift, rmk_smooth_set_drift); with a
  *      domain (sdf) a RMK_VF_BOUNDARY vertex's candidate is projected onto
  *      phi = 0 (Newton; with a gradient function prm.grad one call per
- *      step, at most 1 + project_steps; else difference step sqrt(eps) h, at most
+ *      step, at most project_steps: the point after the last step is not
+ *      evaluated; else difference step sqrt(eps) h, at most
  *      project_steps steps, stop at |phi| <= 16 eps (h + |x| + |y|)):
  *      by default with rmk_project_point's central differences (at most
  *      1 + 5 project_steps phi calls), with project_diff =

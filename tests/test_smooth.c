@@ -462,7 +462,7 @@ static rmk_real ts_disc_grad(const rmk_real p[2], rmk_real g[2], void *ctx)
 /* A gradient function (prm.grad) projects the boundary with one call per
  * Newton step: the same projections as with differences (none failed,
  * every boundary vertex that may move as close to phi = 0), at most
- * 1 + project_steps calls of grad per projection and no phi call for
+ * project_steps calls of grad per projection and no phi call for
  * them. */
 static void test_gradient_projection_needs_one_call_per_step(rmk_test *t)
 {
@@ -501,16 +501,17 @@ static void test_gradient_projection_needs_one_call_per_step(rmk_test *t)
     RMK_CHECK_INT(t, rep[1].project_failed, 0u);
     RMK_CHECK(t, calls[1] < calls[0]);
     /* the interior tries call phi of gdisc too (the sdf's ctx): at most
-     * 1 + halvings each; the projections at most 1 + project_steps each */
+     * 1 + halvings each; the projections at most project_steps each */
     RMK_CHECK(t, gcalls <= (size_t)ts_mesh.nv * (1u + prm.halvings) +
-                              rep[1].projected * (1u + prm.project_steps));
+                              rep[1].projected * prm.project_steps);
     RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
 }
 
 /* A gradient function whose Newton step never converges (phi 1 and
  * gradient (h, 0) everywhere: each step moves 1 / h to the left, phi
- * stays 1): every projection stops at its cap, exactly 1 + project_steps
- * calls, and the vertex ends where the guard allows, the mesh valid. */
+ * stays 1): every projection stops at its cap after exactly project_steps
+ * calls (the point after the last step is not evaluated), and the vertex
+ * ends where the guard allows, the mesh valid. */
 static size_t ts_grad_calls;
 
 static rmk_real ts_grad_never(const rmk_real p[2], rmk_real g[2], void *ctx)
@@ -547,7 +548,8 @@ static void test_gradient_projection_stops_at_its_step_cap(rmk_test *t)
         RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
         RMK_CHECK(t, rep.projected > 0u);
         RMK_CHECK_INT(t, rep.project_failed, 0u);
-        RMK_CHECK_INT(t, (int64_t)ts_grad_calls, (int64_t)(rep.projected * (1u + steps)));
+        /* the point after the last step is not evaluated */
+        RMK_CHECK_INT(t, (int64_t)ts_grad_calls, (int64_t)(rep.projected * steps));
     }
 }
 
