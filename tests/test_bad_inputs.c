@@ -273,9 +273,10 @@ static void test_bad_smooth_parameters_are_refused(rmk_test *t)
     nophi.ctx = NULL;
     h = fx_mesh_hash(&bi_m);
     used = rmk_arena_used(&bi_a);
-    for (k = 0u; k < 14u; k++) {
+    for (k = 0u; k < 15u; k++) {
         bad = prm;
         switch (k) {
+        case 14: bad.inside = 2u; break; /* neither RMK_SMOOTH_INSIDE_ALL nor _NEAR */
         case 0: bad.fscale = bi_nan(); break;
         case 1: bad.fscale = bi_inf(); break;
         case 2: bad.fscale = RMK_R(0.0); break;

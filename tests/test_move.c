@@ -1004,6 +1004,65 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
+/* Fault injection over the work budget (issue 7): from the same start
+ * (the channel shortened by a quarter h, so every stage has work), one
+ * call with budget B for B = 0 .. 64 and then every 13th unit up to the
+ * units of the whole cycle: each call returns RMK_OK or RMK_E_BUDGET,
+ * spends at most B units and leaves a valid mesh; budget 0 changes
+ * nothing; and the call with the whole cycle's units completes it. */
+static void test_every_budget_leaves_a_valid_mesh(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    size_t full;
+    size_t b;
+    size_t bad = 0u;
+    size_t over = 0u;
+    size_t wrong = 0u;
+    size_t runs = 0u;
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    tm_set_length(RMK_R(3.0) - (rmk_real)(0.25 * TM_H));
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+    full = r.work;
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    RMK_CHECK(t, full > 64u);
+    for (b = 0u; b <= full; b += (b < 64u ? 1u : 13u)) {
+        uint32_t before;
+        int st;
+        if (tm_init(&prm) != RMK_OK) {
+            RMK_CHECK(t, false);
+            return;
+        }
+        tm_set_length(RMK_R(3.0) - (rmk_real)(0.25 * TM_H));
+        before = tm_live_hash(&tm_mesh);
+        st = rmk_mover_period(&tm_mover, b, &r);
+        runs++;
+        if (st != RMK_OK && st != RMK_E_BUDGET) {
+            wrong++;
+        }
+        if (r.work > b) {
+            over++;
+        }
+        if (rmk_mesh2_check(&tm_mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+        if (b == 0u) {
+            RMK_CHECK_INT(t, st, RMK_E_BUDGET);
+            RMK_CHECK(t, tm_live_hash(&tm_mesh) == before);
+        }
+        (void)rmk_mover_end(&tm_mover);
+    }
+    RMK_CHECK(t, runs > 64u);
+    RMK_CHECK_INT(t, (int64_t)wrong, 0);
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    /* the whole cycle's units: the cycle completes */
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    tm_set_length(RMK_R(3.0) - (rmk_real)(0.25 * TM_H));
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, full, &r), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -1019,4 +1078,5 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_fans_at_the_degree_cap_keep_the_mover_valid);
     RMK_TEST_RUN(t, test_spring_chunks_give_the_same_mesh);
     RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
+    RMK_TEST_RUN(t, test_every_budget_leaves_a_valid_mesh);
 }
