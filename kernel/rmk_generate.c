@@ -916,6 +916,8 @@ int rmk_generate(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_generate_params *g
         p.dt = rp->dt;
         p.halvings = rp->halvings;
         p.polish_rounds = rp->polish_rounds;
+        p.mean_sweeps = rp->mean_sweeps;
+        p.valence_every = rp->valence_every;
     }
     p.sdf = gp->sdf;
     p.size.fn = gp->size.fn;

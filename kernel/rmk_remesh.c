@@ -1,6 +1,9 @@
 /* rmk_remesh.c - the resumable remeshing driver (see rmk_remesh.h). */
 #include "rmk_remesh.h"
 #include "rmk_math.h"
+#include "rmk_predicates.h"
+#include "rmk_project.h"
+#include "rmk_slots.h"
 
 #define R0 RMK_R(0.0)
 
@@ -8,6 +11,29 @@
  * one sweep kept 1 of 20 flips on the circle, 4 sweeps raised min q on
  * five of the six CASES.md cases (docs/remesh.md); 10 gave the same. */
 #define RMK_REMESH_FLIP_RELAX_SWEEPS 4u
+
+/* Rounds of the compass search at the worst fans (worst_search), each after
+ * a sweep that measures the mesh's min q; the band above that min q in which
+ * a fan is searched; the step sizes (halved each time, the first an eighth
+ * of the fan's shortest edge) and the moves per step size. square_sources
+ * ends at min q 0.792 without the search, 0.819 with 1 round, 0.828 (its
+ * corners' right isosceles triangles) with 2-5; docs/remesh.md, "Round 4". */
+#ifndef RMK_REMESH_WORST_ROUNDS
+#define RMK_REMESH_WORST_ROUNDS 3u
+#endif
+#ifndef RMK_REMESH_WORST_BAND
+#define RMK_REMESH_WORST_BAND RMK_R(0.02)
+#endif
+#define RMK_REMESH_WORST_LEVELS 6u
+#define RMK_REMESH_WORST_TRIES 4u
+
+/* The mean sweeps leave a vertex whose fan's min q is at least this alone:
+ * on the disc of 290k triangles that skipped most of them (the sweeps
+ * cost 0.2 s there before), and the six CASES.md cases kept their mean q
+ * within 0.001. */
+#ifndef RMK_REMESH_MEAN_SKIP
+#define RMK_REMESH_MEAN_SKIP RMK_R(0.99)
+#endif
 
 enum {
     ST_ITER = 0,    /* start an iteration: density pass or not */
@@ -19,7 +45,10 @@ enum {
     ST_PTOPO = 6,   /* polish: degree clean-up sweep over the vertices */
     ST_PFLIP = 7,   /* polish: quality flip sweeps */
     ST_POPT = 8,    /* polish: quality-guarded vertex moves */
-    ST_PQ = 9       /* polish: the final quality sweep */
+    ST_PQ = 9,      /* polish: the final quality sweep */
+    ST_PFLOOR = 10, /* mean sweeps: the min q they keep (a sweep over the triangles) */
+    ST_PMEAN = 11,  /* mean sweeps: fan-sum moves above that floor */
+    ST_PWORST = 12  /* compass search at the fans near the floor */
 };
 
 /* Boundary repair: an interior vertex c that the springs press against a
@@ -245,6 +274,123 @@ static void boundary_fix(rmk_remesh *r)
     }
 }
 
+/* Does the boundary turn by less than 20 degrees at v, the middle of
+ * n2 -> v -> n0 (a right turn, a reflex corner, counts too;
+ * RMK_REMESH_VALENCE_COS2 is cos^2 of that turn)? Then v's interior angle
+ * exceeds 160 degrees and wants three triangles. */
+static bool valence_flat(const rmk_real *n2, const rmk_real *v, const rmk_real *n0)
+{
+    rmk_real ix = v[0] - n2[0];
+    rmk_real iy = v[1] - n2[1];
+    rmk_real ox = n0[0] - v[0];
+    rmk_real oy = n0[1] - v[1];
+    rmk_real cross = ix * oy - iy * ox;
+    rmk_real dot = ix * ox + iy * oy;
+    if (!(cross > R0)) {
+        return true; /* straight, or turning away from the inside */
+    }
+    return dot > R0 &&
+           dot * dot > RMK_REMESH_VALENCE_COS2 * (ix * ix + iy * iy) * (ox * ox + oy * oy);
+}
+
+/* Lawson's legalisation around a new vertex v: after an insertion only an
+ * edge opposite v can break the Delaunay rule, and flipping it makes the
+ * new edge one of v's, so the walk restarts after each flip; at most
+ * RMK_OPS_MAX_DEGREE flips (each adds a triangle to v's fan) and walks of
+ * at most RMK_OPS_MAX_DEGREE triangles. Returns the number of flips. */
+static size_t legalize_around(rmk_mesh2 *m, rmk_index v)
+{
+    size_t flips = 0u;
+    unsigned round;
+    for (round = 0u; round < RMK_OPS_MAX_DEGREE; round++) { /* bound: RMK_OPS_MAX_DEGREE flips */
+        rmk_index e0 = m->vtri[v];
+        rmk_index e = e0;
+        unsigned k;
+        bool flipped = false;
+        for (k = 0u; k < RMK_OPS_MAX_DEGREE && !flipped; k++) { /* bound: RMK_OPS_MAX_DEGREE */
+            rmk_index o = rmk_edge_next(e); /* the edge opposite v */
+            if (m->adj[o] != RMK_NONE && !delaunay_kept(m, o)) {
+                (void)rmk_mesh2_flip_if(m, o, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
+            }
+            e = rmk_edge_turn_ccw(m, e);
+            if (e == RMK_NONE || e == e0) {
+                break;
+            }
+        }
+        if (!flipped) {
+            break;
+        }
+        flips++;
+    }
+    return flips;
+}
+
+/* Boundary valence insertion (after the density phase, every
+ * valence_every iterations): a boundary vertex v (not fixed, not a corner)
+ * with two triangles (v, n0, x), (v, x, n2) whose interior neighbour x is
+ * not on the boundary, where the boundary is nearly straight
+ * (valence_flat), has both its angles near 90 degrees (q <= 0.83 on a
+ * straight side, <= 0.89 on the CASES.md disc). Counting the triangles
+ * between the boundary and the layer of vertices inside it shows that
+ * such a vertex appears exactly where that layer has one vertex fewer
+ * than the boundary (on a convex curve the inner layer is shorter, and the
+ * springs let it keep its spacing). The longer of the link edges n0 -> x,
+ * x -> n2 is split at its midpoint: v gets its third triangle and the
+ * layer the vertex it lacks; Delaunay flips around the new vertex
+ * (legalize_around) connect it to the next layer and the springs spread
+ * the layer. The springs and flips can push a defect back to the boundary, so
+ * this repeats. Returns the number of insertions; one sweep over the
+ * vertex slots, at most one split each (new vertices are interior and
+ * not visited). */
+static size_t valence_insert(rmk_remesh *r)
+{
+    rmk_mesh2 *m = r->mesh;
+    size_t nv = (size_t)m->nv;
+    size_t v;
+    size_t n = 0u;
+    for (v = 0u; v < nv; v++) { /* bound: nv vertex slots (those before the sweep) */
+        rmk_index e0;
+        rmk_index e1;
+        rmk_index x;
+        rmk_index l;
+        rmk_index mid = RMK_NONE;
+        const rmk_real *px;
+        const rmk_real *p0;
+        const rmk_real *p2;
+        rmk_real d0;
+        rmk_real d2;
+        if (!rmk_mesh2_vertex_live(m, (rmk_index)v) || (m->vflag[v] & RMK_VF_BOUNDARY) == 0u ||
+            (m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        e0 = m->vtri[v]; /* v -> n0, its boundary half-edge */
+        e1 = rmk_edge_turn_ccw(m, e0);
+        if (e1 == RMK_NONE || rmk_edge_turn_ccw(m, e1) != RMK_NONE) {
+            continue; /* one triangle, or three and more */
+        }
+        x = rmk_edge_dest(m, e1);
+        if ((m->vflag[x] & RMK_VF_BOUNDARY) != 0u) {
+            continue; /* a thin part: no layer inside */
+        }
+        px = &m->xy[2u * (size_t)x];
+        p0 = &m->xy[2u * (size_t)rmk_edge_dest(m, e0)];
+        p2 = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e1)]];
+        if (!valence_flat(p2, &m->xy[2u * v], p0)) {
+            continue;
+        }
+        d0 = (px[0] - p0[0]) * (px[0] - p0[0]) + (px[1] - p0[1]) * (px[1] - p0[1]);
+        d2 = (px[0] - p2[0]) * (px[0] - p2[0]) + (px[1] - p2[1]) * (px[1] - p2[1]);
+        l = d0 >= d2 ? rmk_edge_next(e0) : rmk_edge_next(e1); /* n0 -> x or x -> n2 */
+        if (rmk_mesh2_split(m, l, NULL, &mid, NULL) == RMK_OK) {
+            r->report.splits++;
+            r->report.inserted++;
+            r->report.flips += legalize_around(m, mid);
+            n++;
+        }
+    }
+    return n;
+}
+
 /* min q and sum of q over the triangles of v's fan (at most
  * RMK_OPS_MAX_DEGREE; a longer fan counts as q = 0). */
 static void fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsum)
@@ -275,13 +421,18 @@ static void fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsu
  * (DIRTY_OPT), an edge only if a vertex of its quad changed since the start
  * of the previous flip pass (DIRTY_FLIP_A; DIRTY_FLIP_B collects the
  * changes for the next pass). The polish then does the same operations as
- * full sweeps, without the tries that cannot succeed. No buffer: every
- * test says "dirty". */
+ * full sweeps, without the tries that cannot succeed. The degree clean-up
+ * (DIRTY_TOPO) and the mean sweeps (DIRTY_MEAN) skip a vertex the same
+ * way; their tries also read the second ring (a link edge's far side, a
+ * boundary neighbour's fan), so there the skip is a heuristic, a change two
+ * edges away is not seen. No buffer: every test says "dirty". */
 #define DIRTY_OPT 1u
 #define DIRTY_FLIP_A 2u
 #define DIRTY_FLIP_B 4u
+#define DIRTY_TOPO 8u  /* the degree clean-up: tried again after a change nearby */
+#define DIRTY_MEAN 16u /* the mean sweeps: tried again after a neighbour moved */
 #define DIRTY_FLIPS (DIRTY_FLIP_A | DIRTY_FLIP_B)
-#define DIRTY_ALL (DIRTY_OPT | DIRTY_FLIPS)
+#define DIRTY_ALL (DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO | DIRTY_MEAN)
 
 static void mark(rmk_remesh *r, rmk_index v, unsigned bits)
 {
@@ -371,7 +522,8 @@ static void dirty_next_pass(rmk_remesh *r)
     }
     for (v = 0u; v < (size_t)r->mesh->nv; v++) { /* bound: nv vertex slots */
         unsigned d = r->dirty[v];
-        d = (d & DIRTY_OPT) | ((d & DIRTY_FLIP_B) != 0u ? DIRTY_FLIP_A : 0u);
+        d = (d & (DIRTY_OPT | DIRTY_TOPO | DIRTY_MEAN)) |
+            ((d & DIRTY_FLIP_B) != 0u ? DIRTY_FLIP_A : 0u);
         r->dirty[v] = (uint8_t)d;
     }
 }
@@ -508,12 +660,15 @@ static bool flip_relax(rmk_remesh *r, rmk_index e)
         (void)rmk_smooth_vertex_opt(m, r->prm.sdf, q4[k % 4u], &moved);
     }
     quad_q(m, q4, &min1, &sum1);
-    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices; kept or undone, the polish looks again */
-        mark_star(r, q4[k], DIRTY_ALL);
-    }
     if (min1 > min0 || (!(min1 < min0) && sum1 > sum0)) {
+        for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+            mark_star(r, q4[k], DIRTY_ALL);
+        }
         r->report.flips++;
         return true;
+    }
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices; undone: the same geometry */
+        mark_star(r, q4[k], DIRTY_ALL & ~DIRTY_TOPO);
     }
     /* The flipped edge at the old positions was valid (the flip was made
      * there), so restoring them and flipping e (now d -> c) back restores
@@ -524,6 +679,485 @@ static bool flip_relax(rmk_remesh *r, rmk_index e)
     }
     (void)rmk_mesh2_flip(m, e, NULL);
     return false;
+}
+
+/* Polish clean-up of an interior vertex v (not fixed) with four
+ * triangles (every angle at v near 90 degrees; the boundary insertion and
+ * density control can leave one): collapsed into the neighbour w whose
+ * two resulting triangles (v's two triangles away from w, with v replaced
+ * by w) have the largest min q, if that is no worse than the worst of the
+ * four (the collapse does not move w, so this is the exact result);
+ * otherwise flip_relax on its link edges, the first kept. Returns whether
+ * something changed. */
+static bool polish_vertex4(rmk_remesh *r, rmk_index v)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index f[4];
+    rmk_index nb[4];
+    rmk_real qk[4];
+    rmk_real qmin = RMK_R(1.0);
+    rmk_real qsum = R0;
+    rmk_index e;
+    unsigned n = 0u;
+    unsigned k;
+    unsigned tries;
+    if (!rmk_mesh2_vertex_live(m, v) ||
+        (m->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return false;
+    }
+    e = m->vtri[v];
+    for (k = 0u; k < 5u; k++) { /* bound: 5; a degree-4 fan closes after 4 turns */
+        if (n >= 4u) {
+            if (e != f[0]) {
+                return false; /* degree 5 or more */
+            }
+            break;
+        }
+        f[n] = e;
+        nb[n] = rmk_edge_dest(m, e);
+        n++;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            return false;
+        }
+    }
+    if (n != 4u || e != f[0]) {
+        return false;
+    }
+    fan_q(m, v, &qmin, &qsum);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 neighbours */
+        const rmk_real *w = &m->xy[2u * (size_t)nb[k]];
+        const rmk_real *b = &m->xy[2u * (size_t)nb[(k + 1u) % 4u]];
+        const rmk_real *c = &m->xy[2u * (size_t)nb[(k + 2u) % 4u]];
+        const rmk_real *d = &m->xy[2u * (size_t)nb[(k + 3u) % 4u]];
+        if (rmk_orient2d(w, b, c) > 0 && rmk_orient2d(w, c, d) > 0) {
+            qk[k] = rmk_min(rmk_tri_quality(w, b, c), rmk_tri_quality(w, c, d));
+        } else {
+            qk[k] = RMK_R(-1.0);
+        }
+    }
+    for (tries = 0u; tries < 4u; tries++) { /* bound: 4 neighbours, best first */
+        unsigned best = 4u;
+        for (k = 0u; k < 4u; k++) { /* bound: 4 */
+            if (qk[k] >= qmin && (best == 4u || qk[k] > qk[best])) {
+                best = k;
+            }
+        }
+        if (best == 4u) {
+            break;
+        }
+        if (rmk_mesh2_collapse(m, f[best], RMK_COLLAPSE_ORG, NULL, NULL) == RMK_OK) {
+            r->report.collapses++;
+            mark_star(r, nb[best], DIRTY_ALL);
+            return true;
+        }
+        qk[best] = RMK_R(-1.0);
+    }
+    for (k = 0u; k < 4u; k++) { /* bound: 4 link edges */
+        rmk_index l = RMK_NONE;
+        rmk_index e0 = m->vtri[v];
+        unsigned j;
+        e = e0;
+        /* find the k-th fan edge again: an undone flip_relax may have
+         * restored the triangles in other slots */
+        for (j = 0u; j < k; j++) { /* bound: 4 */
+            e = rmk_edge_turn_ccw(m, e);
+            if (e == RMK_NONE) {
+                return false;
+            }
+        }
+        l = rmk_edge_next(e);
+        if (flip_relax(r, l)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* ------------------------------------------------------ the mean sweeps
+ *
+ * After the polish rounds (whose moves raise the fans' min q), moves that
+ * raise the sum of q over a vertex's fan while every triangle of the fan
+ * stays at or above `floor`, the mesh's min q when the sweeps start: so
+ * the min q never drops, and the mean q rises with every move (a move
+ * changes only the triangles of its fan). The polish rounds judge a move
+ * by its fan's min first, which leaves most of the mean on the table
+ * (docs/remesh.md, "Round 4"). */
+
+/* min q and sum of q over v's fan with v at p (the fan as it is; the
+ * guard rmk_slots_move_ok has said the fan stays counter-clockwise). */
+static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real *qmin,
+                     rmk_real *qsum)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    *qmin = RMK_R(1.0);
+    *qsum = R0;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_real q = rmk_tri_quality(p, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
+                                     &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
+        *qmin = rmk_min(*qmin, q);
+        *qsum += q;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            return;
+        }
+    }
+    *qmin = R0; /* a longer fan: never moved */
+}
+
+/* The mean apex of the equilateral triangles on v's opposite edges
+ * (ideal) and the mean of its neighbours (lap); false for a fan longer
+ * than RMK_OPS_MAX_DEGREE. */
+static bool mean_targets(const rmk_mesh2 *m, rmk_index v, rmk_real ideal[2], rmk_real lap[2])
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    unsigned n = 0u;
+    unsigned nb = 0u;
+    rmk_real ix = R0;
+    rmk_real iy = R0;
+    rmk_real lx = R0;
+    rmk_real ly = R0;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+        const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+        /* (v, b, c) is counter-clockwise: the apex is on the left of b -> c */
+        ix += (b[0] + c[0]) * RMK_R(0.5) - RMK_R(0.86602540378443864676) * (c[1] - b[1]);
+        iy += (b[1] + c[1]) * RMK_R(0.5) + RMK_R(0.86602540378443864676) * (c[0] - b[0]);
+        lx += b[0];
+        ly += b[1];
+        n++;
+        nb++;
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            lx += c[0];
+            ly += c[1];
+            nb++;
+            break;
+        }
+        if (e == e0) {
+            break;
+        }
+    }
+    if (k >= RMK_OPS_MAX_DEGREE) {
+        return false;
+    }
+    ideal[0] = ix / (rmk_real)n;
+    ideal[1] = iy / (rmk_real)n;
+    lap[0] = lx / (rmk_real)nb;
+    lap[1] = ly / (rmk_real)nb;
+    return true;
+}
+
+static bool coord_in_range(rmk_real x)
+{
+    return x <= RMK_MESH2_COORD_MAX && x >= -RMK_MESH2_COORD_MAX;
+}
+
+/* One mean move of v: the candidates of rmk_smooth_vertex_opt (the ideal
+ * point, the neighbours' mean, the halfway points to both; a boundary
+ * vertex's projected onto phi = 0); the first that the move guard allows
+ * (rmk_slots_move_ok; an interior vertex strictly inside), with every fan
+ * triangle at or above floor and a larger fan sum of q, is taken. Work:
+ * 5 fan walks for the quality and 4 guards, 4 projections. */
+static bool mean_move(rmk_remesh *r, rmk_index v, rmk_real floor)
+{
+    rmk_mesh2 *m = r->mesh;
+    const rmk_sdf *sdf = r->prm.sdf;
+    rmk_real *p = &m->xy[2u * (size_t)v];
+    rmk_real tg[4][2];
+    rmk_real min0;
+    rmk_real sum0;
+    bool boundary;
+    unsigned k;
+    if ((m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return false;
+    }
+    boundary = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+    if (boundary && (sdf == NULL || sdf->phi == NULL)) {
+        return false;
+    }
+    fan_q_at(m, v, p, &min0, &sum0);
+    if (!(min0 < RMK_REMESH_MEAN_SKIP) || !mean_targets(m, v, tg[0], tg[1])) {
+        return false; /* a fan this good has too little to gain */
+    }
+    tg[2][0] = (p[0] + tg[0][0]) * RMK_R(0.5);
+    tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
+    tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
+    tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
+    for (k = 0u; k < 4u; k++) { /* bound: four candidates */
+        rmk_real c[2];
+        rmk_real min1;
+        rmk_real sum1;
+        c[0] = tg[k][0];
+        c[1] = tg[k][1];
+        if (boundary) {
+            rmk_project_params pp;
+            rmk_real dx = c[0] - p[0];
+            rmk_real dy = c[1] - p[1];
+            rmk_real hl = rmk_sqrt(dx * dx + dy * dy);
+            if (!(hl > R0)) {
+                continue;
+            }
+            pp.h = hl;
+            pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
+            pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
+            if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
+                continue;
+            }
+        }
+        if (!coord_in_range(c[0]) || !coord_in_range(c[1]) || (c[0] == p[0] && c[1] == p[1])) {
+            continue;
+        }
+        if (!boundary && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+            continue;
+        }
+        fan_q_at(m, v, c, &min1, &sum1);
+        if (!(min1 >= floor) || !(sum1 > sum0) || !rmk_slots_move_ok(m, v, c)) {
+            continue;
+        }
+        p[0] = c[0];
+        p[1] = c[1];
+        return true;
+    }
+    return false;
+}
+
+/* Triangles around v (at most RMK_OPS_MAX_DEGREE + 1); *boundary says
+ * whether the fan is open. */
+static unsigned fan_degree(const rmk_mesh2 *m, rmk_index v, bool *boundary)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    for (k = 1u; k <= RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            *boundary = true;
+            return k;
+        }
+        if (e == e0) {
+            *boundary = false;
+            return k;
+        }
+    }
+    *boundary = false;
+    return RMK_OPS_MAX_DEGREE + 1u;
+}
+
+/* Polish: an interior vertex v with seven or more triangles: each interior
+ * edge v -> w whose flip lowers the valence energy (sum of (d - 6)^2 over
+ * the quad's four vertices, all interior) gets flip_relax; the first kept. */
+static bool polish_valence(rmk_remesh *r, rmk_index v)
+{
+    rmk_mesh2 *m = r->mesh;
+    bool bv;
+    unsigned dv;
+    unsigned k;
+    if (!rmk_mesh2_vertex_live(m, v) ||
+        (m->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return false;
+    }
+    dv = fan_degree(m, v, &bv);
+    if (bv || dv < 7u || dv > RMK_OPS_MAX_DEGREE) {
+        return false;
+    }
+    for (k = 0u; k < dv; k++) { /* bound: dv <= RMK_OPS_MAX_DEGREE edges */
+        rmk_index e = m->vtri[v];
+        rmk_index q4[4];
+        unsigned d[4];
+        bool b[4];
+        unsigned j;
+        int before = 0;
+        int after = 0;
+        for (j = 0u; j < k; j++) { /* bound: dv */
+            e = rmk_edge_turn_ccw(m, e);
+        }
+        if (m->adj[e] == RMK_NONE) {
+            continue;
+        }
+        quad_of(m, e, q4); /* c, d, a = v, b = w */
+        for (j = 0u; j < 4u; j++) { /* bound: 4 */
+            d[j] = fan_degree(m, q4[j], &b[j]);
+            if (b[j]) {
+                break;
+            }
+        }
+        if (j < 4u) {
+            continue;
+        }
+        for (j = 0u; j < 4u; j++) { /* bound: 4 */
+            int dj = (int)d[j] - 6;
+            int nj = (int)d[j] + (j < 2u ? 1 : -1) - 6;
+            before += dj * dj;
+            after += nj * nj;
+        }
+        if (after < before && flip_relax(r, e)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* ------------------------------------------------- the worst-fan search
+ *
+ * The polish rounds' moves try four candidate points; at the worst
+ * triangles that leaves q below what the vertex positions allow (a
+ * boundary vertex with two triangles on a straight side reaches the
+ * right isosceles 0.828 only by sliding along the side). So after them,
+ * each vertex whose fan's min q is within RMK_REMESH_WORST_BAND of the
+ * mesh's min q gets a compass search on its fan's min q: steps along 8
+ * directions (a boundary vertex: both ways along its boundary chord, the
+ * point projected onto phi = 0), the first that raises the fan's min q
+ * (and that the move guard allows; an interior vertex stays strictly
+ * inside) is taken and tried again, else the step is halved; at most
+ * RMK_REMESH_WORST_LEVELS step sizes, RMK_REMESH_WORST_TRIES moves per
+ * size. The fan's min only rises, so the mesh's min q never drops. */
+
+/* Can v go to c? The guard of every move, an interior vertex strictly
+ * inside, coordinates in range. */
+static bool worst_ok(const rmk_remesh *r, rmk_index v, const rmk_real c[2], bool boundary)
+{
+    const rmk_sdf *sdf = r->prm.sdf;
+    if (!coord_in_range(c[0]) || !coord_in_range(c[1])) {
+        return false;
+    }
+    if (!boundary && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+        return false;
+    }
+    return rmk_slots_move_ok(r->mesh, v, c);
+}
+
+/* The compass search of v (see above). Returns the number of fan
+ * evaluations (the work units). */
+static size_t worst_search(rmk_remesh *r, rmk_index v, rmk_real floor, bool *moved)
+{
+    /* the compass directions of an interior vertex */
+    static const rmk_real worst_dirs[8][2] = {
+        { RMK_R(1.0), RMK_R(0.0) },
+        { RMK_R(0.70710678118654752), RMK_R(0.70710678118654752) },
+        { RMK_R(0.0), RMK_R(1.0) },
+        { RMK_R(-0.70710678118654752), RMK_R(0.70710678118654752) },
+        { RMK_R(-1.0), RMK_R(0.0) },
+        { RMK_R(-0.70710678118654752), RMK_R(-0.70710678118654752) },
+        { RMK_R(0.0), RMK_R(-1.0) },
+        { RMK_R(0.70710678118654752), RMK_R(-0.70710678118654752) }
+    };
+    rmk_mesh2 *m = r->mesh;
+    const rmk_sdf *sdf = r->prm.sdf;
+    rmk_real *p = &m->xy[2u * (size_t)v];
+    rmk_real q0;
+    rmk_real s0;
+    rmk_real step;
+    rmk_real dir[8][2];
+    unsigned ndir;
+    unsigned lev;
+    bool boundary;
+    size_t evals = 1u;
+    *moved = false;
+    if ((m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        return 0u;
+    }
+    boundary = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
+    if (boundary && (sdf == NULL || sdf->phi == NULL)) {
+        return 0u;
+    }
+    fan_q_at(m, v, p, &q0, &s0);
+    if (!(q0 < floor + RMK_REMESH_WORST_BAND) || !(q0 > R0)) {
+        return evals;
+    }
+    {
+        /* the step: an eighth of the shortest edge from v; the boundary
+         * chord n2 -> n0 for a boundary vertex */
+        rmk_index e0 = m->vtri[v];
+        rmk_index e = e0;
+        rmk_index last = e0;
+        unsigned k;
+        rmk_real lmin = R0;
+        for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+            const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+            rmk_real dx = b[0] - p[0];
+            rmk_real dy = b[1] - p[1];
+            rmk_real l2 = dx * dx + dy * dy;
+            if (k == 0u || l2 < lmin) {
+                lmin = l2;
+            }
+            last = e;
+            e = rmk_edge_turn_ccw(m, e);
+            if (e == RMK_NONE || e == e0) {
+                break;
+            }
+        }
+        s0 = rmk_sqrt(lmin) * RMK_R(0.125);
+        if (boundary) {
+            const rmk_real *n0 = &m->xy[2u * (size_t)rmk_edge_dest(m, e0)];
+            const rmk_real *n2 = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(last)]];
+            rmk_real tx = n0[0] - n2[0];
+            rmk_real ty = n0[1] - n2[1];
+            rmk_real tl = rmk_sqrt(tx * tx + ty * ty);
+            if (!(tl > R0)) {
+                return evals;
+            }
+            dir[0][0] = tx / tl;
+            dir[0][1] = ty / tl;
+            dir[1][0] = -dir[0][0];
+            dir[1][1] = -dir[0][1];
+            ndir = 2u;
+        } else {
+            for (k = 0u; k < 8u; k++) { /* bound: 8 directions */
+                dir[k][0] = worst_dirs[k][0];
+                dir[k][1] = worst_dirs[k][1];
+            }
+            ndir = 8u;
+        }
+    }
+    if (!(s0 > R0)) {
+        return evals;
+    }
+    step = s0;
+    for (lev = 0u; lev < RMK_REMESH_WORST_LEVELS; lev++) { /* bound: LEVELS step sizes */
+        unsigned tries;
+        for (tries = 0u; tries < RMK_REMESH_WORST_TRIES; tries++) { /* bound: TRIES moves */
+            unsigned k;
+            bool better = false;
+            for (k = 0u; k < ndir && !better; k++) { /* bound: 8 directions */
+                rmk_real c[2];
+                rmk_real q1;
+                rmk_real s1;
+                c[0] = p[0] + step * dir[k][0];
+                c[1] = p[1] + step * dir[k][1];
+                if (boundary) {
+                    rmk_project_params pp;
+                    pp.h = step;
+                    pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (step + rmk_abs(c[0]) + rmk_abs(c[1]));
+                    pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
+                    if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
+                        continue;
+                    }
+                }
+                if (c[0] == p[0] && c[1] == p[1]) {
+                    continue;
+                }
+                evals++;
+                fan_q_at(m, v, c, &q1, &s1);
+                if (q1 > q0 && worst_ok(r, v, c, boundary)) {
+                    p[0] = c[0];
+                    p[1] = c[1];
+                    q0 = q1;
+                    better = true;
+                    *moved = true;
+                }
+            }
+            if (!better) {
+                break;
+            }
+        }
+        step *= RMK_R(0.5);
+    }
+    return evals;
 }
 
 /* Polish of a boundary vertex v with one or two triangles: flip_relax on
@@ -570,6 +1204,8 @@ int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
     prm->dt = RMK_SMOOTH_DT;
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->polish_rounds = RMK_REMESH_POLISH_ROUNDS;
+    prm->mean_sweeps = RMK_REMESH_MEAN_SWEEPS;
+    prm->valence_every = RMK_REMESH_VALENCE_EVERY;
     return RMK_OK;
 }
 
@@ -612,6 +1248,7 @@ static void report_copy(rmk_remesh_report *d, const rmk_remesh_report *s)
     d->index = s->index;
     d->repairs = s->repairs;
     d->polish_moves = s->polish_moves;
+    d->inserted = s->inserted;
 }
 
 int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
@@ -696,13 +1333,17 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.dt = prm->dt;
     r->prm.halvings = prm->halvings;
     r->prm.polish_rounds = prm->polish_rounds;
+    r->prm.mean_sweeps = prm->mean_sweeps;
+    r->prm.valence_every = prm->valence_every;
+    r->valence_next = 0u;
+    r->floor_q = R0;
+    r->worst_round = 0u;
     r->polish_round = 0u;
     r->dirty = NULL;
     r->dirty_mark = 0u;
     r->moved_acc = RMK_REMESH_FLIP_TTOL; /* the first iteration sweeps */
     r->stall_q = RMK_R(-1.0);
     r->stop_why = RMK_REMESH_RUNNING;
-    r->stall_min = R0;
     r->bfix_done = false;
     r->sum_q = R0;
     r->nq = 0u;
@@ -729,6 +1370,7 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->report.index = 0u;
     r->report.repairs = 0u;
     r->report.polish_moves = 0u;
+    r->report.inserted = 0u;
     return RMK_OK;
 }
 
@@ -779,10 +1421,8 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
     }
     if (!r->density_on && rep->iterations % RMK_REMESH_STALL_EVERY == 0u &&
         rep->iterations + RMK_REMESH_STALL_EVERY >= RMK_REMESH_STALL_FROM) {
-        stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < RMK_REMESH_STALL_GAIN &&
-                  sr->min_q - r->stall_min < RMK_REMESH_STALL_MIN_GAIN;
+        stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < RMK_REMESH_STALL_GAIN;
         r->stall_q = sr->mean_q;
-        r->stall_min = sr->min_q;
     }
     if (!r->density_on && (stalled || (sr->max_move < r->prm.dptol &&
                                        sr->max_boundary < r->prm.dptol))) {
@@ -849,7 +1489,16 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->bfix_done = true;
                 boundary_fix(r);
                 used += 6u * (size_t)m->nt;
+                if (r->prm.valence_every > 0u && r->prm.sdf != NULL) {
+                    used += (size_t)m->nv;
+                    (void)valence_insert(r);
+                    r->valence_next = r->report.iterations + r->prm.valence_every;
+                }
                 r->moved_acc = RMK_REMESH_FLIP_TTOL; /* sweep the flips now */
+            } else if (r->valence_next > 0u && r->report.iterations >= r->valence_next) {
+                r->valence_next = r->report.iterations + r->prm.valence_every;
+                used += (size_t)m->nv;
+                (void)valence_insert(r); /* flips around each insertion: no sweep needed */
             } else if (r->moved_acc < RMK_REMESH_FLIP_TTOL) {
                 st = smooth_start(r, true); /* no edge has changed since the last one */
             } else {
@@ -939,8 +1588,11 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 rmk_index v = (rmk_index)r->flip_cursor;
                 r->flip_cursor++;
                 used++;
-                if (!polish_vertex(r, v)) {
-                    (void)polish_boundary(r, v);
+                if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_TOPO) &&
+                    !polish_vertex(r, v) && !polish_vertex4(r, v)) {
+                    if (!polish_valence(r, v)) {
+                        (void)polish_boundary(r, v);
+                    }
                 }
             } else {
                 r->stage = ST_PFLIP;
@@ -965,7 +1617,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     if (flipped) {
                         r->flips_in_pass++;
                         r->report.flips++;
-                        mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS);
+                        mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO);
                     }
                 }
             } else {
@@ -987,7 +1639,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     st = rmk_smooth_vertex_opt(m, r->prm.sdf, v, &moved);
                     if (moved) {
                         r->report.polish_moves++;
-                        mark_star(r, v, DIRTY_OPT);
+                        mark_star(r, v, DIRTY_OPT | DIRTY_TOPO);
                         mark(r, v, DIRTY_FLIPS);
                     }
                 }
@@ -995,11 +1647,92 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->polish_round++;
                 r->flip_cursor = 0u;
                 if (r->polish_round >= r->prm.polish_rounds) {
-                    r->stage = ST_PQ;
+                    r->stage = ST_PFLOOR;
+                    r->worst_round = 0u;
                     r->sum_q = R0;
                     r->nq = 0u;
                 } else {
                     r->stage = ST_PTOPO;
+                }
+            }
+            break;
+        case ST_PFLOOR:
+            if (r->flip_cursor < (size_t)m->nt) {
+                size_t t = r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (m->tri[3u * t] != RMK_NONE) {
+                    const rmk_index *c = &m->tri[3u * t];
+                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
+                                                 &m->xy[2u * (size_t)c[1]],
+                                                 &m->xy[2u * (size_t)c[2]]);
+                    if (r->nq == 0u || q < r->floor_q) {
+                        r->floor_q = q;
+                    }
+                    r->nq++;
+                }
+            } else {
+                r->flip_cursor = 0u;
+                r->nq = 0u;
+                if (r->worst_round + 1u <= (unsigned)RMK_REMESH_WORST_ROUNDS) {
+                    r->stage = ST_PWORST;
+                    r->worst_round++;
+                } else if (r->prm.mean_sweeps > 0u) {
+                    r->stage = ST_PMEAN;
+                    r->polish_round = 0u;
+                } else {
+                    r->stage = ST_PQ;
+                    r->sum_q = R0;
+                }
+            }
+            break;
+        case ST_PWORST:
+            /* over the triangles: the corners of one within the band of
+             * the floor are searched (a vertex with several such triangles
+             * more than once; the later searches start from its new place) */
+            if (r->flip_cursor < (size_t)m->nt) {
+                size_t t = r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (m->tri[3u * t] != RMK_NONE) {
+                    const rmk_index *c = &m->tri[3u * t];
+                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
+                                                 &m->xy[2u * (size_t)c[1]],
+                                                 &m->xy[2u * (size_t)c[2]]);
+                    unsigned k;
+                    bool bad = q < r->floor_q + RMK_REMESH_WORST_BAND;
+                    for (k = 0u; bad && k < 3u; k++) { /* bound: 3 corners */
+                        bool moved = false;
+                        used += worst_search(r, c[k], r->floor_q, &moved);
+                        if (moved) {
+                            r->report.polish_moves++;
+                            mark_star(r, c[k], DIRTY_MEAN);
+                        }
+                    }
+                }
+            } else {
+                r->stage = ST_PFLOOR;
+                r->flip_cursor = 0u;
+                r->nq = 0u;
+            }
+            break;
+        case ST_PMEAN:
+            if (r->flip_cursor < (size_t)m->nv) {
+                rmk_index v = (rmk_index)r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_MEAN) &&
+                    mean_move(r, v, r->floor_q)) {
+                    r->report.polish_moves++;
+                    mark_star(r, v, DIRTY_MEAN);
+                }
+            } else {
+                r->polish_round++;
+                r->flip_cursor = 0u;
+                if (r->polish_round >= r->prm.mean_sweeps) {
+                    r->stage = ST_PQ;
+                    r->sum_q = R0;
+                    r->nq = 0u;
                 }
             }
             break;

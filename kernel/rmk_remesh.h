@@ -27,6 +27,11 @@
  *   2c. once, at the first iteration after the density phase: the
  *   boundary count correction (boundary_fix in rmk_remesh.c, see
  *   RMK_REMESH_BFIX_*), charged 6 nt units;
+ *   2d. at the first iteration after the density phase and then every
+ *   valence_every iterations: the boundary valence insertion (a boundary
+ *   vertex with two triangles where the boundary turns by less than 20
+ *   degrees gets a new vertex in the layer inside it; see
+ *   RMK_REMESH_VALENCE_EVERY), charged nv units;
  *   3. one spring iteration (rmk_smooth_*), which also measures q.
  * Stop (report.stop): after an iteration with no density phase left and
  * either the largest wanted interior move below dptol * h, or (from
@@ -37,10 +42,25 @@
  *                         would not move the nodes, so the driver stops);
  *   RMK_REMESH_ITER_CAP   max_iter iterations done without settling.
  *
+ * After the stop (report.stop stays RUNNING until all of it is done):
+ * polish_rounds rounds of the polish (degree clean-up: interior vertices
+ * with three or four triangles, flip-and-relax at boundary vertices with
+ * one or two and at interior edges whose flip evens out the degrees; quality
+ * flip sweeps; rmk_smooth_vertex_opt moves), then 3 rounds of a compass
+ * search at the vertices whose fan is within 0.02 of the mesh's min q,
+ * then mean_sweeps sweeps of moves that raise a fan's sum of q without
+ * taking a triangle below the min q, then one quality sweep. No step of it
+ * lowers the mesh's min q. With polish_rounds = 0 only the quality sweep.
+ *
  * Work units (the budget of rmk_remesh_step): a density candidate visit
  * (one split or collapse at most), a half-edge slot in a flip sweep (one
  * flip_if) or in the repair sweep (at most one split and two collapses),
- * and the units of rmk_smooth_step (one slot of a sweep). The
+ * and the units of rmk_smooth_step (one slot of a sweep); in the polish a
+ * vertex or triangle slot of a sweep (a clean-up, a flip, a move: at most
+ * a few flip-and-relax tries of O(RMK_OPS_MAX_DEGREE) each), plus one unit
+ * per fan evaluation of the compass search (at most 1 + 6 x 4 x 8 per
+ * vertex). The valence insertion and the boundary count correction are
+ * charged when they run (nv and 6 nt units). The
  * start of a density pass and its change to the collapse phase list the
  * candidates in one go (two sweeps over the half-edges, 2 size calls per
  * edge each); that is charged as 6 nt units when it happens, so a call can
@@ -93,10 +113,14 @@
 
 /* Stall stop: with no density phase left, every RMK_REMESH_STALL_EVERY
  * iterations the mean q is compared with its value that many iterations
- * before, the min q too; a mean gain below RMK_REMESH_STALL_GAIN with a
- * min gain below RMK_REMESH_STALL_MIN_GAIN stops the driver as settled
+ * before; a gain below RMK_REMESH_STALL_GAIN stops the driver as settled
  * (large meshes relax by diffusion: the largest move falls below dptol
- * only after O(sqrt nv) or more iterations while q no longer changes). */
+ * only after O(sqrt nv) or more iterations while q no longer changes).
+ * The min q is not compared any more: during the springs it jumps with
+ * single triangles (a valence insertion, a flip; on the disc of 72k
+ * triangles 0.33 -> 0.53 from iteration 30 to 40, which ran it 10
+ * iterations longer), and the polish, not the springs, sets the final min
+ * q (docs/remesh.md, "Round 4"). */
 #define RMK_REMESH_STALL_EVERY 10u
 
 /* Boundary count correction (rmk_remesh.c boundary_fix): runs when the
@@ -113,7 +137,6 @@
 #ifndef RMK_REMESH_STALL_GAIN
 #define RMK_REMESH_STALL_GAIN RMK_R(1e-3)
 #endif
-#define RMK_REMESH_STALL_MIN_GAIN RMK_R(1e-3)
 #ifndef RMK_REMESH_STALL_FROM
 #define RMK_REMESH_STALL_FROM 40u
 #endif
@@ -122,6 +145,27 @@
 #ifndef RMK_REMESH_POLISH_ROUNDS
 #define RMK_REMESH_POLISH_ROUNDS 8u
 #endif
+
+/* Default mean sweeps after the polish rounds (rmk_remesh_params.mean_sweeps):
+ * moves that raise the sum of q over a vertex's fan while no triangle of
+ * it drops below the mesh's min q. docs/remesh.md, "Round 4". */
+#ifndef RMK_REMESH_MEAN_SWEEPS
+#define RMK_REMESH_MEAN_SWEEPS 6u
+#endif
+
+/* Boundary valence insertion (rmk_remesh_params.valence_every, default
+ * RMK_REMESH_VALENCE_EVERY iterations): a boundary vertex (not fixed, not a
+ * corner) with two triangles whose interior neighbour is not on the
+ * boundary and whose interior angle exceeds 160 degrees (the boundary turns
+ * there by less than 20 degrees; RMK_REMESH_VALENCE_COS2 = cos^2 20 deg;
+ * three triangles of 53 degrees or more fit, two have 80-90 degree angles
+ * at it, q <= 0.89) gets a vertex at the midpoint of the longer of its two
+ * interior link edges: the layer of vertices inside the boundary had one
+ * too few there. docs/remesh.md, "Round 4". */
+#ifndef RMK_REMESH_VALENCE_EVERY
+#define RMK_REMESH_VALENCE_EVERY 5u
+#endif
+#define RMK_REMESH_VALENCE_COS2 RMK_R(0.8830222215594891) /* cos^2(20 deg) */
 
 /* Bytes the driver needs from the arena (see above). f16: 8 B per vertex
  * slot (forces) + 1 B per vertex slot + 4 B per triangle slot (density). */
@@ -153,8 +197,12 @@ typedef struct rmk_remesh_params {
     unsigned halvings;        /* rmk_smooth_params.halvings: 4 */
     unsigned polish_rounds;   /* polish after the stop: rounds of (degree clean-up and
                                  flip-and-relax at boundary vertices with one or two
-                                 triangles, quality flips, quality-guarded vertex
-                                 moves); 8 */
+                                 triangles and interior vertices with four, quality
+                                 flips, quality-guarded vertex moves); 8 */
+    unsigned mean_sweeps;     /* after the polish rounds: sweeps of moves that raise
+                                 the fan's sum of q above the min q floor; 6 (0 = none) */
+    unsigned valence_every;   /* boundary valence insertion after the density phase,
+                                 every so many iterations (0 = never); 5 */
 } rmk_remesh_params;
 
 typedef struct rmk_remesh_report {
@@ -171,7 +219,8 @@ typedef struct rmk_remesh_report {
     size_t repairs;           /* interior vertices moved onto the boundary (split +
                                  collapse, counted in splits and collapses too) and
                                  flat boundary ears removed (a collapse) */
-    size_t polish_moves;      /* vertices moved by the polish */
+    size_t polish_moves;      /* vertices moved by the polish (the mean sweeps included) */
+    size_t inserted;          /* boundary valence insertions (counted in splits too) */
 } rmk_remesh_report;
 
 /* The driver's state; fields private. */
@@ -194,10 +243,12 @@ typedef struct rmk_remesh {
     size_t dirty_mark;        /* the arena's level before them */
     rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
     rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */
-    rmk_real stall_min;       /* min q at the last stall check */
     bool bfix_done;           /* the boundary count correction has run */
+    size_t valence_next;      /* iteration of the next valence insertion (0: not yet) */
     rmk_remesh_stop stop_why; /* the stop, published in report.stop after the polish */
     rmk_real sum_q;
+    rmk_real floor_q;         /* the mean sweeps' floor: min q when they start */
+    unsigned worst_round;     /* compass-search rounds done */
     size_t nq;
     rmk_remesh_report report;
 } rmk_remesh;

@@ -183,14 +183,13 @@ static void test_unit_disc_from_nothing_meets_the_distmesh_bars(rmk_test *t)
     RMK_CHECK_INT(t, rr.stop, RMK_REMESH_CONVERGED);
     RMK_CHECK(t, ms.max_phi <= 1e-5);
     RMK_CHECK_INT(t, ms.stats.inverted + ms.stats.degenerate, 0);
-    /* CASES.md: DistMesh 0.730 / 0.962, Gmsh 0.882 / 0.974. rmk reaches
-     * 0.852-0.858 / 0.9775 with the polish and the boundary count
-     * correction (docs/remesh.md): above DistMesh on both, above Gmsh's
-     * mean, below its min; asserted with a small margin. */
-    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.845));
-    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.730));
-    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.975));
+    /* CASES.md: DistMesh 0.730 / 0.962, Gmsh 0.882 / 0.974: the bar is
+     * the better of the two on each (docs/remesh.md, "Round 4": the
+     * valence insertion, the compass search and the mean sweeps). */
+    RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.882));
+    RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.974));
     RMK_CHECK(t, rr.repairs >= 1u); /* the boundary count correction removed some */
+    RMK_CHECK(t, rr.inserted >= 1u); /* and the valence insertion added some */
     RMK_CHECK(t, ms.mean_lh >= 0.9 && ms.mean_lh <= 1.1);
     RMK_CHECK(t, ms.stats.vertices >= 88u && ms.stats.vertices <= 130u);
     rmk_test_bits("remesh_circle", fx_mesh_hash(&tr_mesh));
@@ -585,6 +584,131 @@ static void test_bad_input_is_refused_and_takes_nothing(rmk_test *t)
     RMK_CHECK_INT(t, fx_mesh_hash(&tr_mesh), h0);
 }
 
+/* Boundary vertices (not fixed, not corners) with two triangles. */
+static size_t tr_two_triangle_boundary_vertices(const rmk_mesh2 *m)
+{
+    size_t v;
+    size_t n = 0u;
+    for (v = 0u; v < (size_t)m->nv; v++) {
+        rmk_index e1;
+        if (!rmk_mesh2_vertex_live(m, (rmk_index)v) || (m->vflag[v] & RMK_VF_BOUNDARY) == 0u ||
+            (m->vflag[v] & (RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        e1 = rmk_edge_turn_ccw(m, m->vtri[v]);
+        if (e1 != RMK_NONE && rmk_edge_turn_ccw(m, e1) == RMK_NONE) {
+            n++;
+        }
+    }
+    return n;
+}
+
+/* The unit disc at h = 0.2 from the lattice, remeshed with rp (tr_mesh). */
+static int tr_disc_run(rmk_test *t, const rmk_sdf *sdf, const rmk_remesh_params *rp,
+                       rmk_remesh_report *rr)
+{
+    rmk_generate_params gp;
+    tr_fresh_arena();
+    if (!RMK_CHECK_INT(t, rmk_mesh2_init(&tr_mesh, &tr_arena, 400u, 800u), RMK_OK)) {
+        return RMK_E_NOMEM;
+    }
+    tr_disc_params(&gp, sdf, RMK_R(0.2));
+    if (!RMK_CHECK_INT(t, rmk_generate_start(&tr_mesh, &tr_arena, &gp, NULL), RMK_OK)) {
+        return RMK_E_INVALID;
+    }
+    if (!RMK_CHECK_INT(t, rmk_remesh_init(&tr_r, &tr_mesh, &tr_arena, rp), RMK_OK)) {
+        return RMK_E_INVALID;
+    }
+    if (!RMK_CHECK_INT(t, tr_drive(t, 2000u, 1u, rr, NULL), RMK_OK)) {
+        return RMK_E_INVALID;
+    }
+    return rmk_remesh_end(&tr_r);
+}
+
+/* On the disc the springs leave boundary vertices with two triangles
+ * (about 84 degrees each at the vertex: q <= 0.884 whatever the
+ * positions); the valence insertion gives them a third, so without it
+ * there are some left and with it fewer, and the min q is higher. */
+static void test_valence_insertion_removes_two_triangle_boundary_vertices(rmk_test *t)
+{
+    rmk_sdf sdf;
+    rmk_remesh_params rp;
+    rmk_remesh_report rr;
+    rmk_mesh2_stats off;
+    rmk_mesh2_stats on;
+    size_t n_off;
+    size_t n_on;
+    if (!RMK_CHECK_INT(t, tr_circle(&sdf), RMK_OK)) {
+        return;
+    }
+    rmk_remesh_defaults(&rp, &sdf);
+    rp.valence_every = 0u;
+    if (tr_disc_run(t, &sdf, &rp, &rr) != RMK_OK) {
+        return;
+    }
+    RMK_CHECK_INT(t, rr.inserted, 0u);
+    n_off = tr_two_triangle_boundary_vertices(&tr_mesh);
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &off), RMK_OK);
+    rmk_remesh_defaults(&rp, &sdf);
+    if (tr_disc_run(t, &sdf, &rp, &rr) != RMK_OK) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tr_mesh, NULL), RMK_OK);
+    n_on = tr_two_triangle_boundary_vertices(&tr_mesh);
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &on), RMK_OK);
+    rmk_test_puts("  two-triangle boundary vertices on the disc: ");
+    rmk_test_putu(n_off);
+    rmk_test_puts(" without the valence insertion (min q ");
+    rmk_test_putd((double)off.min_q, 4);
+    rmk_test_puts("), ");
+    rmk_test_putu(n_on);
+    rmk_test_puts(" with it (min q ");
+    rmk_test_putd((double)on.min_q, 4);
+    rmk_test_puts(", ");
+    rmk_test_putu(rr.inserted);
+    rmk_test_puts(" inserted)\n");
+    RMK_CHECK(t, n_off >= 1u);
+    RMK_CHECK(t, n_on < n_off);
+    RMK_CHECK(t, rr.inserted >= 1u && rr.inserted <= rr.splits);
+    RMK_CHECK(t, on.min_q > off.min_q);
+}
+
+/* The mean sweeps move a vertex only when its fan's sum of q rises with
+ * no fan triangle below the min q when they start: the same run without
+ * them (all before them is the same, bit for bit) ends with a lower mean q
+ * and no higher min q. */
+static void test_mean_sweeps_raise_the_mean_and_keep_the_min(rmk_test *t)
+{
+    rmk_sdf sdf;
+    rmk_remesh_params rp;
+    rmk_remesh_report rr;
+    rmk_mesh2_stats off;
+    rmk_mesh2_stats on;
+    size_t moves_off;
+    if (!RMK_CHECK_INT(t, tr_circle(&sdf), RMK_OK)) {
+        return;
+    }
+    rmk_remesh_defaults(&rp, &sdf);
+    rp.mean_sweeps = 0u;
+    if (tr_disc_run(t, &sdf, &rp, &rr) != RMK_OK) {
+        return;
+    }
+    moves_off = rr.polish_moves;
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &off), RMK_OK);
+    rmk_remesh_defaults(&rp, &sdf);
+    if (tr_disc_run(t, &sdf, &rp, &rr) != RMK_OK) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &on), RMK_OK);
+    RMK_CHECK(t, rr.polish_moves > moves_off);
+    RMK_CHECK(t, on.min_q >= off.min_q);
+    RMK_CHECK(t, on.mean_q > off.mean_q);
+    RMK_CHECK_INT(t, on.triangles, off.triangles);
+    RMK_CHECK_INT(t, on.inverted + on.degenerate, 0);
+    /* and the result reports what the mesh has */
+    RMK_CHECK(t, rr.min_q == on.min_q);
+}
+
 void suite_remesh(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_unit_disc_from_nothing_meets_the_distmesh_bars);
@@ -595,4 +719,6 @@ void suite_remesh(rmk_test *t)
     RMK_TEST_RUN(t, test_generation_scratch_is_the_documented_bound);
     RMK_TEST_RUN(t, test_graded_start_resolves_a_thin_hole);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_takes_nothing);
+    RMK_TEST_RUN(t, test_valence_insertion_removes_two_triangle_boundary_vertices);
+    RMK_TEST_RUN(t, test_mean_sweeps_raise_the_mean_and_keep_the_min);
 }
