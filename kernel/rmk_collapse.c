@@ -69,26 +69,6 @@ static bool in_edge_triangles(const collapse_plan *p, rmk_index h)
     return t == rmk_edge_tri(p->et[0]) || (p->n_tri == 2u && t == rmk_edge_tri(p->et[1]));
 }
 
-/* How often the fan of vertex z winds around it (corners covering +x,
- * rmk_slots_corner_east). bound: a fan has at most nt triangles. */
-static unsigned fan_wraps(const rmk_mesh2 *m, rmk_index z)
-{
-    rmk_index e0 = m->vtri[z];
-    rmk_index e = e0;
-    const rmk_real *pz = &m->xy[2u * (size_t)z];
-    unsigned wraps = 0u;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
-        wraps += rmk_slots_corner_east(pz, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
-                                       &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE || e == e0) {
-            break;
-        }
-    }
-    return wraps;
-}
-
 /* The far end z of a boundary edge of u, whose corner (z, a, b) in a kept
  * triangle of u's fan has u as a or b: with u renamed w (at w's place)
  * that corner turns; z's count changes by the corner's after - before,
@@ -102,7 +82,7 @@ static bool end_ok(const rmk_mesh2 *m, const collapse_plan *p, rmk_index z, rmk_
     const rmk_real *pb = &m->xy[2u * (size_t)b];
     unsigned before = rmk_slots_corner_east(pz, pa, pb);
     unsigned after = rmk_slots_corner_east(pz, a == p->u ? pw : pa, b == p->u ? pw : pb);
-    return after <= before || fan_wraps(m, z) + after - before <= 1u;
+    return after <= before || rmk_slots_fan_wraps(m, z) + after - before <= 1u;
 }
 
 /* Which fans can change their winding (as for a vertex move,

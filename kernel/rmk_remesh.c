@@ -807,51 +807,6 @@ static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_r
     *qmin = R0; /* a longer fan: never moved */
 }
 
-/* The mean apex of the equilateral triangles on v's opposite edges
- * (ideal) and the mean of its neighbours (lap); false for a fan longer
- * than RMK_OPS_MAX_DEGREE. */
-static bool mean_targets(const rmk_mesh2 *m, rmk_index v, rmk_real ideal[2], rmk_real lap[2])
-{
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
-    unsigned k;
-    unsigned n = 0u;
-    unsigned nb = 0u;
-    rmk_real ix = R0;
-    rmk_real iy = R0;
-    rmk_real lx = R0;
-    rmk_real ly = R0;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        const rmk_real *b = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
-        const rmk_real *c = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
-        /* (v, b, c) is counter-clockwise: the apex is on the left of b -> c */
-        ix += (b[0] + c[0]) * RMK_R(0.5) - RMK_R(0.86602540378443864676) * (c[1] - b[1]);
-        iy += (b[1] + c[1]) * RMK_R(0.5) + RMK_R(0.86602540378443864676) * (c[0] - b[0]);
-        lx += b[0];
-        ly += b[1];
-        n++;
-        nb++;
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE) {
-            lx += c[0];
-            ly += c[1];
-            nb++;
-            break;
-        }
-        if (e == e0) {
-            break;
-        }
-    }
-    if (k >= RMK_OPS_MAX_DEGREE) {
-        return false;
-    }
-    ideal[0] = ix / (rmk_real)n;
-    ideal[1] = iy / (rmk_real)n;
-    lap[0] = lx / (rmk_real)nb;
-    lap[1] = ly / (rmk_real)nb;
-    return true;
-}
-
 static bool coord_in_range(rmk_real x)
 {
     return x <= RMK_MESH2_COORD_MAX && x >= -RMK_MESH2_COORD_MAX;
@@ -881,38 +836,14 @@ static bool mean_move(rmk_remesh *r, rmk_index v, rmk_real floor)
         return false;
     }
     fan_q_at(m, v, p, &min0, &sum0);
-    if (!(min0 < RMK_REMESH_MEAN_SKIP) || !mean_targets(m, v, tg[0], tg[1])) {
+    if (!(min0 < RMK_REMESH_MEAN_SKIP) || !rmk_smooth_opt_targets(m, v, tg)) {
         return false; /* a fan this good has too little to gain */
     }
-    tg[2][0] = (p[0] + tg[0][0]) * RMK_R(0.5);
-    tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
-    tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
-    tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
     for (k = 0u; k < 4u; k++) { /* bound: four candidates */
         rmk_real c[2];
         rmk_real min1;
         rmk_real sum1;
-        c[0] = tg[k][0];
-        c[1] = tg[k][1];
-        if (boundary) {
-            rmk_project_params pp;
-            rmk_real dx = c[0] - p[0];
-            rmk_real dy = c[1] - p[1];
-            rmk_real hl = rmk_sqrt(dx * dx + dy * dy);
-            if (!(hl > R0)) {
-                continue;
-            }
-            pp.h = hl;
-            pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
-            pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
-            if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
-                continue;
-            }
-        }
-        if (!coord_in_range(c[0]) || !coord_in_range(c[1]) || (c[0] == p[0] && c[1] == p[1])) {
-            continue;
-        }
-        if (!boundary && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+        if (!rmk_smooth_opt_candidate(m, sdf, v, tg, k, c)) {
             continue;
         }
         fan_q_at(m, v, c, &min1, &sum1);

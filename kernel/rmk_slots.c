@@ -187,6 +187,24 @@ static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], 
     return false;
 }
 
+unsigned rmk_slots_fan_wraps(const rmk_mesh2 *m, rmk_index w)
+{
+    rmk_index e0 = m->vtri[w];
+    rmk_index e = e0;
+    const rmk_real *pw = &m->xy[2u * (size_t)w];
+    unsigned wraps = 0u;
+    size_t k;
+    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
+        wraps += rmk_slots_corner_east(pw, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
+                                       &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE || e == e0) {
+            break;
+        }
+    }
+    return wraps;
+}
+
 /* The fan of w, joined to boundary vertex v by a boundary edge, with v
  * moved from its place in the mesh to q: only w's corner (w, a, b) in the
  * triangle on that edge (v is a or b) turned, so w's count of corners

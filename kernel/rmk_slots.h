@@ -70,6 +70,12 @@ bool rmk_slots_move_ok_flags(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2
  * than the guard (rmk_smooth_vertex_opt's fan quality). */
 bool rmk_slots_boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
                                     unsigned wraps, rmk_index bl, rmk_index cl);
+/* How often the fan of w, as it is, winds around w: its corners covering
+ * +x (rmk_slots_corner_east); 1 for an interior vertex of a valid mesh, at
+ * most 1 on the boundary. For operators that turn one corner of w's fan
+ * and must know whether the count passes 1. bound: a fan has at most nt
+ * triangles. Reads only. */
+unsigned rmk_slots_fan_wraps(const rmk_mesh2 *m, rmk_index w);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 

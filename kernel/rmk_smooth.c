@@ -790,6 +790,47 @@ static bool fan_targets(const rmk_mesh2 *m, rmk_index v, rmk_real ideal[2], rmk_
     return true;
 }
 
+bool rmk_smooth_opt_targets(const rmk_mesh2 *m, rmk_index v, rmk_real tg[4][2])
+{
+    const rmk_real *p = &m->xy[2u * (size_t)v];
+    if (!fan_targets(m, v, tg[0], tg[1])) {
+        return false;
+    }
+    tg[2][0] = (p[0] + tg[0][0]) * RMK_R(0.5);
+    tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
+    tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
+    tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
+    return true;
+}
+
+bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
+                              const rmk_real tg[4][2], unsigned k, rmk_real c[2])
+{
+    const rmk_real *p = &m->xy[2u * (size_t)v];
+    c[0] = tg[k][0];
+    c[1] = tg[k][1];
+    if ((m->vflag[v] & RMK_VF_BOUNDARY) != 0u) {
+        rmk_project_params pp;
+        rmk_real dx = c[0] - p[0];
+        rmk_real dy = c[1] - p[1];
+        rmk_real hl = rmk_sqrt(dx * dx + dy * dy);
+        if (!(hl > R0) || sdf == NULL || sdf->phi == NULL) {
+            return false;
+        }
+        pp.h = hl;
+        pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
+        pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
+        if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
+            return false;
+        }
+    } else if (sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+        return false;
+    } else {
+        /* an interior candidate without a domain, or strictly inside it */
+    }
+    return coord_ok(c[0]) && coord_ok(c[1]) && !(c[0] == p[0] && c[1] == p[1]);
+}
+
 int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *moved)
 {
     rmk_real *p;
@@ -815,37 +856,14 @@ int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *m
         return RMK_OK;
     }
     p = &m->xy[2u * (size_t)v];
-    if (!fan_quality(m, v, p, &q0, &s0) || !fan_targets(m, v, tg[0], tg[1])) {
+    if (!fan_quality(m, v, p, &q0, &s0) || !rmk_smooth_opt_targets(m, v, tg)) {
         return RMK_OK;
     }
-    tg[2][0] = (p[0] + tg[0][0]) * RMK_R(0.5);
-    tg[2][1] = (p[1] + tg[0][1]) * RMK_R(0.5);
-    tg[3][0] = (p[0] + tg[1][0]) * RMK_R(0.5);
-    tg[3][1] = (p[1] + tg[1][1]) * RMK_R(0.5);
     for (k = 0u; k < 4u; k++) { /* bound: four candidates */
         rmk_real c[2];
         rmk_real q1;
         rmk_real s1;
-        c[0] = tg[k][0];
-        c[1] = tg[k][1];
-        if (boundary) {
-            rmk_project_params pp;
-            rmk_real dx = c[0] - p[0];
-            rmk_real dy = c[1] - p[1];
-            rmk_real hl = rmk_sqrt(dx * dx + dy * dy);
-            if (!(hl > R0)) {
-                continue;
-            }
-            pp.h = hl;
-            pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
-            pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
-            if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
-                continue;
-            }
-        } else if (sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
-            continue;
-        }
-        if (!coord_ok(c[0]) || !coord_ok(c[1]) || (c[0] == p[0] && c[1] == p[1])) {
+        if (!rmk_smooth_opt_candidate(m, sdf, v, tg, k, c)) {
             continue;
         }
         if (!fan_quality(m, v, c, &q1, &s1)) {

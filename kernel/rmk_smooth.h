@@ -263,4 +263,18 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
  * range or deleted). The mesh stays valid. */
 int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool *moved);
 
+/* The candidate places rmk_smooth_vertex_opt tries for v, for a caller
+ * that judges them by another rule (the driver's mean sweeps): targets
+ * writes, in the order they are tried, the mean apex of the equilateral
+ * triangles on v's opposite edges, the mean of its neighbours and the
+ * points halfway from v to each (false for a fan longer than
+ * RMK_OPS_MAX_DEGREE); candidate gives target k as it may be tried (a
+ * boundary vertex's projected onto phi = 0 with rmk_project_point, an
+ * interior one's only if strictly inside, both finite, in range and not
+ * v's own place), or false. Neither checks the fan: the caller's guard
+ * does. Read only. */
+bool rmk_smooth_opt_targets(const rmk_mesh2 *m, rmk_index v, rmk_real tg[4][2]);
+bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
+                              const rmk_real tg[4][2], unsigned k, rmk_real c[2]);
+
 #endif /* RMK_SMOOTH_H */

@@ -80,27 +80,6 @@ static bool ccw(const rmk_mesh2 *m, rmk_index a, const rmk_real *p, rmk_index c)
     return rmk_orient2d(&m->xy[2u * (size_t)a], p, &m->xy[2u * (size_t)c]) > 0;
 }
 
-/* How often the fan of boundary vertex w winds around it: its corners
- * covering +x (rmk_slots_corner_east), at most 1 in a valid mesh. bound:
- * a fan has at most nt triangles. */
-static unsigned fan_wraps(const rmk_mesh2 *m, rmk_index w)
-{
-    rmk_index e0 = m->vtri[w];
-    rmk_index e = e0;
-    const rmk_real *pw = &m->xy[2u * (size_t)w];
-    unsigned wraps = 0u;
-    size_t k;
-    for (k = 0u; k < (size_t)m->nt; k++) { /* bound: a fan has at most nt triangles */
-        wraps += rmk_slots_corner_east(pw, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
-                                       &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
-        e = rmk_edge_turn_ccw(m, e);
-        if (e == RMK_NONE || e == e0) {
-            break;
-        }
-    }
-    return wraps;
-}
-
 /* A boundary split whose new vertex p is off the chord (a, b) changes the
  * corner of a in (a, b, c) to (a, p, c) and that of b in (b, c, a) to
  * (b, c, p); with every triangle counter-clockwise a's or b's fan can
@@ -119,10 +98,10 @@ static bool split_windings_ok(const rmk_mesh2 *m, rmk_index a, rmk_index b, rmk_
     unsigned after_a = rmk_slots_corner_east(pa, p, pc);
     unsigned before_b = rmk_slots_corner_east(pb, pc, pa);
     unsigned after_b = rmk_slots_corner_east(pb, pc, p);
-    if (after_a > before_a && fan_wraps(m, a) + after_a - before_a > 1u) {
+    if (after_a > before_a && rmk_slots_fan_wraps(m, a) + after_a - before_a > 1u) {
         return false;
     }
-    return !(after_b > before_b && fan_wraps(m, b) + after_b - before_b > 1u);
+    return !(after_b > before_b && rmk_slots_fan_wraps(m, b) + after_b - before_b > 1u);
 }
 
 int rmk_mesh2_split(rmk_mesh2 *m, rmk_index e, const rmk_sdf *sdf, rmk_index *new_vertex,
