@@ -392,8 +392,9 @@ static size_t valence_insert(rmk_remesh *r)
 }
 
 /* min q and sum of q over the triangles of v's fan (at most
- * RMK_OPS_MAX_DEGREE; a longer fan counts as q = 0). */
-static void fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsum)
+ * RMK_OPS_MAX_DEGREE; a longer fan counts as q = 0 and returns false:
+ * its min and sum are of its first RMK_OPS_MAX_DEGREE triangles only). */
+static bool fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsum)
 {
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
@@ -406,10 +407,11 @@ static void fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsu
         *qsum += q;
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
-            return;
+            return true;
         }
     }
     *qmin = R0;
+    return false;
 }
 
 /* The polish's dirty marks (one byte per vertex slot, taken from the
@@ -590,7 +592,7 @@ static bool polish_vertex(rmk_remesh *r, rmk_index v)
         rmk_real qmin = RMK_R(1.0);
         rmk_real qsum = R0;
         rmk_real qn;
-        fan_q(m, v, &qmin, &qsum);
+        (void)fan_q(m, v, &qmin, &qsum); /* a valence-3 fan: always whole */
         qn = rmk_tri_quality(&m->xy[2u * (size_t)rmk_edge_dest(m, fan[0])],
                              &m->xy[2u * (size_t)rmk_edge_dest(m, fan[1])],
                              &m->xy[2u * (size_t)rmk_edge_dest(m, fan[2])]);
@@ -613,15 +615,21 @@ static bool polish_vertex(rmk_remesh *r, rmk_index v)
 
 /* The quality of the fans of the four vertices of a flip's quad. A
  * triangle with several of them counts once per fan: the weights do not
- * change with the flip or the moves, so the sums before and after compare. */
-static void quad_q(const rmk_mesh2 *m, const rmk_index q4[4], rmk_real *qmin, rmk_real *qsum)
+ * change with the flip or the moves, so the sums before and after compare.
+ * False when a fan is longer than RMK_OPS_MAX_DEGREE (its min and sum are
+ * then not its own: no decision may rest on them). */
+static bool quad_q(const rmk_mesh2 *m, const rmk_index q4[4], rmk_real *qmin, rmk_real *qsum)
 {
     unsigned k;
+    bool whole = true;
     *qmin = RMK_R(1.0);
     *qsum = R0;
     for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
-        fan_q(m, q4[k], qmin, qsum);
+        if (!fan_q(m, q4[k], qmin, qsum)) {
+            whole = false;
+        }
     }
+    return whole;
 }
 
 /* Polish: flip the interior edge e = (a -> b) of (a, b, c) | (b, a, d) to
@@ -647,7 +655,9 @@ static bool flip_relax(rmk_remesh *r, rmk_index e)
         return false;
     }
     quad_of(m, e, q4); /* c, d, a, b */
-    quad_q(m, q4, &min0, &sum0);
+    if (!quad_q(m, q4, &min0, &sum0)) {
+        return false; /* a fan above the cap: its quality cannot be judged */
+    }
     for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
         save[2u * (size_t)k] = m->xy[2u * (size_t)q4[k]];
         save[2u * (size_t)k + 1u] = m->xy[2u * (size_t)q4[k] + 1u];
@@ -659,8 +669,7 @@ static bool flip_relax(rmk_remesh *r, rmk_index e)
         bool moved = false;
         (void)rmk_smooth_vertex_opt(m, r->prm.sdf, q4[k % 4u], &moved);
     }
-    quad_q(m, q4, &min1, &sum1);
-    if (min1 > min0 || (!(min1 < min0) && sum1 > sum0)) {
+    if (quad_q(m, q4, &min1, &sum1) && (min1 > min0 || (!(min1 < min0) && sum1 > sum0))) {
         for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
             mark_star(r, q4[k], DIRTY_ALL);
         }
@@ -724,7 +733,7 @@ static bool polish_vertex4(rmk_remesh *r, rmk_index v)
     if (n != 4u || e != f[0]) {
         return false;
     }
-    fan_q(m, v, &qmin, &qsum);
+    (void)fan_q(m, v, &qmin, &qsum); /* a valence-4 fan: always whole */
     for (k = 0u; k < 4u; k++) { /* bound: 4 neighbours */
         const rmk_real *w = &m->xy[2u * (size_t)nb[k]];
         const rmk_real *b = &m->xy[2u * (size_t)nb[(k + 1u) % 4u]];
