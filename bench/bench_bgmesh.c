@@ -25,6 +25,7 @@
 #include <math.h>
 #include <time.h>
 #include "rmk.h"
+#include "bench_grid.h"
 #include "rmk_bgmesh.h"
 
 static double now(void)
@@ -32,45 +33,6 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static unsigned lcg(unsigned *s)
-{
-    *s = *s * 1103515245u + 12345u;
-    return (*s >> 8) & 0xffffffu;
-}
-
-static double unit(unsigned *s) { return (double)lcg(s) / 16777216.0; }
-
-/* A jittered (n+1)^2 grid of the unit square, alternating diagonals. */
-static void grid(unsigned n, rmk_real *xy, rmk_index *tri)
-{
-    unsigned i, j;
-    size_t t = 0;
-    unsigned s = 12345u;
-    for (j = 0; j <= n; j++)
-        for (i = 0; i <= n; i++) {
-            size_t v = (size_t)j * (n + 1) + i;
-            double x = i, y = j;
-            if (i > 0 && i < n && j > 0 && j < n) {
-                x += (unit(&s) * 2.0 - 1.0) * 0.25;
-                y += (unit(&s) * 2.0 - 1.0) * 0.25;
-            }
-            xy[2 * v] = (rmk_real)(x / n);
-            xy[2 * v + 1] = (rmk_real)(y / n);
-        }
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            rmk_index a = (rmk_index)(j * (n + 1) + i), b = (rmk_index)(a + 1);
-            rmk_index c = (rmk_index)(a + n + 1), d = (rmk_index)(c + 1);
-            if (((i + j) & 1u) == 0) {
-                tri[3 * t] = a; tri[3 * t + 1] = b; tri[3 * t + 2] = d; t++;
-                tri[3 * t] = a; tri[3 * t + 1] = d; tri[3 * t + 2] = c; t++;
-            } else {
-                tri[3 * t] = a; tri[3 * t + 1] = b; tri[3 * t + 2] = c; t++;
-                tri[3 * t] = b; tri[3 * t + 1] = d; tri[3 * t + 2] = c; t++;
-            }
-        }
 }
 
 /* 0.002 in a disc, 0.2 outside, a ramp of width 0.02 between. */
@@ -139,10 +101,10 @@ int main(void)
     unsigned s = 777u;
     if (!inside || !mixed || !sweep) return 1;
     for (k = 0; k < NQ; k++) {
-        inside[2 * k] = (rmk_real)unit(&s);
-        inside[2 * k + 1] = (rmk_real)unit(&s);
-        mixed[2 * k] = (rmk_real)(-0.05 + 1.1 * unit(&s));
-        mixed[2 * k + 1] = (rmk_real)(-0.05 + 1.1 * unit(&s));
+        inside[2 * k] = (rmk_real)bench_unit(&s);
+        inside[2 * k + 1] = (rmk_real)bench_unit(&s);
+        mixed[2 * k] = (rmk_real)(-0.05 + 1.1 * bench_unit(&s));
+        mixed[2 * k + 1] = (rmk_real)(-0.05 + 1.1 * bench_unit(&s));
     }
     for (k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
         unsigned n = sizes[k];
@@ -159,7 +121,7 @@ int main(void)
         rmk_bsdf bsdf;
         int g;
         if (!xy || !tri || !buf) return 1;
-        grid(n, xy, tri);
+        bench_grid(n, xy, tri);
         if (rmk_arena_init(&arena, buf, bytes) != RMK_OK) return 1;
         if (rmk_mesh2_init(&mesh, &arena, nv, nt) != RMK_OK) return 1;
         if (rmk_mesh2_import(&mesh, &arena, xy, nv, tri, nt, NULL) != RMK_OK) return 1;

@@ -32,6 +32,7 @@
 #include <stdint.h>
 #include <time.h>
 #include "rmk.h"
+#include "bench_grid.h"
 #include "rmk_gradlimit.h"
 
 /* Process CPU time: the machine may be shared, and every contender is
@@ -41,39 +42,6 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* A jittered (n+1)^2 grid of the unit square, alternating diagonals. */
-static void grid(unsigned n, rmk_real *xy, rmk_index *tri)
-{
-    unsigned i, j;
-    size_t t = 0;
-    unsigned s = 12345u;
-    for (j = 0; j <= n; j++)
-        for (i = 0; i <= n; i++) {
-            size_t v = (size_t)j * (n + 1) + i;
-            double x = i, y = j;
-            if (i > 0 && i < n && j > 0 && j < n) {
-                s = s * 1103515245u + 12345u;
-                x += ((double)((s >> 8) & 0xffffff) / 16777216.0 * 2.0 - 1.0) * 0.25;
-                s = s * 1103515245u + 12345u;
-                y += ((double)((s >> 8) & 0xffffff) / 16777216.0 * 2.0 - 1.0) * 0.25;
-            }
-            xy[2 * v] = (rmk_real)(x / n);
-            xy[2 * v + 1] = (rmk_real)(y / n);
-        }
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            rmk_index a = (rmk_index)(j * (n + 1) + i), b = (rmk_index)(a + 1);
-            rmk_index c = (rmk_index)(a + n + 1), d = (rmk_index)(c + 1);
-            if (((i + j) & 1u) == 0) {
-                tri[3 * t] = a; tri[3 * t + 1] = b; tri[3 * t + 2] = d; t++;
-                tri[3 * t] = a; tri[3 * t + 1] = d; tri[3 * t + 2] = c; t++;
-            } else {
-                tri[3 * t] = a; tri[3 * t + 1] = b; tri[3 * t + 2] = c; t++;
-                tri[3 * t] = b; tri[3 * t + 1] = d; tri[3 * t + 2] = c; t++;
-            }
-        }
 }
 
 /* The steep case of the tests: 0.002 in a disk, 0.2 outside, a ramp of
@@ -331,7 +299,7 @@ int main(void)
         bytes += RMK_GRADLIMIT_SCRATCH_BYTES(nv);
         buf = aligned_alloc(64, (bytes + 63) / 64 * 64);
         if (!xy || !tri || !h0 || !h || !hs || !hd || !flag || !ed || !buf) return 1;
-        grid(n, xy, tri);
+        bench_grid(n, xy, tri);
         if (rmk_arena_init(&arena, buf, bytes) != RMK_OK) return 1;
         if (rmk_mesh2_init(&mesh, &arena, nv, nt) != RMK_OK) return 1;
         if (rmk_mesh2_import(&mesh, &arena, xy, nv, tri, nt, NULL) != RMK_OK) return 1;

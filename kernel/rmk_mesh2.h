@@ -176,6 +176,13 @@ const char *rmk_mesh2_fault_str(rmk_mesh2_fault fault);
 rmk_real rmk_tri_quality(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2);
 /* Twice the signed area, > 0 for counter-clockwise. */
 rmk_real rmk_tri_area2(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2);
+/* rmk_tri_quality of the live triangle slot t, at its corners' places. */
+static inline rmk_real rmk_mesh2_triangle_quality(const rmk_mesh2 *m, rmk_index t)
+{
+    const rmk_index *c = &m->tri[3u * (size_t)t];
+    return rmk_tri_quality(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                           &m->xy[2u * (size_t)c[2]]);
+}
 
 #define RMK_QUALITY_BINS 10
 typedef struct rmk_mesh2_stats {

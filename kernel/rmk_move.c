@@ -701,9 +701,7 @@ static int sweep_flip(move_call *c, rmk_index t)
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
     rmk_index *corner = &mesh->tri[3u * (size_t)t];
-    rmk_real q = rmk_tri_quality(&mesh->xy[2u * (size_t)corner[0]],
-                                 &mesh->xy[2u * (size_t)corner[1]],
-                                 &mesh->xy[2u * (size_t)corner[2]]);
+    rmk_real q = rmk_mesh2_triangle_quality(mesh, t);
     unsigned i;
     if (q >= m->prm.flip_q) {
         return RMK_OK;
@@ -727,9 +725,7 @@ static int sweep_flip(move_call *c, rmk_index t)
             c->flips++;
             c->r.flips++;
             /* t now holds one of the two new triangles */
-            q = rmk_tri_quality(&mesh->xy[2u * (size_t)corner[0]],
-                                &mesh->xy[2u * (size_t)corner[1]],
-                                &mesh->xy[2u * (size_t)corner[2]]);
+            q = rmk_mesh2_triangle_quality(mesh, t);
             break;
         }
     }
@@ -1049,16 +1045,15 @@ static void run_quality(move_call *c, int *how)
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
     while (m->cursor < (size_t)mesh->nt) { /* bound: nt triangle slots from the cursor */
-        const rmk_index *t = &mesh->tri[3u * m->cursor];
+        rmk_index t = (rmk_index)m->cursor;
         if (!may_start(c)) {
             *how = RUN_CUT;
             return;
         }
         c->used++;
         m->cursor++;
-        if (t[0] != RMK_NONE) {
-            rmk_real q = rmk_tri_quality(&mesh->xy[2u * (size_t)t[0]], &mesh->xy[2u * (size_t)t[1]],
-                                         &mesh->xy[2u * (size_t)t[2]]);
+        if (rmk_mesh2_triangle_live(mesh, t)) {
+            rmk_real q = rmk_mesh2_triangle_quality(mesh, t);
             if (q < m->min_q) {
                 m->min_q = q;
             }

@@ -400,9 +400,7 @@ static bool fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsu
     rmk_index e = e0;
     unsigned k;
     for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        const rmk_index *c = &m->tri[3u * (size_t)rmk_edge_tri(e)];
-        rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
-                                     &m->xy[2u * (size_t)c[2]]);
+        rmk_real q = rmk_mesh2_triangle_quality(m, rmk_edge_tri(e));
         *qmin = rmk_min(*qmin, q);
         *qsum += q;
         e = rmk_edge_turn_ccw(m, e);
@@ -1602,10 +1600,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->flip_cursor++;
                 used++;
                 if (m->tri[3u * t] != RMK_NONE) {
-                    const rmk_index *c = &m->tri[3u * t];
-                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
-                                                 &m->xy[2u * (size_t)c[1]],
-                                                 &m->xy[2u * (size_t)c[2]]);
+                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
                     if (r->nq == 0u || q < r->floor_q) {
                         r->floor_q = q;
                     }
@@ -1636,9 +1631,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 used++;
                 if (m->tri[3u * t] != RMK_NONE) {
                     const rmk_index *c = &m->tri[3u * t];
-                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
-                                                 &m->xy[2u * (size_t)c[1]],
-                                                 &m->xy[2u * (size_t)c[2]]);
+                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
                     unsigned k;
                     bool bad = q < r->floor_q + RMK_REMESH_WORST_BAND;
                     for (k = 0u; bad && k < 3u; k++) { /* bound: 3 corners */
@@ -1682,10 +1675,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->flip_cursor++;
                 used++;
                 if (m->tri[3u * t] != RMK_NONE) {
-                    const rmk_index *c = &m->tri[3u * t];
-                    rmk_real q = rmk_tri_quality(&m->xy[2u * (size_t)c[0]],
-                                                 &m->xy[2u * (size_t)c[1]],
-                                                 &m->xy[2u * (size_t)c[2]]);
+                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
                     if (r->nq == 0u || q < r->report.min_q) {
                         r->report.min_q = q;
                     }
