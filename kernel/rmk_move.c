@@ -205,6 +205,9 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
     /* phi for the interior moves only next to the boundary (rmk_smooth.h) */
     sp->inside = RMK_SMOOTH_INSIDE_NEAR;
     sp->grad = p->grad;
+    /* the boundary is followed as fast as the corners (max_step h per
+     * iteration), so a mesh that lags behind the geometry stays one piece */
+    sp->max_boundary_step = p->max_step;
     sp->size = p->size;
     sp->sdf = p->sdf;
 }

@@ -21,6 +21,7 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
     prm->project_diff = RMK_SMOOTH_DIFF_CENTRAL;
     prm->inside = RMK_SMOOTH_INSIDE_ALL;
     prm->grad = NULL;
+    prm->max_boundary_step = R0;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->sdf = NULL;
@@ -35,6 +36,7 @@ static bool params_ok(const rmk_smooth_params *p)
            (p->project_diff == RMK_SMOOTH_DIFF_CENTRAL ||
             p->project_diff == RMK_SMOOTH_DIFF_FORWARD) &&
            (p->inside == RMK_SMOOTH_INSIDE_ALL || p->inside == RMK_SMOOTH_INSIDE_NEAR) &&
+           rmk_isfinite(p->max_boundary_step) && p->max_boundary_step >= R0 &&
            (p->sdf == NULL || p->sdf->phi != NULL);
 }
 
@@ -45,6 +47,8 @@ static void report_clear(rmk_smooth_report *r)
     r->moved = 0u;
     r->shortened = 0u;
     r->held = 0u;
+    r->rescued = 0u;
+    r->boundary_limited = 0u;
     r->projected = 0u;
     r->project_failed = 0u;
     r->triangles = 0u;
@@ -66,6 +70,8 @@ static void report_copy(rmk_smooth_report *dst, const rmk_smooth_report *src)
     dst->moved = src->moved;
     dst->shortened = src->shortened;
     dst->held = src->held;
+    dst->rescued = src->rescued;
+    dst->boundary_limited = src->boundary_limited;
     dst->projected = src->projected;
     dst->project_failed = src->project_failed;
     dst->triangles = src->triangles;
@@ -166,6 +172,7 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.project_diff = prm->project_diff;
     s->prm.inside = prm->inside;
     s->prm.grad = prm->grad;
+    s->prm.max_boundary_step = prm->max_boundary_step;
     s->prm.size.fn = prm->size.fn;
     s->prm.size.ctx = prm->size.ctx;
     s->prm.sdf = prm->sdf;
@@ -320,6 +327,61 @@ static bool project_candidate(rmk_smooth *s, rmk_real hv, rmk_real q[2])
     return true;
 }
 
+/* An interior vertex at p (size hv) whose candidate is not inside: if p
+ * itself is not inside either (phi(p) >= 0: the domain moved over it),
+ * *limit = phi(p), (*dx, *dy) = the move to RMK_SMOOTH_RESCUE_DEPTH hv
+ * inside the boundary along -grad phi (one Newton step to phi = -depth hv:
+ * prm.grad once, or phi at two more points for forward differences) and
+ * true. false (nothing written) when p is inside, or on a non-finite value
+ * or a zero gradient. */
+static bool rescue_candidate(const rmk_smooth *s, const rmk_real p[2], rmk_real hv,
+                             rmk_real *limit, rmk_real *dx, rmk_real *dy)
+{
+    const rmk_sdf *sdf = s->prm.sdf;
+    rmk_real x[2];
+    rmk_real g[2];
+    rmk_real d;
+    rmk_real g2;
+    rmk_real t;
+    x[0] = p[0];
+    x[1] = p[1];
+    if (s->prm.grad != NULL) {
+        d = s->prm.grad(x, g, sdf->ctx);
+    } else {
+        rmk_real delta = rmk_sqrt(RMK_REAL_EPSILON) * hv;
+        rmk_real y[2];
+        rmk_real fx;
+        rmk_real fy;
+        d = sdf->phi(x, sdf->ctx);
+        if (!(d >= R0) || !rmk_isfinite(d)) {
+            return false;
+        }
+        y[0] = x[0] + delta;
+        y[1] = x[1];
+        fx = sdf->phi(y, sdf->ctx);
+        g[0] = (fx - d) / (y[0] - x[0]);
+        y[0] = x[0];
+        y[1] = x[1] + delta;
+        fy = sdf->phi(y, sdf->ctx);
+        g[1] = (fy - d) / (y[1] - x[1]);
+    }
+    if (!(d >= R0) || !rmk_isfinite(d)) {
+        return false; /* inside: the candidate's own halvings decide */
+    }
+    g2 = g[0] * g[0] + g[1] * g[1];
+    if (!(g2 > R0) || !rmk_isfinite(g2)) {
+        return false;
+    }
+    t = (d + RMK_SMOOTH_RESCUE_DEPTH * hv) / g2;
+    if (!rmk_isfinite(t) || !rmk_isfinite(t * g[0]) || !rmk_isfinite(t * g[1])) {
+        return false;
+    }
+    *limit = d;
+    *dx = -t * g[0];
+    *dy = -t * g[1];
+    return true;
+}
+
 /* The moves of the vertex slots [from, to) (phase PH_MOVE); *next is the
  * first slot not done. The parameters and the report's counters live in
  * locals for the sweep. */
@@ -331,12 +393,14 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     void *ctx = s->prm.size.ctx;
     rmk_real dt = s->prm.dt;
     unsigned halvings = s->prm.halvings;
+    rmk_real max_step = s->prm.max_boundary_step;
     bool near_only = s->prm.inside == RMK_SMOOTH_INSIDE_NEAR;
     const rmk_real *drift = s->drift;
     rmk_smooth_report *r = &s->report;
     size_t moved = r->moved;
     size_t shortened = r->shortened;
     size_t held = r->held;
+    size_t rescued = r->rescued;
     rmk_real max_move = r->max_move;
     rmk_real max_moved = r->max_moved;
     size_t u = from;
@@ -352,6 +416,8 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real dx;
         rmk_real dy;
         rmk_real hv;
+        rmk_real limit;
+        bool rescue;
         unsigned k;
         if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
             continue;
@@ -383,21 +449,52 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         }
         dx = q[0] - p[0];
         dy = q[1] - p[1];
+        if (boundary && max_step > R0) {
+            /* a boundary far from its vertices (the geometry moved faster
+             * than the cycles came) is followed at most max_step h per
+             * iteration, as the corners are: the mesh lags but stays one
+             * piece, and catches up when the motion slows */
+            rmk_real len = rmk_sqrt(dx * dx + dy * dy);
+            rmk_real most = max_step * hv;
+            if (len > most) {
+                rmk_real f = most / len;
+                dx *= f;
+                dy *= f;
+                r->boundary_limited++;
+            }
+        }
         if (dx == R0 && dy == R0) {
             continue;
         }
-        for (k = 0u; k <= halvings; k++) { /* bound: halvings + 1 tries */
+        rescue = false;
+        limit = R0;
+        k = 0u;
+        /* bound: halvings + 1 tries, twice at most: k restarts from 0 only
+         * when rescue turns true, which it does once */
+        while (k <= halvings) {
             rmk_real c[2];
             c[0] = p[0] + dx;
             c[1] = p[1] + dy;
             unsigned nf = 0u;
+            bool ok;
             /* the guard first: it gives the neighbours' flags, so with
              * RMK_SMOOTH_INSIDE_NEAR a vertex away from the boundary needs
              * no phi call (both tests are pure: the order changes nothing
              * else) */
-            if (coord_ok(c[0]) && coord_ok(c[1]) && rmk_slots_move_ok_flags(m, (rmk_index)v, c, &nf) &&
-                (boundary || sdf == NULL || (near_only && (nf & RMK_VF_BOUNDARY) == 0u) ||
-                 sdf->phi(c, sdf->ctx) < R0)) { /* false for NaN */
+            ok = coord_ok(c[0]) && coord_ok(c[1]) && rmk_slots_move_ok_flags(m, (rmk_index)v, c, &nf);
+            if (ok && !boundary && sdf != NULL && !(near_only && (nf & RMK_VF_BOUNDARY) == 0u)) {
+                ok = sdf->phi(c, sdf->ctx) < limit; /* false for NaN */
+                if (!ok && !rescue && rescue_candidate(s, p, hv, &limit, &dx, &dy)) {
+                    /* the vertex itself is outside (the domain moved over
+                     * it): it may go to the inward candidate, and to any
+                     * fraction of it that lowers phi */
+                    rescue = true;
+                    rescued++;
+                    k = 0u;
+                    continue;
+                }
+            }
+            if (ok) {
                 rmk_real len = rmk_sqrt(dx * dx + dy * dy) / hv;
                 p[0] = c[0];
                 p[1] = c[1];
@@ -415,6 +512,7 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
             }
             dx *= RMK_R(0.5);
             dy *= RMK_R(0.5);
+            k++;
         }
         if (k > halvings) {
             held++;
@@ -423,6 +521,7 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     r->moved = moved;
     r->shortened = shortened;
     r->held = held;
+    r->rescued = rescued;
     r->max_move = max_move;
     r->max_moved = max_moved;
     *next = u;

@@ -65,6 +65,16 @@
  *      vertex pushed onto the boundary would sit on a boundary edge and
  *      make a flat triangle (measured: q = 0.000 in the square tests).
  *      Keeping it inside leaves the springs to push it back.
+ *      An interior vertex that is already outside (the domain moved over
+ *      it between a mover's periods) has no inside candidate within a
+ *      spring step; it is sent RMK_SMOOTH_RESCUE_DEPTH h(v) inside along
+ *      -grad phi (prm.grad, or forward differences: 2 more phi calls), and
+ *      that move, or a halved fraction of it, is taken when the guard
+ *      passes and phi there is below phi at the vertex (report.rescued).
+ *      With max_boundary_step > 0 a boundary vertex's move (projection
+ *      included) is shortened to at most max_boundary_step h(v)
+ *      (report.boundary_limited): a mover sets it to its corner step, so a
+ *      mesh that lags behind a fast geometry follows it as one piece.
  *   5. min and mean q over the live triangles of the result.
  * Everything runs in a fixed order; the same rmk_real gives the same bits
  * on every target.
@@ -119,6 +129,9 @@
 #define RMK_SMOOTH_DT RMK_R(0.2)
 #define RMK_SMOOTH_HALVINGS 4u
 #define RMK_SMOOTH_MAX_HALVINGS 16u
+/* An interior vertex found outside the domain is sent this many h(v)
+ * inside the boundary (step 4). */
+#define RMK_SMOOTH_RESCUE_DEPTH RMK_R(0.5)
 #define RMK_SMOOTH_PROJECT_STEPS 3u
 /* Gradients of the boundary projection (rmk_smooth_params.project_diff). */
 #define RMK_SMOOTH_DIFF_CENTRAL 0u /* rmk_project_point: <= 1 + 5 project_steps phi calls */
@@ -145,6 +158,9 @@ typedef struct rmk_smooth_params {
     const rmk_sdf *sdf;      /* the domain, or NULL: no projection at all */
     rmk_sdf_grad_fn grad;    /* phi with its gradient for the same domain (sdf->ctx),
                                 or NULL (default): difference quotients */
+    rmk_real max_boundary_step; /* a boundary vertex moves at most this many h(v)
+                                per iteration (its projected candidate is
+                                shortened to that); 0 (default): no limit */
 } rmk_smooth_params;
 
 typedef struct rmk_smooth_report {
@@ -153,6 +169,9 @@ typedef struct rmk_smooth_report {
     size_t moved;            /* vertices that moved (full or shortened move) */
     size_t shortened;        /* moved by a halved step */
     size_t held;             /* wanted to move but every fraction would invert */
+    size_t rescued;          /* interior vertices found outside the domain and
+                                sent inwards (step 4) */
+    size_t boundary_limited; /* boundary moves shortened to max_boundary_step */
     size_t projected;        /* boundary candidates projected onto phi = 0 */
     size_t project_failed;   /* projections that failed (the vertex stayed) */
     size_t triangles;        /* live triangles in the quality sweep */

@@ -680,6 +680,104 @@ static void test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero(r
     RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
 }
 
+/* The domain moved over part of the mesh: the square [0, n - 1.5]^2 over
+ * the grid [0, n]^2. An interior vertex deep outside (phi > 0.5) has no
+ * inside candidate within a spring step; it must still move inwards
+ * (phi lower), no inside vertex may leave, and the mesh stays valid. */
+static void test_interior_vertices_outside_the_domain_move_inwards(rmk_test *t)
+{
+    unsigned n = 8u;
+    rmk_real side = (rmk_real)n - RMK_R(1.5);
+    rmk_real phi0[FX_MAX_V];
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth_report rep;
+    size_t deep = 0u;
+    size_t inwards = 0u;
+    size_t left = 0u;
+    size_t v;
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.1), RMK_OK)) {
+        return;
+    }
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        phi0[v] = ts_square(&ts_mesh.xy[2u * v], &side);
+    }
+    rmk_smooth_defaults(&prm);
+    prm.sdf = &sdf;
+    if (!RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep), RMK_OK)) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        rmk_real d = ts_square(&ts_mesh.xy[2u * v], &side);
+        if ((ts_mesh.vflag[v] & RMK_VF_BOUNDARY) != 0u) {
+            continue;
+        }
+        if (phi0[v] > RMK_R(0.5)) {
+            deep++;
+            if (d < phi0[v]) {
+                inwards++;
+            }
+        }
+        if (phi0[v] < R0_TS && !(d < R0_TS)) {
+            left++;
+        }
+    }
+    RMK_CHECK(t, deep > 0u);
+    RMK_CHECK(t, inwards > 0u);
+    RMK_CHECK(t, rep.rescued >= inwards);
+    RMK_CHECK_INT(t, left, 0u);
+}
+
+/* The domain's right and top sides moved in by 1 (sizes 0.5 .. 2): with
+ * max_boundary_step 0.25 no boundary vertex moves more than 0.25 h(v) in
+ * an iteration; without it some do (so the limit is what holds them). */
+static void test_boundary_moves_are_limited_to_max_boundary_step(rmk_test *t)
+{
+    unsigned n = 8u;
+    rmk_real side = (rmk_real)n - RMK_R(1.0);
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth_report rep;
+    unsigned k;
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    for (k = 0u; k < 2u; k++) {
+        rmk_real worst = R0_TS;
+        size_t v;
+        if (!RMK_CHECK_INT(t, ts_setup(n, 22u, 0.1), RMK_OK)) {
+            return;
+        }
+        ts_save();
+        rmk_smooth_defaults(&prm);
+        prm.sdf = &sdf;
+        prm.max_boundary_step = k == 0u ? RMK_R(0.25) : R0_TS;
+        if (!RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+            rmk_real dx = ts_mesh.xy[2u * v] - ts_xy0[2u * v];
+            rmk_real dy = ts_mesh.xy[2u * v + 1u] - ts_xy0[2u * v + 1u];
+            rmk_real r = rmk_sqrt(dx * dx + dy * dy) / ts_mesh.h[v];
+            if ((ts_mesh.vflag[v] & RMK_VF_BOUNDARY) != 0u && r > worst) {
+                worst = r;
+            }
+        }
+        if (k == 0u) {
+            RMK_CHECK(t, worst <= RMK_R(0.25) * (RMK_R(1.0) + RMK_R(1e-5)));
+            RMK_CHECK(t, rep.boundary_limited > 0u);
+        } else {
+            RMK_CHECK(t, worst > RMK_R(0.25));
+            RMK_CHECK_INT(t, rep.boundary_limited, 0u);
+        }
+    }
+    prm.max_boundary_step = -RMK_R(1.0);
+    RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, &rep), RMK_E_ARG);
+}
+
 static void test_budget_slices_give_the_same_bits_as_one_call(rmk_test *t)
 {
     unsigned n = 6u;
@@ -893,6 +991,8 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_inside_test_near_the_boundary_only_gives_the_same_mesh);
     RMK_TEST_RUN(t, test_drift_moves_interior_vertices_on_top_of_the_springs);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
+    RMK_TEST_RUN(t, test_interior_vertices_outside_the_domain_move_inwards);
+    RMK_TEST_RUN(t, test_boundary_moves_are_limited_to_max_boundary_step);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_changes_nothing);
