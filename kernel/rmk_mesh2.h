@@ -174,6 +174,10 @@ const char *rmk_mesh2_fault_str(rmk_mesh2_fault fault);
  * 1 for an equilateral triangle, 0 for a degenerate one. Computed from the
  * edge lengths, so it is >= 0 whatever the orientation; see signed area. */
 rmk_real rmk_tri_quality(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2);
+/* The same q from the side lengths a, b, c (a opposite p0: |p2 - p1|, b =
+ * |p0 - p2|, c = |p1 - p0|, each the correctly rounded root of dx^2 + dy^2
+ * as rmk_tri_quality takes them: the same bits). */
+rmk_real rmk_tri_quality_sides(rmk_real a, rmk_real b, rmk_real c);
 /* Twice the signed area, > 0 for counter-clockwise. */
 rmk_real rmk_tri_area2(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2);
 /* rmk_tri_quality of the live triangle slot t, at its corners' places. */

@@ -61,13 +61,6 @@ static int size_at(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index 
     return size_status(*h);
 }
 
-static rmk_real dist2(const rmk_mesh2 *mesh, rmk_index a, rmk_index b)
-{
-    rmk_real dx = mesh->xy[2u * (size_t)a] - mesh->xy[2u * (size_t)b];
-    rmk_real dy = mesh->xy[2u * (size_t)a + 1u] - mesh->xy[2u * (size_t)b + 1u];
-    return dx * dx + dy * dy;
-}
-
 /* Saturating arithmetic for the work bound. */
 static size_t sat_add(size_t a, size_t b)
 {
@@ -527,8 +520,39 @@ static int legalize(move_call *c, rmk_index v)
     return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
 }
 
+/* Would u's fan, with u at w's place, keep its quality? The triangles of
+ * u's fan without w (those with w go) get w for u; true when their lowest
+ * q is at least RMK_MOVE_COLLAPSE_Q, or at least the lowest q of u's fan
+ * now (a collapse may not make the worst triangle there worse: measured,
+ * `rmk move rotating_ellipse` in float had one collapse leave q 0.25). */
+static bool collapse_keeps_quality(const rmk_mesh2 *m, rmk_index u, rmk_index w)
+{
+    const rmk_real *pu = &m->xy[2u * (size_t)u];
+    const rmk_real *pw = &m->xy[2u * (size_t)w];
+    rmk_index f = m->vtri[u];
+    rmk_real before = R1;
+    rmk_real after = R1;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE steps, fan of u */
+        rmk_index a = rmk_edge_dest(m, f);
+        rmk_index b = m->tri[rmk_edge_prev(f)];
+        const rmk_real *pa = &m->xy[2u * (size_t)a];
+        const rmk_real *pb = &m->xy[2u * (size_t)b];
+        before = rmk_min(before, rmk_tri_quality(pu, pa, pb));
+        if (a != w && b != w) {
+            after = rmk_min(after, rmk_tri_quality(pw, pa, pb));
+        }
+        f = m->adj[rmk_edge_prev(f)];
+        if (f == RMK_NONE || f == m->vtri[u]) {
+            break;
+        }
+    }
+    return after >= RMK_MOVE_COLLAPSE_Q || after >= before;
+}
+
 /* Collapses the short edge of e if one of its ends may go (u into w)
- * without making a long edge. *done says whether it did. */
+ * without making a long edge or a poor triangle. *done says whether it
+ * did. */
 static int try_collapse(move_call *c, rmk_index e, bool *done)
 {
     rmk_mesh2 *mesh = c->m->mesh;
@@ -551,7 +575,7 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         if (st != RMK_OK) {
             return st;
         }
-        if (too_long) {
+        if (too_long || !collapse_keeps_quality(mesh, u, w)) {
             continue;
         }
         st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
@@ -637,9 +661,10 @@ static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real
     return f * f > RMK_MOVE_CHORD * RMK_MOVE_CHORD * l2; /* false for NaN */
 }
 
-/* Density control on the edges of triangle t: at most one operation.
- * *changed says whether t changed (then its other edges wait). */
-static int sweep_density(move_call *c, rmk_index t, bool *changed)
+/* Density control on the edges of triangle t, whose edge i (corner i to
+ * corner i + 1) has length^2 l2[i]: at most one operation. *changed says
+ * whether t changed (then its other edges wait). */
+static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool *changed)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
@@ -649,9 +674,9 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
         rmk_index e = (rmk_index)(3u * (size_t)t + i);
         rmk_index tw = mesh->adj[e];
         rmk_index a = mesh->tri[e];
-        rmk_index b = rmk_edge_dest(mesh, e);
+        rmk_index b = mesh->tri[3u * (size_t)t + (i == 2u ? 0u : i + 1u)];
         rmk_real h;
-        rmk_real l2;
+        rmk_real l2 = l2s[i];
         rmk_real s;
         int st;
         if (tw != RMK_NONE && tw < e) {
@@ -669,7 +694,6 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
             c->r.index = (size_t)e;
             return st;
         }
-        l2 = dist2(mesh, a, b);
         s = m->prm.alpha * h;
         if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
             if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
@@ -697,14 +721,15 @@ static int sweep_density(move_call *c, rmk_index t, bool *changed)
     return RMK_OK;
 }
 
-/* A poor triangle t: a Delaunay flip of one of its edges (at most one),
- * and if t is still there and poor, its corners to better places. */
-static int sweep_flip(move_call *c, rmk_index t)
+/* A poor triangle t (quality q): a Delaunay flip of one of its edges (at
+ * most one), and if t is still there and poor, its corners to better
+ * places. Sets m->sweep_changed when it changes the mesh. q0: t's q. */
+static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
     rmk_index *corner = &mesh->tri[3u * (size_t)t];
-    rmk_real q = rmk_mesh2_triangle_quality(mesh, t);
+    rmk_real q = q0;
     unsigned i;
     if (q >= m->prm.flip_q) {
         return RMK_OK;
@@ -727,6 +752,7 @@ static int sweep_flip(move_call *c, rmk_index t)
             c->used += RMK_MOVE_OP_UNITS;
             c->flips++;
             c->r.flips++;
+            m->sweep_changed = true;
             /* t now holds one of the two new triangles */
             q = rmk_mesh2_triangle_quality(mesh, t);
             break;
@@ -751,17 +777,42 @@ static int sweep_flip(move_call *c, rmk_index t)
         }
         if (moved) {
             c->r.polished++;
+            m->sweep_changed = true;
         }
     }
     return RMK_OK;
 }
 
+/* l2[i] = the length^2 of edge i (corner i to corner i + 1) of triangle
+ * slot t, with the differences and sums rmk_tri_quality and dist2 form
+ * (the same bits). */
+static void sweep_lengths(const rmk_mesh2 *mesh, rmk_index t, rmk_real l2[3])
+{
+    const rmk_index *c = &mesh->tri[3u * (size_t)t];
+    const rmk_real *p0 = &mesh->xy[2u * (size_t)c[0]];
+    const rmk_real *p1 = &mesh->xy[2u * (size_t)c[1]];
+    const rmk_real *p2 = &mesh->xy[2u * (size_t)c[2]];
+    rmk_real dx = p1[0] - p0[0];
+    rmk_real dy = p1[1] - p0[1];
+    l2[0] = dx * dx + dy * dy;
+    dx = p2[0] - p1[0];
+    dy = p2[1] - p1[1];
+    l2[1] = dx * dx + dy * dy;
+    dx = p0[0] - p2[0];
+    dy = p0[1] - p2[1];
+    l2[2] = dx * dx + dy * dy;
+}
+
 /* The rolling sweep: the nt slots there were at its start, from the
- * rolling cursor on (m->cursor counts the slots visited). */
+ * rolling cursor on (m->cursor counts the slots visited). It also sums
+ * the quality of each triangle it leaves unchanged: when the sweep saw
+ * every slot and changed nothing (m->sweep_changed false), those sums are
+ * the quality stage's, and the cycle skips that stage. */
 static int run_sweep(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
+    rmk_real l2[3];
     /* bound: sweep_n slots (nt at the start of the sweep) */
     while (m->cursor < m->sweep_n) {
         rmk_index t;
@@ -781,14 +832,25 @@ static int run_sweep(move_call *c, int *how)
         if (!rmk_mesh2_triangle_live(mesh, t)) {
             continue;
         }
+        sweep_lengths(mesh, t, l2);
         if (c->ops < m->prm.max_ops) {
-            st = sweep_density(c, t, &changed);
+            st = sweep_density(c, t, l2, &changed);
             if (st != RMK_OK) {
                 return st;
             }
+            if (changed) {
+                m->sweep_changed = true;
+            }
         }
         if (!changed && rmk_mesh2_triangle_live(mesh, t)) {
-            st = sweep_flip(c, t);
+            /* rmk_tri_quality's sides, from the lengths at hand */
+            rmk_real q = rmk_tri_quality_sides(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+            if (q < m->min_q) {
+                m->min_q = q;
+            }
+            m->sum_q += q;
+            m->nq++;
+            st = sweep_flip(c, t, q);
             if (st != RMK_OK) {
                 return st;
             }
@@ -1041,8 +1103,18 @@ static void run_carry(move_call *c, int *how)
     *how = RUN_DONE;
 }
 
+/* The report's min q and mean q from the sums m->min_q, sum_q, nq. */
+static void quality_done(move_call *c)
+{
+    const rmk_mover *m = c->m;
+    c->r.min_q = m->nq > 0u ? m->min_q : R0;
+    c->r.mean_q = m->nq > 0u ? m->sum_q / (rmk_real)m->nq : R0;
+    c->r.q_measured = true;
+}
+
 /* min q and mean q of the mesh at the end of the cycle (nothing moves
- * after this stage); one unit per triangle slot. */
+ * after this stage); one unit per triangle slot. Skipped when the sweep
+ * measured them (run_sweep). */
 static void run_quality(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -1064,9 +1136,7 @@ static void run_quality(move_call *c, int *how)
             m->nq++;
         }
     }
-    c->r.min_q = m->nq > 0u ? m->min_q : R0;
-    c->r.mean_q = m->nq > 0u ? m->sum_q / (rmk_real)m->nq : R0;
-    c->r.q_measured = true;
+    quality_done(c);
     *how = RUN_DONE;
 }
 
@@ -1151,6 +1221,10 @@ static int run_cycle(move_call *c, int *how)
                 if (m->prm.sweep_slots != 0u && m->prm.sweep_slots < m->sweep_n) {
                     m->sweep_n = m->prm.sweep_slots;
                 }
+                m->sweep_changed = false;
+                m->min_q = R1;
+                m->sum_q = R0;
+                m->nq = 0u;
             } else {
                 m->stage = ST_CORNERS;
                 m->lagging = 0u;
@@ -1161,11 +1235,16 @@ static int run_cycle(move_call *c, int *how)
             if (st != RMK_OK || *how == RUN_CUT) {
                 return st;
             }
-            m->stage = ST_QUALITY;
             m->cursor = 0u;
-            m->min_q = R1;
-            m->sum_q = R0;
-            m->nq = 0u;
+            if (!m->sweep_changed && m->sweep_n == (size_t)m->mesh->nt) {
+                quality_done(c); /* the sweep measured every triangle as it is */
+                m->stage = ST_MOTION;
+            } else {
+                m->stage = ST_QUALITY;
+                m->min_q = R1;
+                m->sum_q = R0;
+                m->nq = 0u;
+            }
             break;
         case ST_QUALITY:
             run_quality(c, how);

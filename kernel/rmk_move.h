@@ -123,6 +123,9 @@
  * this many edge lengths from phi = 0 is split too (a chord that cuts a
  * bend of the boundary the size field does not resolve). */
 #define RMK_MOVE_CHORD RMK_R(0.06)
+/* The sweep's collapse is refused when it leaves a triangle below this
+ * q that is also below the worst of the removed vertex's fan now. */
+#define RMK_MOVE_COLLAPSE_Q RMK_R(0.5)
 /* Units between two reads of the cycle counter (deadline). */
 #define RMK_MOVE_CHUNK 64u
 /* Largest max_substeps and spring_iters. */
@@ -205,8 +208,9 @@ typedef struct rmk_mover {
     size_t lagging;            /* corners not at their place in this sub-step */
     bool caught_up;            /* of the last completed sub-step */
     rmk_real max_boundary;     /* of the last completed spring iteration */
-    rmk_real min_q, sum_q;     /* the quality stage so far */
+    rmk_real min_q, sum_q;     /* the sweep's or the quality stage's sums so far */
     size_t nq;
+    bool sweep_changed;        /* the current sweep changed the mesh */
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
     size_t periods;

@@ -19,9 +19,11 @@ static rmk_real dist(const rmk_real *a, const rmk_real *b)
 
 rmk_real rmk_tri_quality(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2)
 {
-    rmk_real a = dist(p1, p2);
-    rmk_real b = dist(p2, p0);
-    rmk_real c = dist(p0, p1);
+    return rmk_tri_quality_sides(dist(p1, p2), dist(p2, p0), dist(p0, p1));
+}
+
+rmk_real rmk_tri_quality_sides(rmk_real a, rmk_real b, rmk_real c)
+{
     rmk_real den = a * b * c;
     rmk_real q;
     if (!(den > RMK_R(0.0))) {

@@ -536,6 +536,48 @@ static void test_demos_run_the_same_on_every_target(rmk_test *t)
     tm_run_demo(t, RMK_DEMO_MOVE_PISTON, "move_demo_piston");
 }
 
+/* The full-size rotating ellipse (scale 1, ~500 vertices, the 1000-step
+ * run of `rmk move`), its first 400 periods: min q never below 0.3. In
+ * float a sweep collapse left q 0.25 at period 334 until the collapse got
+ * its quality test (rmk_move.c collapse_keeps_quality). Host full runs
+ * only (--quick and the targets skip it: 400 periods of 500 vertices). */
+static void test_full_size_ellipse_keeps_min_q_above_0_3(rmk_test *t)
+{
+    rmk_arena arena;
+    size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_ROTATING_ELLIPSE, RMK_R(1.0));
+    size_t k;
+    size_t low = 0u;
+    size_t measured = 0u;
+    if (t->quick) {
+        return;
+    }
+    RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
+    if (bytes == 0u || bytes > FX_ARENA_BYTES) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_ROTATING_ELLIPSE, RMK_R(1.0),
+                                         1000u, NULL, &arena),
+                  RMK_OK);
+    for (k = 0u; k < 400u; k++) {
+        rmk_mover_report r;
+        int st = rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r);
+        if (st != RMK_OK) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        if (r.q_measured) {
+            measured++;
+            if (r.min_q < RMK_R(0.3)) {
+                low++;
+            }
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)measured, 400);
+    RMK_CHECK_INT(t, (int64_t)low, 0);
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
 /* ------------------------------------------------ the caps of the mover */
 
 /* The corner at the origin wants to go (0.5, 0.5) = 2 h into the mesh,
@@ -1068,6 +1110,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
     RMK_TEST_RUN(t, test_small_budget_cuts_calls_and_keeps_the_mesh_valid);
     RMK_TEST_RUN(t, test_fast_motion_takes_substeps_and_recovers);
+    RMK_TEST_RUN(t, test_full_size_ellipse_keeps_min_q_above_0_3);
     RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
