@@ -168,6 +168,17 @@ typedef struct rmk_mesh2_check_report {
  * Reads only; time O(nv + nt) (each fan walk is bounded by the vertex's
  * triangle count, the fan walks together visit each half-edge once). */
 int rmk_mesh2_check(const rmk_mesh2 *mesh, rmk_mesh2_check_report *report);
+
+/* Does the boundary cross itself? rmk_mesh2_check's invariants are local
+ * (every triangle counter-clockwise, every fan winds once); a mesh can
+ * pass them and still lie over itself where two parts of its boundary
+ * cross (a mover far behind its geometry: docs/move.md). *pairs = the
+ * number of pairs of boundary edges without a common vertex that meet (a
+ * crossing or a touch, exact orientation tests). Reads only; time
+ * O(nb^2) for nb boundary edges (each pair once, a box test first), no
+ * memory. Returns RMK_OK or RMK_E_ARG (NULL, or counts above the
+ * capacities). */
+int rmk_mesh2_boundary_crossings(const rmk_mesh2 *mesh, size_t *pairs);
 const char *rmk_mesh2_fault_str(rmk_mesh2_fault fault);
 
 /* Triangle quality q = 2 r_in / r_out = (b+c-a)(c+a-b)(a+b-c) / (abc):

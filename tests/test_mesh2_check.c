@@ -199,8 +199,35 @@ static void test_check_finds_a_fan_winding_twice(rmk_test *t)
     expect_fault(t, RMK_MF_WINDING, 0u);
 }
 
+/* The 5 x 4 grid has no boundary crossing. Its corner 0 moved to (3, -1):
+ * its boundary edge to vertex 6 at (0, 1) crosses the boundary edge from
+ * (1, 0) to (2, 0) at x = 1.5, and nothing else (its other edge ends at
+ * (1, 0), a common vertex): one pair. Moved to (1.5, 0), on that edge:
+ * the edge to (0, 1) touches it, one pair again. Back home: none. */
+static void test_boundary_crossings_are_found(rmk_test *t)
+{
+    size_t pairs = 99u;
+    if (!fresh(t)) return;
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&mesh, &pairs), RMK_OK);
+    RMK_CHECK_INT(t, pairs, 0u);
+    mesh.xy[0] = RMK_R(3.0);
+    mesh.xy[1] = RMK_R(-1.0);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&mesh, &pairs), RMK_OK);
+    RMK_CHECK_INT(t, pairs, 1u);
+    mesh.xy[0] = RMK_R(1.5);
+    mesh.xy[1] = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&mesh, &pairs), RMK_OK);
+    RMK_CHECK_INT(t, pairs, 1u);
+    mesh.xy[0] = RMK_R(0.0);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&mesh, &pairs), RMK_OK);
+    RMK_CHECK_INT(t, pairs, 0u);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(NULL, &pairs), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&mesh, NULL), RMK_E_ARG);
+}
+
 void suite_mesh2_check(rmk_test *t)
 {
+    RMK_TEST_RUN(t, test_boundary_crossings_are_found);
     RMK_TEST_RUN(t, test_check_finds_a_fan_winding_twice);
     RMK_TEST_RUN(t, test_check_accepts_a_valid_mesh);
     RMK_TEST_RUN(t, test_check_finds_counts_above_capacity);

@@ -502,6 +502,7 @@ static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
     size_t k;
     size_t bad = 0u;
     size_t over = 0u;
+    size_t pairs = 0u;
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
     if (bytes == 0u || bytes > FX_ARENA_BYTES) {
         return;
@@ -515,7 +516,8 @@ static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
             RMK_CHECK_INT(t, st, RMK_OK);
             return;
         }
-        if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
+        if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK ||
+            rmk_mesh2_boundary_crossings(&tm_demo.mesh, &pairs) != RMK_OK || pairs != 0u) {
             bad++;
         }
         if (r.work > rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
@@ -1007,18 +1009,24 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
     RMK_CHECK(t, h[0] == h[1]);
 }
 
-/* The piston at scale 2 for 1000 periods of 100 units each (the cycle
- * spread over many calls, the mesh lagging far behind the geometry): every
- * period ends with a valid mesh. Found this way: a boundary split whose
- * projected midpoint folded the fan of an end of the split edge, every
- * triangle counter-clockwise (rmk_mesh2_split now counts the windings). */
-static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
+/* The piston at scale 2 (~130 vertices, a cycle ~1,200 units) for 1000
+ * periods of `budget` units each: the periods with a mesh rmk_mesh2_check
+ * refuses, cut by the budget, with boundary crossings, and the last min q. */
+typedef struct tm_budget_run {
+    size_t bad, cut, crossed;
+    rmk_real final_q;
+} tm_budget_run;
+
+static void tm_piston_budget_run(rmk_test *t, size_t budget, tm_budget_run *out)
 {
     rmk_arena arena;
     size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_PISTON, RMK_R(2.0));
     size_t k;
-    size_t bad = 0u;
-    size_t cut = 0u;
+    size_t pairs = 0u;
+    out->bad = 0u;
+    out->cut = 0u;
+    out->crossed = 0u;
+    out->final_q = RMK_R(0.0);
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
     if (bytes == 0u || bytes > FX_ARENA_BYTES) {
         return;
@@ -1029,21 +1037,51 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
                   RMK_OK);
     for (k = 0u; k < 1000u; k++) {
         rmk_mover_report r;
-        int st = rmk_demo_move_step(&tm_demo, 100u, &r);
+        int st = rmk_demo_move_step(&tm_demo, budget, &r);
         if (st != RMK_OK && st != RMK_E_BUDGET) {
             RMK_CHECK_INT(t, st, RMK_OK);
             return;
         }
         if (st == RMK_E_BUDGET) {
-            cut++;
+            out->cut++;
         }
         if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
-            bad++;
+            out->bad++;
+        }
+        if (rmk_mesh2_boundary_crossings(&tm_demo.mesh, &pairs) != RMK_OK || pairs != 0u) {
+            out->crossed++;
+        }
+        if (r.q_measured) {
+            out->final_q = r.min_q;
         }
     }
-    RMK_CHECK_INT(t, (int64_t)bad, 0);
-    RMK_CHECK(t, cut > 500u); /* the budget did cut most calls */
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+/* 100 units per period (a twelfth of a cycle, the mesh far behind the
+ * geometry): every period ends with a mesh rmk_mesh2_check accepts.
+ * Found this way: a boundary split whose projected midpoint folded the
+ * fan of an end of the split edge, every triangle counter-clockwise
+ * (rmk_mesh2_split now counts the windings). The mesh does lie over
+ * itself in about half of these periods (boundary crossings, which
+ * rmk_mesh2_check does not look for: docs/move.md); at 400 units (a third
+ * of a cycle) it never does, and it recovers after the motion stops. */
+static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
+{
+    tm_budget_run run;
+    tm_piston_budget_run(t, 100u, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK(t, run.cut > 500u); /* the budget did cut most calls */
+    if (!t->quick) {
+        rmk_test_write("    piston at 100 units per period: periods with boundary crossings ");
+        rmk_test_putu(run.crossed);
+        rmk_test_write("\n");
+    }
+    tm_piston_budget_run(t, 400u, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
+    RMK_CHECK(t, run.cut > 200u);
+    RMK_CHECK(t, run.final_q > RMK_R(0.6));
 }
 
 /* Fault injection over the work budget (issue 7): from the same start
