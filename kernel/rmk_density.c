@@ -261,6 +261,37 @@ static void count_why(rmk_density_report *r, rmk_op_why why)
     }
 }
 
+/* mark_bits on v and its neighbours (at most RMK_OPS_MAX_DEGREE + 1), when
+ * the caller asked for marks. */
+static void mark_star(const rmk_density *d, rmk_index v)
+{
+    const rmk_mesh2 *m = d->mesh;
+    uint8_t *mk = d->opt.mark;
+    rmk_index e0;
+    rmk_index e;
+    unsigned k;
+    if (mk == NULL || v == RMK_NONE || !rmk_mesh2_vertex_live(m, v)) {
+        return;
+    }
+    e0 = m->vtri[v];
+    e = e0;
+    mk[v] = (uint8_t)(mk[v] | d->opt.mark_bits);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index n = rmk_edge_turn_ccw(m, e);
+        rmk_index w = rmk_edge_dest(m, e);
+        mk[w] = (uint8_t)(mk[w] | d->opt.mark_bits);
+        if (n == RMK_NONE) {
+            w = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
+            mk[w] = (uint8_t)(mk[w] | d->opt.mark_bits);
+            return;
+        }
+        if (n == e0) {
+            return;
+        }
+        e = n;
+    }
+}
+
 static int visit_split(rmk_density *d, rmk_index a, rmk_index b)
 {
     rmk_mesh2 *m = d->mesh;
@@ -284,6 +315,7 @@ static int visit_split(rmk_density *d, rmk_index a, rmk_index b)
         if (d->opt.size.fn != NULL) {
             m->h[v] = h;
         }
+        mark_star(d, v);
         d->report.splits++;
         return RMK_OK;
     }
@@ -322,6 +354,7 @@ static int visit_collapse(rmk_density *d, rmk_index a, rmk_index b)
         rmk_index w = side == 0u ? b : a;
         rmk_collapse_dir dir = (m->tri[e] == u) ? RMK_COLLAPSE_ORG : RMK_COLLAPSE_DEST;
         rmk_op_why why = RMK_WHY_NONE;
+        rmk_index kept = RMK_NONE;
         bool too_long;
         int st = rmk_mesh2_collapse_check(m, e, dir, NULL, &why);
         if (st == RMK_OK) {
@@ -335,8 +368,9 @@ static int visit_collapse(rmk_density *d, rmk_index a, rmk_index b)
                 d->report.collapse_long++;
                 continue;
             }
-            st = rmk_mesh2_collapse(m, e, dir, NULL, &why);
+            st = rmk_mesh2_collapse(m, e, dir, &kept, &why);
             if (st == RMK_OK) {
+                mark_star(d, kept);
                 d->report.collapses++;
                 return RMK_OK;
             }
@@ -368,6 +402,8 @@ int rmk_density_defaults(rmk_density_options *opt)
     opt->sdf = NULL;
     opt->max_candidates = 0u;
     opt->max_visits = 0u;
+    opt->mark = NULL;
+    opt->mark_bits = 0u;
     return RMK_OK;
 }
 
@@ -470,6 +506,8 @@ int rmk_density_begin(rmk_density *d, rmk_mesh2 *mesh, rmk_arena *arena,
     d->opt.sdf = opt->sdf;
     d->opt.max_candidates = opt->max_candidates;
     d->opt.max_visits = opt->max_visits;
+    d->opt.mark = opt->mark;
+    d->opt.mark_bits = opt->mark_bits;
     d->cap = cap;
     d->count = 0u;
     d->cursor = 0u;

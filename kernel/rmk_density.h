@@ -93,6 +93,11 @@ typedef struct rmk_density_options {
                                 Candidates beyond it (lowest priority first) are
                                 left for the next pass and counted in `dropped`. */
     size_t max_visits;       /* rmk_density_pass only: the work budget; 0 = none */
+    uint8_t *mark;           /* NULL (default), or [max_vertices] bytes: after each
+                                split the new vertex and after each collapse the kept
+                                one get mark_bits ORed in, with their neighbours (the
+                                driver's active set: the fans that changed) */
+    unsigned mark_bits;
 } rmk_density_options;
 
 /* What a pass did (rmk_density_step: since rmk_density_begin). */

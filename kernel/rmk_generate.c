@@ -160,7 +160,16 @@ static bool lattice_for(const rmk_generate_params *gp, rmk_real s, size_t max_la
     return true;
 }
 
-/* Step 3: which lattice triangles are inside. Returns the count. */
+/* Step 3: which lattice triangles are inside. Returns the count.
+ * The centroid first: every point of a lattice triangle is within
+ * s / sqrt(3) of it, so when phi(centroid) < -RMK_GENERATE_DEEP s the
+ * corners and edge points are inside for any phi whose slope is below
+ * RMK_GENERATE_DEEP sqrt(3) (3.5; a distance has 1) and are not
+ * evaluated: most of a large domain's triangles cost one phi call instead
+ * of 13 (docs/remesh.md, "Round 5"). */
+#ifndef RMK_GENERATE_DEEP
+#define RMK_GENERATE_DEEP RMK_R(2.0)
+#endif
 static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t *keep,
                        size_t *kept, size_t *centred)
 {
@@ -169,17 +178,30 @@ static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t 
     size_t nc = 0u;
     rmk_real geps = RMK_R(1e-3) * L->s;
     rmk_real vlim = RMK_GENERATE_VLIM * L->s;
+    rmk_real deep = -RMK_GENERATE_DEEP * L->s;
     for (t = 0u; t < lat_nt(L); t++) { /* bound: every lattice triangle once */
         size_t c[3];
         rmk_real p[3][2];
         rmk_real g[2];
+        rmk_real dc;
         unsigned k;
         bool in = true;
         lat_corners(L, t, c);
         for (k = 0u; k < 3u; k++) { /* bound: 3 corners */
-            rmk_real d;
             lat_point(L, c[k] / L->nx, c[k] % L->nx, p[k]);
-            d = gp->sdf->phi(p[k], gp->sdf->ctx);
+        }
+        g[0] = (p[0][0] + p[1][0] + p[2][0]) / RMK_R(3.0);
+        g[1] = (p[0][1] + p[1][1] + p[2][1]) / RMK_R(3.0);
+        dc = gp->sdf->phi(g, gp->sdf->ctx);
+        if (!rmk_isfinite(dc)) {
+            return RMK_E_NONFINITE;
+        }
+        if (dc < R0) {
+            nc++; /* the area estimate of the domain */
+        }
+        in = dc < -geps;
+        for (k = 0u; k < 3u && in && !(dc < deep); k++) { /* bound: 3 corners */
+            rmk_real d = gp->sdf->phi(p[k], gp->sdf->ctx);
             if (!rmk_isfinite(d)) {
                 return RMK_E_NONFINITE;
             }
@@ -187,7 +209,7 @@ static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t 
                 in = false;
             }
         }
-        for (k = 0u; k < 9u && in; k++) { /* bound: 9, 3 points on each edge */
+        for (k = 0u; k < 9u && in && !(dc < deep); k++) { /* bound: 9, 3 points on each edge */
             rmk_real w = RMK_R(0.25) * (rmk_real)(k % 3u + 1u);
             const rmk_real *a = p[k / 3u];
             const rmk_real *b = p[(k / 3u + 1u) % 3u];
@@ -201,19 +223,6 @@ static int keep_inside(const rmk_generate_params *gp, const lattice *L, uint8_t 
             if (!(d < vlim)) {
                 in = false;
             }
-        }
-        {
-            rmk_real d;
-            g[0] = (p[0][0] + p[1][0] + p[2][0]) / RMK_R(3.0);
-            g[1] = (p[0][1] + p[1][1] + p[2][1]) / RMK_R(3.0);
-            d = gp->sdf->phi(g, gp->sdf->ctx);
-            if (!rmk_isfinite(d)) {
-                return RMK_E_NONFINITE;
-            }
-            if (d < R0) {
-                nc++; /* the area estimate of the domain */
-            }
-            in = in && d < -geps;
         }
         keep[t] = in ? 1u : 0u;
         if (in) {

@@ -35,6 +35,13 @@
 #define RMK_REMESH_MEAN_SKIP RMK_R(0.99)
 #endif
 
+/* The polish moves (ST_POPT) leave a vertex whose fan's min q is at
+ * least this alone (rmk_smooth_vertex_opt_below), and their first round
+ * tries only the corners of triangles below it. */
+#ifndef RMK_REMESH_OPT_BAND
+#define RMK_REMESH_OPT_BAND RMK_R(0.99)
+#endif
+
 enum {
     ST_ITER = 0,    /* start an iteration: density pass or not */
     ST_DENSITY = 1, /* a density pass is running */
@@ -48,8 +55,58 @@ enum {
     ST_PQ = 9,      /* polish: the final quality sweep */
     ST_PFLOOR = 10, /* mean sweeps: the min q they keep (a sweep over the triangles) */
     ST_PMEAN = 11,  /* mean sweeps: fan-sum moves above that floor */
-    ST_PWORST = 12  /* compass search at the fans near the floor */
+    ST_PWORST = 12, /* compass search at the fans near the floor */
+    ST_PINIT = 13   /* polish: the first marks (a sweep over the triangles) */
 };
+
+/* ------------------------------------------------------- the active set
+ *
+ * One byte per vertex slot (r->act, taken at init): the RMK_SMOOTH_ACT_*
+ * bits of the spring iterations (rmk_smooth_set_active) and ACT_FLIP, a
+ * vertex whose spokes and link edges the flip sweep tests again (part of
+ * a flip in this sweep). A topology change marks the fans it touched:
+ * NEXT (their springs change) and MOVED (their edges are tested). */
+#define ACT_FLIP 8u
+#define ACT_TOPO (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED)
+
+static bool act_on(const rmk_remesh *r)
+{
+    return r->act != NULL && r->prm.active_tol > R0;
+}
+
+static void act_mark(rmk_remesh *r, rmk_index v, unsigned bits)
+{
+    if (r->act != NULL && v != RMK_NONE) {
+        r->act[v] = (uint8_t)(r->act[v] | bits);
+    }
+}
+
+/* v and its neighbours (at most RMK_OPS_MAX_DEGREE + 1). */
+static void act_star(rmk_remesh *r, rmk_index v, unsigned bits)
+{
+    const rmk_mesh2 *m = r->mesh;
+    rmk_index e0;
+    rmk_index e;
+    unsigned k;
+    if (r->act == NULL || v == RMK_NONE || !rmk_mesh2_vertex_live(m, v)) {
+        return;
+    }
+    e0 = m->vtri[v];
+    e = e0;
+    act_mark(r, v, bits);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index next = rmk_edge_turn_ccw(m, e);
+        act_mark(r, rmk_edge_dest(m, e), bits);
+        if (next == RMK_NONE) {
+            act_mark(r, m->tri[rmk_edge_prev(e)], bits); /* a boundary fan's last neighbour */
+            return;
+        }
+        if (next == e0) {
+            return;
+        }
+        e = next;
+    }
+}
 
 /* Boundary repair: an interior vertex c that the springs press against a
  * boundary edge (a, b) (triangle quality below RMK_REMESH_REPAIR_Q) takes
@@ -86,6 +143,9 @@ static void repair_ear(rmk_remesh *r, rmk_index e)
     if (done) {
         r->report.collapses++;
         r->report.repairs++;
+        act_star(r, a, ACT_TOPO); /* those still live */
+        act_star(r, b, ACT_TOPO);
+        act_star(r, c, ACT_TOPO);
     }
 }
 
@@ -119,11 +179,13 @@ static int repair_edge(rmk_remesh *r, rmk_index e)
     if (st == RMK_OK) {
         r->report.collapses++;
         r->report.repairs++;
+        act_star(r, mid, ACT_TOPO);
         return RMK_OK;
     }
     if (rmk_mesh2_collapse(m, e, RMK_COLLAPSE_DEST, NULL, NULL) == RMK_OK) {
         r->report.splits--;
     }
+    act_star(r, a, ACT_TOPO); /* undone or not: a's fan may have changed */
     return RMK_OK;
 }
 
@@ -267,6 +329,7 @@ static void boundary_fix(rmk_remesh *r)
             rmk_mesh2_collapse(m, out, RMK_COLLAPSE_ORG, &kept, NULL) == RMK_OK) {
             bool moved = false;
             (void)rmk_smooth_vertex_opt(m, r->prm.sdf, kept, &moved);
+            act_star(r, kept, ACT_TOPO);
             r->report.collapses++;
             r->report.repairs++;
             acc -= RMK_R(1.0);
@@ -385,6 +448,7 @@ static size_t valence_insert(rmk_remesh *r)
             r->report.splits++;
             r->report.inserted++;
             r->report.flips += legalize_around(m, mid);
+            act_star(r, mid, ACT_TOPO);
             n++;
         }
     }
@@ -538,7 +602,36 @@ static void dirty_take_buffer(rmk_remesh *r)
         return; /* polish without marks: full sweeps */
     }
     for (v = 0u; v < n; v++) { /* bound: max_vertices slots */
-        r->dirty[v] = (uint8_t)DIRTY_ALL;
+        r->dirty[v] = (uint8_t)(DIRTY_TOPO | DIRTY_MEAN); /* the rest: ST_PINIT */
+    }
+}
+
+/* The first marks of the polish (ST_PINIT, one triangle slot): the
+ * corners of a triangle with q < 1 - flip_margin / 2 get DIRTY_FLIP_B
+ * (an edge whose two triangles are both above cannot pass the quality
+ * flip rule, after > before + margin with after <= 1, so leaving it out
+ * of the first flip pass changes nothing), those of one with q <
+ * RMK_REMESH_OPT_BAND DIRTY_OPT (a vertex whose fan is that good is left
+ * to its neighbours' moves; docs/remesh.md, "Round 5"). */
+static void dirty_first(rmk_remesh *r, size_t t)
+{
+    const rmk_mesh2 *m = r->mesh;
+    const rmk_index *c = &m->tri[3u * t];
+    rmk_real q;
+    unsigned bits = 0u;
+    unsigned k;
+    if (c[0] == RMK_NONE) {
+        return;
+    }
+    q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
+    if (q < RMK_R(1.0) - RMK_R(0.5) * r->prm.flip_margin) {
+        bits |= DIRTY_FLIP_B;
+    }
+    if (q < RMK_REMESH_OPT_BAND) {
+        bits |= DIRTY_OPT;
+    }
+    for (k = 0u; k < 3u && bits != 0u; k++) { /* bound: 3 corners */
+        mark(r, c[k], bits);
     }
 }
 
@@ -792,9 +885,11 @@ static bool polish_vertex4(rmk_remesh *r, rmk_index v)
  * (docs/remesh.md, "Round 4"). */
 
 /* min q and sum of q over v's fan with v at p (the fan as it is; the
- * guard rmk_slots_move_ok has said the fan stays counter-clockwise). */
-static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real *qmin,
-                     rmk_real *qsum)
+ * guard rmk_slots_move_ok has said the fan stays counter-clockwise). The
+ * walk stops at the first triangle below floor (*qmin is then that q, *qsum
+ * partial): every caller refuses a min below its floor. */
+static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real floor,
+                     rmk_real *qmin, rmk_real *qsum)
 {
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
@@ -806,6 +901,9 @@ static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_r
                                      &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
         *qmin = rmk_min(*qmin, q);
         *qsum += q;
+        if (q < floor) {
+            return;
+        }
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
             return;
@@ -842,7 +940,7 @@ static bool mean_move(rmk_remesh *r, rmk_index v, rmk_real floor)
     if (boundary && (sdf == NULL || sdf->phi == NULL)) {
         return false;
     }
-    fan_q_at(m, v, p, &min0, &sum0);
+    fan_q_at(m, v, p, RMK_R(-1.0), &min0, &sum0);
     if (!(min0 < RMK_REMESH_MEAN_SKIP) || !rmk_smooth_opt_targets(m, v, tg)) {
         return false; /* a fan this good has too little to gain */
     }
@@ -853,7 +951,7 @@ static bool mean_move(rmk_remesh *r, rmk_index v, rmk_real floor)
         if (!rmk_smooth_opt_candidate(m, sdf, v, tg, k, c)) {
             continue;
         }
-        fan_q_at(m, v, c, &min1, &sum1);
+        fan_q_at(m, v, c, floor, &min1, &sum1);
         if (!(min1 >= floor) || !(sum1 > sum0) || !rmk_slots_move_ok(m, v, c)) {
             continue;
         }
@@ -1003,7 +1101,7 @@ static size_t worst_search(rmk_remesh *r, rmk_index v, rmk_real floor, bool *mov
     if (boundary && (sdf == NULL || sdf->phi == NULL)) {
         return 0u;
     }
-    fan_q_at(m, v, p, &q0, &s0);
+    fan_q_at(m, v, p, RMK_R(-1.0), &q0, &s0);
     if (!(q0 < floor + RMK_REMESH_WORST_BAND) || !(q0 > R0)) {
         return evals;
     }
@@ -1080,7 +1178,7 @@ static size_t worst_search(rmk_remesh *r, rmk_index v, rmk_real floor, bool *mov
                     continue;
                 }
                 evals++;
-                fan_q_at(m, v, c, &q1, &s1);
+                fan_q_at(m, v, c, q0, &q1, &s1);
                 if (q1 > q0 && worst_ok(r, v, c, boundary)) {
                     p[0] = c[0];
                     p[1] = c[1];
@@ -1119,6 +1217,81 @@ static bool polish_boundary(rmk_remesh *r, rmk_index v)
     return e1 != RMK_NONE && flip_relax(r, rmk_edge_next(e1));
 }
 
+/* The four vertices of flipped edge e's quad: NEXT and ACT_FLIP. */
+static void mark_act_quad(rmk_remesh *r, rmk_index e)
+{
+    rmk_index q4[4];
+    unsigned k;
+    quad_of(r->mesh, e, q4);
+    for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+        act_mark(r, q4[k], RMK_SMOOTH_ACT_NEXT | ACT_FLIP);
+    }
+}
+
+/* The flip test of one interior edge in an iteration's flip sweep: the
+ * Delaunay pre-test, then rmk_mesh2_flip_if; a flip marks its quad's
+ * vertices (their springs change; ACT_FLIP: their edges are tested again). */
+static int flip_test(rmk_remesh *r, rmk_index e, bool *flipped)
+{
+    rmk_mesh2 *m = r->mesh;
+    rmk_index q4[4];
+    unsigned k;
+    int st;
+    *flipped = false;
+    if (m->adj[e] == RMK_NONE ||
+        (r->prm.flip_rule == RMK_FLIP_DELAUNAY && delaunay_kept(m, e))) {
+        return RMK_OK;
+    }
+    quad_of(m, e, q4);
+    st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin, flipped, NULL);
+    if (*flipped) {
+        r->flips_in_pass++;
+        r->report.flips++;
+        for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
+            act_mark(r, q4[k], RMK_SMOOTH_ACT_NEXT | ACT_FLIP);
+        }
+    }
+    return st;
+}
+
+/* The flip sweep at vertex v (active set): its spokes and the link edges
+ * opposite it, i.e. every edge whose quad has v; the walk starts again
+ * after a flip (v's fan changed), at most RMK_OPS_MAX_DEGREE times; a walk
+ * is at most RMK_OPS_MAX_DEGREE triangles with two tests each. When the
+ * last walk flipped nothing, v's ACT_FLIP mark (from its own flips) goes. */
+static int flip_vertex(rmk_remesh *r, rmk_index v)
+{
+    rmk_mesh2 *m = r->mesh;
+    unsigned walk;
+    int st = RMK_OK;
+    r->act[v] = (uint8_t)(r->act[v] & ~(RMK_SMOOTH_ACT_MOVED | ACT_FLIP));
+    /* bound: RMK_OPS_MAX_DEGREE walks */
+    for (walk = 0u; walk < RMK_OPS_MAX_DEGREE && st == RMK_OK; walk++) {
+        rmk_index e0 = m->vtri[v];
+        rmk_index e = e0;
+        unsigned k;
+        bool flipped = false;
+        /* bound: RMK_OPS_MAX_DEGREE triangles */
+        for (k = 0u; k < RMK_OPS_MAX_DEGREE && !flipped && st == RMK_OK; k++) {
+            st = flip_test(r, e, &flipped); /* the spoke v -> b */
+            if (!flipped && st == RMK_OK) {
+                st = flip_test(r, rmk_edge_next(e), &flipped); /* the link edge b -> c */
+            }
+            if (!flipped) {
+                e = rmk_edge_turn_ccw(m, e);
+                if (e == RMK_NONE || e == e0) {
+                    break;
+                }
+            }
+        }
+        if (!flipped) {
+            r->act[v] = (uint8_t)(r->act[v] & ~ACT_FLIP); /* every edge at v tested since */
+            break;
+        }
+    }
+    return st;
+}
+
 int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
 {
     if (prm == NULL) {
@@ -1144,6 +1317,7 @@ int rmk_remesh_defaults(rmk_remesh_params *prm, const rmk_sdf *sdf)
     prm->polish_rounds = RMK_REMESH_POLISH_ROUNDS;
     prm->mean_sweeps = RMK_REMESH_MEAN_SWEEPS;
     prm->valence_every = RMK_REMESH_VALENCE_EVERY;
+    prm->active_tol = RMK_REMESH_ACTIVE_TOL;
     return RMK_OK;
 }
 
@@ -1165,6 +1339,7 @@ static bool params_ok(const rmk_remesh_params *p)
            (p->flip_rule == RMK_FLIP_DELAUNAY || p->flip_rule == RMK_FLIP_QUALITY) &&
            rmk_isfinite(p->flip_margin) && p->flip_margin >= R0 &&
            rmk_isfinite(p->q_min_goal) && rmk_isfinite(p->q_mean_goal) &&
+           rmk_isfinite(p->active_tol) && p->active_tol >= R0 &&
            (p->sdf == NULL || p->sdf->phi != NULL);
 }
 
@@ -1209,6 +1384,8 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->dopt.sdf = prm->sdf;
     r->dopt.max_candidates = 0u;
     r->dopt.max_visits = 0u;
+    r->dopt.mark = NULL; /* set once the active-set bytes are taken */
+    r->dopt.mark_bits = ACT_TOPO;
     if (!(rmk_isfinite(prm->alpha) && rmk_isfinite(prm->beta) && prm->beta > R0 &&
           prm->alpha >= RMK_R(2.0) * prm->beta)) {
         return RMK_E_ARG;
@@ -1247,10 +1424,31 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     sp.size.fn = prm->size.fn;
     sp.size.ctx = prm->size.ctx;
     sp.sdf = prm->sdf;
+    /* an interior vertex without a boundary neighbour moves inside the
+     * polygon of its neighbours, so inside the domain: no phi call for it
+     * (rmk_smooth.h, step 4; docs/remesh.md, "Round 5") */
+    sp.inside = RMK_SMOOTH_INSIDE_NEAR;
+    /* forward differences in the boundary projection: 1 + 3 steps phi
+     * calls instead of 1 + 5 (exact on a straight side; on the six
+     * CASES.md cases the same or better q, docs/remesh.md, "Round 5") */
+    sp.project_diff = RMK_SMOOTH_DIFF_FORWARD;
     st = rmk_smooth_begin(&r->smooth, mesh, arena, &sp);
     if (st != RMK_OK) {
         return st;
     }
+    /* after the spring buffer: rmk_smooth_end's rollback returns both */
+    r->act = (uint8_t *)rmk_arena_alloc(
+        arena, RMK_ARENA_ARRAY_BYTES((size_t)mesh->max_vertices, 1u), RMK_ARENA_ALIGN);
+    if (r->act == NULL) {
+        (void)rmk_smooth_end(&r->smooth, arena);
+        return RMK_E_NOMEM;
+    }
+    for (v = 0u; v < (size_t)mesh->max_vertices; v++) { /* bound: max_vertices slots */
+        r->act[v] = (uint8_t)ACT_TOPO; /* everything moves and is tested at first */
+    }
+    r->flip_full = true;
+    r->act_all_next = false;
+    r->dopt.mark = r->act;
     r->mesh = mesh;
     r->arena = arena;
     r->prm.sdf = prm->sdf;
@@ -1273,6 +1471,7 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.polish_rounds = prm->polish_rounds;
     r->prm.mean_sweeps = prm->mean_sweeps;
     r->prm.valence_every = prm->valence_every;
+    r->prm.active_tol = prm->active_tol;
     r->valence_next = 0u;
     r->floor_q = R0;
     r->worst_round = 0u;
@@ -1315,10 +1514,31 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
 /* Starts a spring iteration (lagged: no edge changed since the last one).
  * q is measured only when something reads it: a quality goal, the stall
  * check (every RMK_REMESH_STALL_EVERY iterations) or the last iteration. */
-static int smooth_start(rmk_remesh *r, bool lagged)
+static int smooth_start(rmk_remesh *r, bool lagged, size_t *used)
 {
     size_t next = r->report.iterations + 1u;
     int st = lagged ? rmk_smooth_restart_lagged(&r->smooth) : rmk_smooth_restart(&r->smooth);
+    if (st == RMK_OK && act_on(r)) {
+        /* every vertex while density passes come (partial springs between
+         * them cost the 93k-triangle band min q 0.828 -> 0.800 for 12 %
+         * fewer instructions, docs/remesh.md, "Round 5"), after a stop
+         * test in a partial iteration, and when more than half would move:
+         * gathering the forces at a vertex evaluates an edge from both
+         * ends, the whole sweep once. A density pass marks the fans it
+         * changed (the last one may come at density_until). */
+        bool all = r->density_on || r->act_all_next;
+        r->act_all_next = false;
+        if (!all) {
+            size_t v;
+            size_t n = 0u;
+            for (v = 0u; v < (size_t)r->mesh->nv; v++) { /* bound: nv vertex slots */
+                n += (r->act[v] & RMK_SMOOTH_ACT_NEXT) != 0u ? 1u : 0u;
+            }
+            *used += (size_t)r->mesh->nv;
+            all = n > (size_t)r->mesh->nv / 2u;
+        }
+        st = rmk_smooth_set_active(&r->smooth, r->act, r->prm.active_tol, all);
+    }
     if (st == RMK_OK && !(r->prm.q_min_goal > R0) && !(r->prm.q_mean_goal > R0) &&
         next % RMK_REMESH_STALL_EVERY != 0u && next < r->prm.max_iter) {
         st = rmk_smooth_skip_quality(&r->smooth);
@@ -1337,6 +1557,9 @@ static void stop_now(rmk_remesh *r)
     r->stage = r->prm.polish_rounds > 0u ? ST_PTOPO : ST_PQ; /* PQ: q of the result */
     if (r->prm.polish_rounds > 0u) {
         dirty_take_buffer(r);
+        if (r->dirty != NULL) {
+            r->stage = ST_PINIT;
+        }
     }
 }
 
@@ -1345,6 +1568,7 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
 {
     rmk_remesh_report *rep = &r->report;
     bool stalled = false;
+    bool settled;
     rep->iterations++;
     rep->held += sr->held;
     rep->shortened += sr->shortened;
@@ -1359,11 +1583,19 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
     }
     if (!r->density_on && rep->iterations % RMK_REMESH_STALL_EVERY == 0u &&
         rep->iterations + RMK_REMESH_STALL_EVERY >= RMK_REMESH_STALL_FROM) {
-        stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < RMK_REMESH_STALL_GAIN;
+        rmk_real gain = rmk_max(RMK_REMESH_STALL_GAIN,
+                                RMK_REMESH_STALL_REL * (RMK_R(1.0) - sr->mean_q));
+        stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < gain;
         r->stall_q = sr->mean_q;
     }
-    if (!r->density_on && (stalled || (sr->max_move < r->prm.dptol &&
-                                       sr->max_boundary < r->prm.dptol))) {
+    settled = sr->max_move < r->prm.dptol && sr->max_boundary < r->prm.dptol;
+    if (settled && r->smooth.act != NULL && !r->smooth.act_all) {
+        /* the moves of an active-set iteration are of its ON part: the
+         * next iteration moves every vertex and decides */
+        settled = false;
+        r->act_all_next = true;
+    }
+    if (!r->density_on && (stalled || settled)) {
         /* with a goal, q is measured every iteration (smooth_start) */
         bool good = rep->min_q >= r->prm.q_min_goal && rep->mean_q >= r->prm.q_mean_goal;
         r->stop_why = good ? RMK_REMESH_CONVERGED : RMK_REMESH_SETTLED;
@@ -1390,6 +1622,7 @@ static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
     if (dr->splits + dr->collapses == 0u) {
         r->density_on = false;
     }
+    r->flip_full = true; /* the pass changed fans everywhere: every edge */
     r->stage = ST_FLIP;
     r->flip_cursor = 0u;
     r->flip_pass = 0u;
@@ -1438,12 +1671,23 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 used += (size_t)m->nv;
                 (void)valence_insert(r); /* flips around each insertion: no sweep needed */
             } else if (r->moved_acc < RMK_REMESH_FLIP_TTOL) {
-                st = smooth_start(r, true); /* no edge has changed since the last one */
+                st = smooth_start(r, true, &used); /* no edge has changed since the last one */
             } else {
                 r->stage = ST_FLIP;
                 r->flip_cursor = 0u;
                 r->flip_pass = 0u;
                 r->flips_in_pass = 0u;
+                if (act_on(r) && !r->flip_full) {
+                    /* a vertex's test covers ~12 edges, a whole sweep ~3
+                     * per vertex: with more than a quarter marked, whole */
+                    size_t v;
+                    size_t n = 0u;
+                    for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertex slots */
+                        n += (r->act[v] & (RMK_SMOOTH_ACT_MOVED | ACT_FLIP)) != 0u ? 1u : 0u;
+                    }
+                    used += (size_t)m->nv;
+                    r->flip_full = n > (size_t)m->nv / 4u;
+                }
             }
             break;
         case ST_DENSITY: {
@@ -1469,7 +1713,28 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             if (r->flip_cursor == 0u) {
                 r->moved_acc = R0;
             }
-            if (r->flip_cursor < 3u * (size_t)m->nt) {
+            if (act_on(r) && !r->flip_full) {
+                /* active set: the vertex slots with a mark, their edges;
+                 * a tight loop over the slots the budget allows */
+                /* bound: nv slots */
+                while (r->flip_cursor < (size_t)m->nv && used < budget && st == RMK_OK) {
+                    rmk_index v = (rmk_index)r->flip_cursor;
+                    r->flip_cursor++;
+                    used++;
+                    if ((r->act[v] & (RMK_SMOOTH_ACT_MOVED | ACT_FLIP)) != 0u &&
+                        rmk_mesh2_vertex_live(m, v)) {
+                        st = flip_vertex(r, v);
+                    }
+                }
+                if (r->flip_cursor >= (size_t)m->nv && st == RMK_OK) {
+                    r->flip_pass++;
+                    r->flip_cursor = 0u;
+                    if (r->flips_in_pass == 0u || r->flip_pass >= r->prm.flip_passes) {
+                        r->stage = ST_REPAIR;
+                    }
+                    r->flips_in_pass = 0u;
+                }
+            } else if (r->flip_cursor < 3u * (size_t)m->nt) {
                 rmk_index e = (rmk_index)r->flip_cursor;
                 bool flipped = false;
                 r->flip_cursor++;
@@ -1482,30 +1747,54 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     if (flipped) {
                         r->flips_in_pass++;
                         r->report.flips++;
+                        if (r->act != NULL) {
+                            mark_act_quad(r, e);
+                        }
                     }
                 }
             } else {
                 r->flip_pass++;
+                r->flip_cursor = 0u;
+                if (act_on(r)) {
+                    /* every edge was tested: the moves are seen (MOVED
+                     * goes); only an edge near a flip of this pass, whose
+                     * quad it marked ACT_FLIP, can have changed, so the
+                     * next passes test only around those (vertex slots) */
+                    unsigned drop = RMK_SMOOTH_ACT_MOVED;
+                    unsigned keep;
+                    size_t v;
+                    if (r->flips_in_pass == 0u) {
+                        drop |= ACT_FLIP;
+                    }
+                    keep = ~drop;
+                    for (v = 0u; v < (size_t)m->nv; v++) { /* bound: nv vertex slots */
+                        r->act[v] = (uint8_t)(r->act[v] & keep);
+                    }
+                    used += (size_t)m->nv;
+                    r->flip_full = false;
+                }
                 if (r->flips_in_pass == 0u || r->flip_pass >= r->prm.flip_passes) {
                     r->stage = ST_REPAIR;
-                    r->flip_cursor = 0u;
-                } else {
-                    r->flip_cursor = 0u;
-                    r->flips_in_pass = 0u;
+                    r->flip_full = false;
                 }
+                r->flips_in_pass = 0u;
             }
             break;
         case ST_REPAIR:
-            if (r->flip_cursor < 3u * (size_t)m->nt) {
-                rmk_index e = (rmk_index)r->flip_cursor;
+            /* over the vertex slots: a boundary vertex's vtri is its
+             * outgoing boundary half-edge, so each boundary edge once */
+            /* bound: nv slots */
+            while (r->flip_cursor < (size_t)m->nv && used < budget && st == RMK_OK) {
+                rmk_index v = (rmk_index)r->flip_cursor;
                 r->flip_cursor++;
                 used++;
-                if (r->prm.sdf != NULL && rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) &&
-                    m->adj[e] == RMK_NONE) {
-                    st = repair_edge(r, e);
+                if ((m->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY &&
+                    r->prm.sdf != NULL && m->adj[m->vtri[v]] == RMK_NONE) {
+                    st = repair_edge(r, m->vtri[v]);
                 }
-            } else {
-                st = smooth_start(r, false);
+            }
+            if (r->flip_cursor >= (size_t)m->nv && st == RMK_OK) {
+                st = smooth_start(r, false, &used);
             }
             break;
         case ST_SMOOTH: {
@@ -1521,6 +1810,17 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             }
             break;
         }
+        case ST_PINIT:
+            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
+                dirty_first(r, r->flip_cursor);
+                r->flip_cursor++;
+                used++;
+            }
+            if (r->flip_cursor >= (size_t)m->nt) {
+                r->flip_cursor = 0u;
+                r->stage = ST_PTOPO;
+            }
+            break;
         case ST_PTOPO:
             if (r->flip_cursor < (size_t)m->nv) {
                 rmk_index v = (rmk_index)r->flip_cursor;
@@ -1540,7 +1840,9 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             }
             break;
         case ST_PFLIP:
-            if (r->flip_cursor < 3u * (size_t)m->nt) {
+            /* a tight loop over the half-edge slots the budget allows */
+            /* bound: 3 nt slots */
+            while (r->flip_cursor < 3u * (size_t)m->nt && used < budget && st == RMK_OK) {
                 rmk_index e = (rmk_index)r->flip_cursor;
                 bool flipped = false;
                 r->flip_cursor++;
@@ -1558,7 +1860,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                         mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO);
                     }
                 }
-            } else {
+            }
+            if (r->flip_cursor >= 3u * (size_t)m->nt && st == RMK_OK) {
                 r->flip_pass++;
                 r->flip_cursor = 0u;
                 if (r->flips_in_pass == 0u || r->flip_pass >= r->prm.flip_passes) {
@@ -1574,7 +1877,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->flip_cursor++;
                 used++;
                 if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_OPT)) {
-                    st = rmk_smooth_vertex_opt(m, r->prm.sdf, v, &moved);
+                    st = rmk_smooth_vertex_opt_below(m, r->prm.sdf, v, RMK_REMESH_OPT_BAND, &moved);
                     if (moved) {
                         r->report.polish_moves++;
                         mark_star(r, v, DIRTY_OPT | DIRTY_TOPO);
@@ -1595,7 +1898,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             }
             break;
         case ST_PFLOOR:
-            if (r->flip_cursor < (size_t)m->nt) {
+            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
                 size_t t = r->flip_cursor;
                 r->flip_cursor++;
                 used++;
@@ -1606,7 +1909,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     }
                     r->nq++;
                 }
-            } else {
+            }
+            if (r->flip_cursor >= (size_t)m->nt) {
                 r->flip_cursor = 0u;
                 r->nq = 0u;
                 if (r->worst_round + 1u <= (unsigned)RMK_REMESH_WORST_ROUNDS) {
@@ -1670,7 +1974,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             }
             break;
         case ST_PQ:
-            if (r->flip_cursor < (size_t)m->nt) {
+            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
                 size_t t = r->flip_cursor;
                 r->flip_cursor++;
                 used++;
@@ -1682,7 +1986,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     r->sum_q += q;
                     r->nq++;
                 }
-            } else {
+            }
+            if (r->flip_cursor >= (size_t)m->nt) {
                 if (r->nq > 0u) {
                     r->report.mean_q = r->sum_q / (rmk_real)r->nq;
                 }

@@ -11,10 +11,16 @@
  *      pass that neither splits nor collapses, or after density_until
  *      iterations, whichever comes first (DistMesh-like: first get the
  *      node count right, then let the springs settle without changes);
- *   2. flip sweeps over all edges with flip_rule (rmk_mesh2_flip_if),
- *      until a sweep flips nothing or after flip_passes sweeps;
- *   2b. boundary repair sweep over the boundary half-edges (with a
- *      domain): a triangle with q < RMK_REMESH_REPAIR_Q on a boundary edge
+ *   2. flip sweeps with flip_rule (rmk_mesh2_flip_if), until a sweep
+ *      flips nothing or after flip_passes sweeps: over all edges after a
+ *      density pass (or with active_tol 0, or when more than a quarter of
+ *      the vertices are marked), else over the vertex slots, testing the
+ *      edges around each vertex that moved by more than active_tol h since
+ *      the last sweep, a topology change touched or a flip of this sweep
+ *      involved (see RMK_REMESH_ACTIVE_TOL);
+ *   2b. boundary repair sweep over the vertex slots, each boundary
+ *      vertex's outgoing boundary edge (with a domain): a triangle with
+ *      q < RMK_REMESH_REPAIR_Q on a boundary edge
  *      whose third vertex c is interior (the springs pressed c against the
  *      boundary) is replaced by splitting the edge at m on phi = 0 and
  *      collapsing c into m, so c's place becomes a boundary vertex (what
@@ -32,7 +38,9 @@
  *   vertex with two triangles where the boundary turns by less than 20
  *   degrees gets a new vertex in the layer inside it; see
  *   RMK_REMESH_VALENCE_EVERY), charged nv units;
- *   3. one spring iteration (rmk_smooth_*), which also measures q.
+ *   3. one spring iteration (rmk_smooth_*), which also measures q; after
+ *      the density phase with the active set (rmk_smooth_set_active) when
+ *      at most half of the vertices are marked.
  * Stop (report.stop): after an iteration with no density phase left and
  * either the largest wanted interior move below dptol * h, or (from
  * iteration RMK_REMESH_STALL_FROM on, checked every RMK_REMESH_STALL_EVERY)
@@ -53,21 +61,27 @@
  * lowers the mesh's min q. With polish_rounds = 0 only the quality sweep.
  *
  * Work units (the budget of rmk_remesh_step): a density candidate visit
- * (one split or collapse at most), a half-edge slot in a flip sweep (one
- * flip_if) or in the repair sweep (at most one split and two collapses),
- * and the units of rmk_smooth_step (one slot of a sweep); in the polish a
- * vertex or triangle slot of a sweep (a clean-up, a flip, a move: at most
- * a few flip-and-relax tries of O(RMK_OPS_MAX_DEGREE) each), plus one unit
- * per fan evaluation of the compass search (at most 1 + 6 x 4 x 8 per
- * vertex). The valence insertion and the boundary count correction are
- * charged when they run (nv and 6 nt units). The
+ * (one split or collapse at most), a half-edge slot in a whole flip sweep
+ * (one flip_if), a vertex slot in an active-set flip sweep (a marked
+ * vertex: at most RMK_OPS_MAX_DEGREE walks of its fan, 2 flip_if per
+ * triangle) or in the repair sweep (at most one split and two
+ * collapses), and the units of rmk_smooth_step (one slot of a sweep); in
+ * the polish a vertex or triangle slot of a sweep (a clean-up, a flip, a
+ * move: at most a few flip-and-relax tries of O(RMK_OPS_MAX_DEGREE) each;
+ * the first marks: one quality per triangle slot), plus one unit per fan
+ * evaluation of the compass search (at most 1 + 6 x 4 x 8 per vertex).
+ * The valence insertion and the boundary count correction are charged
+ * when they run (nv and 6 nt units), and so are the counts of marked
+ * vertices before an active-set flip sweep and spring iteration (nv
+ * each). The
  * start of a density pass and its change to the collapse phase list the
  * candidates in one go (two sweeps over the half-edges, 2 size calls per
  * edge each); that is charged as 6 nt units when it happens, so a call can
  * overrun its budget by one such charge. Budget 0 does nothing.
  *
  * Memory: RMK_REMESH_BYTES(max_vertices, max_triangles) bytes from the
- * arena: the spring forces (taken at init, kept until rmk_remesh_end) and
+ * arena: the spring forces and one active-set byte per vertex slot (taken
+ * at init, kept until rmk_remesh_end) and
  * room for a density pass (taken at the start of each pass and returned at
  * its end; the polish takes one byte per vertex slot of that room for its
  * dirty marks, docs/remesh.md). init checks that the arena has all of it. Between init and end
@@ -137,6 +151,13 @@
 #ifndef RMK_REMESH_STALL_GAIN
 #define RMK_REMESH_STALL_GAIN RMK_R(1e-3)
 #endif
+/* ... or below RMK_REMESH_STALL_REL of what is left to 1 (1 - mean q):
+ * a graded mesh far from its final mean (the 93k-triangle band, mean
+ * 0.935 at iteration 40) gains 1e-3 per 10 iterations for 80 more
+ * iterations that the polish makes up for (docs/remesh.md, "Round 5"). */
+#ifndef RMK_REMESH_STALL_REL
+#define RMK_REMESH_STALL_REL RMK_R(0.05)
+#endif
 #ifndef RMK_REMESH_STALL_FROM
 #define RMK_REMESH_STALL_FROM 40u
 #endif
@@ -167,10 +188,27 @@
 #endif
 #define RMK_REMESH_VALENCE_COS2 RMK_R(0.8830222215594891) /* cos^2(20 deg) */
 
+/* Active set (rmk_remesh_params.active_tol, default RMK_REMESH_ACTIVE_TOL):
+ * after the density phase a spring iteration moves only the vertices that
+ * moved by more than active_tol h in the last one, their neighbours and
+ * the vertices whose fans a topology change touched (rmk_smooth_set_active),
+ * and a flip sweep tests only the edges whose quad has a vertex that moved
+ * by more than active_tol h since the last sweep or was part of a flip in
+ * it (the spokes and link edges of those vertices). 5e-3: 1e-3 left the
+ * 93k-triangle band as slow as before (a graded mesh moves everywhere by
+ * more), 1e-2 cost the six CASES.md cases at other scales some mean q
+ * (vertices that creep stop early); docs/remesh.md, "Round 5". 0 = off:
+ * every vertex and every edge, as before. */
+#ifndef RMK_REMESH_ACTIVE_TOL
+#define RMK_REMESH_ACTIVE_TOL RMK_R(5e-3)
+#endif
+
 /* Bytes the driver needs from the arena (see above). f16: 8 B per vertex
- * slot (forces) + 1 B per vertex slot + 4 B per triangle slot (density). */
+ * slot (forces) + 1 B per vertex slot (active set) + 1 B per vertex slot
+ * + 4 B per triangle slot (density). */
 #define RMK_REMESH_BYTES(max_v, max_t) \
-    (RMK_SMOOTH_BYTES(max_v) + RMK_DENSITY_BYTES((max_v), (max_t)))
+    (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((size_t)(max_v), 1u) + \
+     RMK_DENSITY_BYTES((max_v), (max_t)))
 
 typedef enum rmk_remesh_stop {
     RMK_REMESH_RUNNING = 0,
@@ -203,6 +241,9 @@ typedef struct rmk_remesh_params {
                                  the fan's sum of q above the min q floor; 6 (0 = none) */
     unsigned valence_every;   /* boundary valence insertion after the density phase,
                                  every so many iterations (0 = never); 5 */
+    rmk_real active_tol;      /* active set after the density phase (springs and flip
+                                 sweeps), the move that counts, relative to h;
+                                 RMK_REMESH_ACTIVE_TOL (0 = off: whole sweeps) */
 } rmk_remesh_params;
 
 typedef struct rmk_remesh_report {
@@ -235,11 +276,14 @@ typedef struct rmk_remesh {
     int error;
     bool density_on;
     bool dens_active;
+    bool flip_full;           /* the next flip sweep tests every edge (after a density pass) */
+    bool act_all_next;        /* the next spring iteration moves every vertex (a stop test) */
     size_t flip_cursor;
     unsigned flip_pass;
     size_t flips_in_pass;
     unsigned polish_round;
     uint8_t *dirty;           /* polish: [max_vertices] marks, or NULL (rmk_remesh.c) */
+    uint8_t *act;             /* [max_vertices] active-set bytes (rmk_remesh.c), taken at init */
     size_t dirty_mark;        /* the arena's level before them */
     rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
     rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */

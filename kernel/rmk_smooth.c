@@ -122,6 +122,45 @@ int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift)
     return RMK_OK;
 }
 
+int rmk_smooth_set_active(rmk_smooth *s, uint8_t *act, rmk_real tol, bool all)
+{
+    if (s == NULL || s->mesh == NULL || s->force == NULL || act == NULL ||
+        s->phase != PH_CLEAR || s->cursor != 0u || !rmk_isfinite(tol) || tol < R0) {
+        return RMK_E_ARG;
+    }
+    s->act = act;
+    s->act_tol = tol;
+    s->act_all = all || !(s->next_scale > R0); /* no whole scale yet: an all iteration */
+    if (!s->act_all) {
+        s->lagged = true; /* the scale of the last whole force sweep */
+    }
+    return RMK_OK;
+}
+
+/* Marks v and its neighbours NEXT (an active-set move above tol); at most
+ * RMK_OPS_MAX_DEGREE + 1 vertices. */
+static void act_mark_star(const rmk_mesh2 *m, uint8_t *act, size_t v)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index w = rmk_edge_dest(m, e);
+        rmk_index n = rmk_edge_turn_ccw(m, e);
+        act[w] = (uint8_t)(act[w] | RMK_SMOOTH_ACT_NEXT);
+        if (n == RMK_NONE) {
+            w = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
+            act[w] = (uint8_t)(act[w] | RMK_SMOOTH_ACT_NEXT);
+            return;
+        }
+        if (n == e0) {
+            return;
+        }
+        e = n;
+    }
+}
+
 int rmk_smooth_skip_quality(rmk_smooth *s)
 {
     if (s == NULL || s->mesh == NULL || s->force == NULL) {
@@ -139,6 +178,9 @@ int rmk_smooth_restart(rmk_smooth *s)
     s->lagged = false;
     s->no_quality = false;
     s->drift = NULL;
+    s->act = NULL;
+    s->act_tol = R0;
+    s->act_all = true;
     s->phase = PH_CLEAR;
     s->cursor = 0u;
     s->sum_l2 = R0;
@@ -396,6 +438,8 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     rmk_real max_step = s->prm.max_boundary_step;
     bool near_only = s->prm.inside == RMK_SMOOTH_INSIDE_NEAR;
     const rmk_real *drift = s->drift;
+    uint8_t *act = s->act;
+    bool part = act != NULL && !s->act_all; /* only the ON vertices move */
     rmk_smooth_report *r = &s->report;
     size_t moved = r->moved;
     size_t shortened = r->shortened;
@@ -419,7 +463,8 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real limit;
         bool rescue;
         unsigned k;
-        if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u ||
+            (part && (act[v] & RMK_SMOOTH_ACT_ON) == 0u)) {
             continue;
         }
         hv = fn == NULL ? m->h[v] : fn(p, ctx);
@@ -508,6 +553,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
                 if (boundary && len > r->max_boundary) {
                     r->max_boundary = len;
                 }
+                if (act != NULL && len > s->act_tol) {
+                    act_mark_star(m, act, v);
+                }
                 break;
             }
             dx *= RMK_R(0.5);
@@ -516,6 +564,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         }
         if (k > halvings) {
             held++;
+            if (act != NULL) {
+                act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT); /* still wants to go */
+            }
         }
     }
     r->moved = moved;
@@ -537,8 +588,8 @@ static size_t phase_len(const rmk_smooth *s)
         return (size_t)s->mesh->nv;
     case PH_SUMS:
         return s->lagged ? 0u : 3u * (size_t)s->mesh->nt;
-    case PH_FORCES:
-        return 3u * (size_t)s->mesh->nt;
+    case PH_FORCES: /* an active-set iteration gathers at the ON vertex slots */
+        return s->act != NULL && !s->act_all ? (size_t)s->mesh->nv : 3u * (size_t)s->mesh->nt;
     case PH_QUALITY:
         return s->no_quality ? 0u : (size_t)s->mesh->nt;
     default:
@@ -548,7 +599,7 @@ static size_t phase_len(const rmk_smooth *s)
 
 /* The size at the midpoint of edge (a, b) whose ends are at pa and pb, for
  * the sweeps, which have the coordinates at hand (as size_mid). */
-static int edge_size(const rmk_real *hv, rmk_size_fn fn, void *ctx, rmk_index a, rmk_index b,
+static inline int edge_size(const rmk_real *hv, rmk_size_fn fn, void *ctx, rmk_index a, rmk_index b,
                      const rmk_real *pa, const rmk_real *pb, rmk_real *h)
 {
     if (fn == NULL) {
@@ -664,6 +715,99 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
     return st;
 }
 
+/* The push of edge (a, w) on a (the force of sweep_edges' edge, with the
+ * sign for a), added to *fx, *fy; the status of the size. */
+static inline int gather_edge(const rmk_mesh2 *m, rmk_size_fn fn, void *ctx, rmk_real scale,
+                              size_t a, rmk_index w, rmk_real *fx, rmk_real *fy,
+                              size_t *pushing)
+{
+    const rmk_real *pa = &m->xy[2u * a];
+    const rmk_real *pb = &m->xy[2u * (size_t)w];
+    rmk_real dx = pb[0] - pa[0];
+    rmk_real dy = pb[1] - pa[1];
+    rmk_real l;
+    rmk_real h;
+    int st = edge_size(m->h, fn, ctx, (rmk_index)a, w, pa, pb, &h);
+    if (st != RMK_OK) {
+        return st;
+    }
+    l = rmk_sqrt(dx * dx + dy * dy);
+    if (l < scale * h && l > R0) {
+        rmk_real g = (scale * h - l) / l; /* force (l0 - l) along the unit vector */
+        *fx -= g * dx;
+        *fy -= g * dy;
+        (*pushing)++;
+    }
+    return RMK_OK;
+}
+
+/* The force sweep of an active-set iteration over the vertex slots
+ * [from, to): an ON vertex (not fixed or a corner) sums the pushes of its
+ * edges (the same force per edge as sweep_edges) into its own force only,
+ * so an edge between two ON vertices is evaluated from both ends and no
+ * vertex left out is written (a fan longer than RMK_OPS_MAX_DEGREE, which
+ * the operators do not make, counts its first RMK_OPS_MAX_DEGREE edges).
+ * The size checks and report.index as sweep_edges (index: the half-edge
+ * from the vertex, or the boundary edge into it). */
+static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
+{
+    const rmk_mesh2 *m = s->mesh;
+    const uint8_t *act = s->act;
+    rmk_real *f = s->force;
+    rmk_size_fn fn = s->prm.size.fn;
+    void *ctx = s->prm.size.ctx;
+    rmk_real scale = s->report.scale;
+    size_t edges = s->report.edges;
+    size_t pushing = s->report.pushing;
+    size_t v = from;
+    int st = RMK_OK;
+    while (v < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
+        size_t a = v++;
+        rmk_index e0;
+        rmk_index e;
+        rmk_real fx = R0;
+        rmk_real fy = R0;
+        unsigned k;
+        if ((act[a] & RMK_SMOOTH_ACT_ON) == 0u ||
+            (m->vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        e0 = m->vtri[a];
+        e = e0;
+        for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+            rmk_index n = rmk_edge_turn_ccw(m, e);
+            st = gather_edge(m, fn, ctx, scale, a, rmk_edge_dest(m, e), &fx, &fy, &pushing);
+            if (st != RMK_OK) {
+                s->report.index = (size_t)e;
+                break;
+            }
+            edges++;
+            if (n == RMK_NONE) {
+                /* a boundary fan: the last neighbour, across the incoming
+                 * boundary edge */
+                st = gather_edge(m, fn, ctx, scale, a, m->tri[rmk_edge_prev(e)], &fx, &fy,
+                                 &pushing);
+                if (st != RMK_OK) {
+                    s->report.index = (size_t)rmk_edge_prev(e);
+                } else {
+                    edges++;
+                }
+                break;
+            }
+            if (n == e0) {
+                break;
+            }
+            e = n;
+        }
+        f[2u * a] = fx;
+        f[2u * a + 1u] = fy;
+    }
+    s->report.edges = edges;
+    s->report.pushing = pushing;
+    *next = v;
+    return st;
+}
+
 /* The quality sweep over the triangle slots [from, to). */
 static void sweep_quality(rmk_smooth *s, size_t from, size_t to)
 {
@@ -716,9 +860,21 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
             switch (s->phase) {
             case PH_CLEAR: {
                 size_t v;
-                for (v = from; v < lim; v++) { /* bound: lim - from slots */
+                /* bound: lim - from slots (none in an active-set iteration) */
+                for (v = from; v < lim && (s->act == NULL || s->act_all); v++) {
                     s->force[2u * v] = R0;
                     s->force[2u * v + 1u] = R0;
+                }
+                if (s->act != NULL) { /* (an active-set force sweep writes, not adds) */
+                    uint8_t *act = s->act;
+                    for (v = from; v < lim; v++) { /* bound: lim - from slots */
+                        unsigned a = act[v];
+                        unsigned b = a & ~(RMK_SMOOTH_ACT_ON | RMK_SMOOTH_ACT_NEXT);
+                        if (s->act_all || (a & RMK_SMOOTH_ACT_NEXT) != 0u) {
+                            b |= RMK_SMOOTH_ACT_ON;
+                        }
+                        act[v] = (uint8_t)b;
+                    }
                 }
                 s->cursor = lim;
                 break;
@@ -727,7 +883,11 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
                 st = sweep_edges(s, false, from, lim, &s->cursor);
                 break;
             case PH_FORCES:
-                st = sweep_edges(s, true, from, lim, &s->cursor);
+                if (s->act != NULL && !s->act_all) {
+                    st = sweep_gather(s, from, lim, &s->cursor);
+                } else {
+                    st = sweep_edges(s, true, from, lim, &s->cursor);
+                }
                 break;
             case PH_MOVE:
                 st = sweep_move(s, from, lim, &s->cursor);
@@ -760,9 +920,12 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
             s->phase = PH_FORCES;
             break;
         case PH_FORCES:
-            /* the scale of these positions, for a lagged next iteration */
-            s->next_scale = s->sum_h2 > R0 ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
-                                           : R0;
+            /* the scale of these positions, for a lagged next iteration
+             * (only from a sweep that saw every edge) */
+            if (s->act == NULL || s->act_all) {
+                s->next_scale = s->sum_h2 > R0 ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
+                                               : R0;
+            }
             s->phase = PH_MOVE;
             break;
         case PH_MOVE:
@@ -808,8 +971,8 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
 /* min q and sum of q over v's fan with v at p; false if a triangle would
  * not be strictly counter-clockwise or the fan is longer than
  * OPT_MAX_FAN. */
-static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real *qmin,
-                        rmk_real *qsum)
+static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real floor,
+                        rmk_real *qmin, rmk_real *qsum)
 {
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
@@ -828,6 +991,9 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
         }
         wraps += rmk_slots_corner_east(p, b, c);
         q = rmk_tri_quality(p, b, c);
+        if (q < floor) {
+            return false; /* the fan's min would be below floor: the caller refuses it */
+        }
         if (q < lo) {
             lo = q;
         }
@@ -902,8 +1068,20 @@ bool rmk_smooth_opt_targets(const rmk_mesh2 *m, rmk_index v, rmk_real tg[4][2])
     return true;
 }
 
+/* rmk_smooth_opt_candidate; with inside false an interior candidate's
+ * phi < 0 is left to the caller (who tests the fan first: both are pure,
+ * so the order decides nothing). */
+static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
+                          const rmk_real tg[4][2], unsigned k, bool inside, rmk_real c[2]);
+
 bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
                               const rmk_real tg[4][2], unsigned k, rmk_real c[2])
+{
+    return opt_candidate(m, sdf, v, tg, k, true, c);
+}
+
+static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
+                          const rmk_real tg[4][2], unsigned k, bool inside, rmk_real c[2])
 {
     const rmk_real *p = &m->xy[2u * (size_t)v];
     c[0] = tg[k][0];
@@ -922,7 +1100,7 @@ bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index 
         if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
             return false;
         }
-    } else if (sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+    } else if (inside && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
         return false;
     } else {
         /* an interior candidate without a domain, or strictly inside it */
@@ -931,6 +1109,12 @@ bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index 
 }
 
 int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *moved)
+{
+    return rmk_smooth_vertex_opt_below(m, sdf, v, RMK_R(2.0), moved); /* q <= 1: never left */
+}
+
+int rmk_smooth_vertex_opt_below(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,
+                                bool *moved)
 {
     rmk_real *p;
     rmk_real tg[4][2];
@@ -955,18 +1139,22 @@ int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *m
         return RMK_OK;
     }
     p = &m->xy[2u * (size_t)v];
-    if (!fan_quality(m, v, p, &q0, &s0) || !rmk_smooth_opt_targets(m, v, tg)) {
+    if (!fan_quality(m, v, p, RMK_R(-1.0), &q0, &s0) || !(q0 < q_skip) ||
+        !rmk_smooth_opt_targets(m, v, tg)) {
         return RMK_OK;
     }
     for (k = 0u; k < 4u; k++) { /* bound: four candidates */
         rmk_real c[2];
         rmk_real q1;
         rmk_real s1;
-        if (!rmk_smooth_opt_candidate(m, sdf, v, tg, k, c)) {
+        if (!opt_candidate(m, sdf, v, tg, k, false, c)) {
             continue;
         }
-        if (!fan_quality(m, v, c, &q1, &s1)) {
+        if (!fan_quality(m, v, c, q0, &q1, &s1)) { /* q1 < q0 is refused below anyway */
             continue;
+        }
+        if (!boundary && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
+            continue; /* an interior vertex stays strictly inside */
         }
         if (q1 > q0 || (q1 == q0 && s1 > s0)) {
             p[0] = c[0];

@@ -198,7 +198,10 @@ typedef struct rmk_smooth {
     rmk_real next_scale;     /* scale of the positions at the last force sweep (0: none) */
     bool lagged;             /* this iteration takes next_scale, no sums sweep */
     bool no_quality;         /* this iteration skips the quality sweep */
+    bool act_all;            /* with act: this iteration moves every vertex (and marks) */
     const rmk_real *drift;   /* [2 max_vertices] added to interior candidates, or NULL */
+    uint8_t *act;            /* [max_vertices] active-set bytes (rmk_smooth_set_active), or NULL */
+    rmk_real act_tol;        /* a move above act_tol h(v) marks the vertex */
     rmk_real sum_q;
     rmk_smooth_report report;
 } rmk_smooth;
@@ -245,6 +248,34 @@ int rmk_smooth_skip_quality(rmk_smooth *s);
  * NULL (what a restart sets) adds nothing. Errors: RMK_E_ARG. */
 int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift);
 
+/* Active set (for the driver, which opts in; without this call nothing
+ * changes). The bits of the caller's byte per vertex slot: */
+#define RMK_SMOOTH_ACT_ON 1u    /* moved in this iteration (set by the clear sweep) */
+#define RMK_SMOOTH_ACT_NEXT 2u  /* to be ON in the next iteration: set here for a vertex
+                                   that moved by more than tol h(v), its neighbours and a
+                                   held vertex; the caller may set it (a changed fan) */
+#define RMK_SMOOTH_ACT_MOVED 4u /* moved by more than tol h(v); set here, cleared by the caller */
+/* After a restart: this iteration uses act ([mesh->max_vertices] bytes,
+ * the caller's, unchanged by anything else until the iteration is done).
+ * Its clear sweep sets ON from NEXT and clears NEXT (all: ON everywhere);
+ * the move sweep moves only ON vertices and marks as above (all: every
+ * vertex, exactly as without an active set, so the same bits). Unless
+ * all, the force sweep gathers at each ON vertex (not fixed, not a
+ * corner) the pushes of its own edges over the vertex slots (nv units
+ * instead of 3 nt; an edge between two ON vertices is evaluated from both
+ * ends, the same force as the edge sweep's; the forces of the others are
+ * not written), the iteration takes the scale of the last force sweep
+ * that saw every edge (as rmk_smooth_restart_lagged: no sums sweep; if
+ * there was none yet, the iteration is an all one), does not update that
+ * scale, and its counts (edges, pushing, max_move) are of the ON part: nv
+ * + nv + nv + nt units (nt: the quality sweep, unless skipped). A vertex
+ * left out moved by at most tol h(v) when it was last ON (and was not
+ * held) and no neighbour moved by more since: near equilibrium (the
+ * interior of a uniform lattice) most vertices are.
+ * Errors: RMK_E_ARG (NULL, no iteration, set after the iteration began,
+ * tol not finite or < 0). */
+int rmk_smooth_set_active(rmk_smooth *s, uint8_t *act, rmk_real tol, bool all);
+
 /* Goes on for at most `budget` units (see above; budget 0 does no unit
  * but may finish an iteration whose slots are all done). Returns RMK_OK when the
  * iteration is complete (then *report has its results), RMK_E_BUDGET when
@@ -281,6 +312,13 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
  * Errors (mesh unchanged): RMK_E_ARG (NULL mesh), RMK_E_INDEX (v out of
  * range or deleted). The mesh stays valid. */
 int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool *moved);
+
+/* rmk_smooth_vertex_opt, but a vertex whose fan's min q is already at
+ * least q_skip stays without trying a candidate (one fan walk): the
+ * driver's polish leaves fans that good alone. rmk_smooth_vertex_opt is
+ * this with q_skip = 2 (never). Same errors. */
+int rmk_smooth_vertex_opt_below(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,
+                                bool *moved);
 
 /* The candidate places rmk_smooth_vertex_opt tries for v, for a caller
  * that judges them by another rule (the driver's mean sweeps): targets

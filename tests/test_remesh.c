@@ -604,15 +604,15 @@ static size_t tr_two_triangle_boundary_vertices(const rmk_mesh2 *m)
 }
 
 /* The unit disc at h = 0.2 from the lattice, remeshed with rp (tr_mesh). */
-static int tr_disc_run(rmk_test *t, const rmk_sdf *sdf, const rmk_remesh_params *rp,
-                       rmk_remesh_report *rr)
+static int tr_disc_run_h(rmk_test *t, const rmk_sdf *sdf, const rmk_remesh_params *rp,
+                         rmk_remesh_report *rr, rmk_real h)
 {
     rmk_generate_params gp;
     tr_fresh_arena();
     if (!RMK_CHECK_INT(t, rmk_mesh2_init(&tr_mesh, &tr_arena, 400u, 800u), RMK_OK)) {
         return RMK_E_NOMEM;
     }
-    tr_disc_params(&gp, sdf, RMK_R(0.2));
+    tr_disc_params(&gp, sdf, h);
     if (!RMK_CHECK_INT(t, rmk_generate_start(&tr_mesh, &tr_arena, &gp, NULL), RMK_OK)) {
         return RMK_E_INVALID;
     }
@@ -623,6 +623,61 @@ static int tr_disc_run(rmk_test *t, const rmk_sdf *sdf, const rmk_remesh_params 
         return RMK_E_INVALID;
     }
     return rmk_remesh_end(&tr_r);
+}
+
+static int tr_disc_run(rmk_test *t, const rmk_sdf *sdf, const rmk_remesh_params *rp,
+                       rmk_remesh_report *rr)
+{
+    return tr_disc_run_h(t, sdf, rp, rr, RMK_R(0.2));
+}
+
+/* The active set (rmk_remesh_params.active_tol): the same disc, finer (its
+ * lattice interior is near equilibrium), with and without it. With it the
+ * spring iterations after the density phase gather the forces at the
+ * vertices that moved and their neighbours only and the flip sweeps test
+ * only the edges around them, so the run needs fewer units; the mesh is
+ * valid and as good as the CASES.md bar of the disc (Gmsh) either way. */
+static void test_active_set_needs_fewer_units_and_keeps_the_quality(rmk_test *t)
+{
+    rmk_sdf sdf;
+    rmk_remesh_params rp;
+    rmk_remesh_report off;
+    rmk_remesh_report on;
+    rmk_mesh2_stats s_off;
+    rmk_mesh2_stats s_on;
+    if (!RMK_CHECK_INT(t, tr_circle(&sdf), RMK_OK)) {
+        return;
+    }
+    rmk_remesh_defaults(&rp, &sdf);
+    RMK_CHECK(t, rp.active_tol > RMK_R(0.0)); /* on by default */
+    rp.active_tol = RMK_R(0.0);
+    if (tr_disc_run_h(t, &sdf, &rp, &off, RMK_R(0.12)) != RMK_OK) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &s_off), RMK_OK);
+    rmk_remesh_defaults(&rp, &sdf);
+    if (tr_disc_run_h(t, &sdf, &rp, &on, RMK_R(0.12)) != RMK_OK) {
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tr_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mesh2_stats_compute(&tr_mesh, &s_on), RMK_OK);
+    rmk_test_puts("  disc h = 0.12: units ");
+    rmk_test_putu(off.units);
+    rmk_test_puts(" without the active set (min / mean q ");
+    rmk_test_putd((double)s_off.min_q, 4);
+    rmk_test_puts(" / ");
+    rmk_test_putd((double)s_off.mean_q, 4);
+    rmk_test_puts("), ");
+    rmk_test_putu(on.units);
+    rmk_test_puts(" with it (");
+    rmk_test_putd((double)s_on.min_q, 4);
+    rmk_test_puts(" / ");
+    rmk_test_putd((double)s_on.mean_q, 4);
+    rmk_test_puts(")\n");
+    RMK_CHECK(t, on.units < off.units);
+    RMK_CHECK(t, on.stop == RMK_REMESH_CONVERGED && off.stop == RMK_REMESH_CONVERGED);
+    RMK_CHECK(t, s_on.min_q >= RMK_R(0.882) && s_on.mean_q >= RMK_R(0.974));
+    RMK_CHECK(t, s_off.min_q >= RMK_R(0.882) && s_off.mean_q >= RMK_R(0.974));
 }
 
 /* On the disc the springs leave boundary vertices with two triangles
@@ -721,4 +776,5 @@ void suite_remesh(rmk_test *t)
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_takes_nothing);
     RMK_TEST_RUN(t, test_valence_insertion_removes_two_triangle_boundary_vertices);
     RMK_TEST_RUN(t, test_mean_sweeps_raise_the_mean_and_keep_the_min);
+    RMK_TEST_RUN(t, test_active_set_needs_fewer_units_and_keeps_the_quality);
 }

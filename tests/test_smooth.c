@@ -872,6 +872,122 @@ static void test_lagged_restart_skips_the_sums_sweep(rmk_test *t)
     RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
 }
 
+/* rmk_smooth_set_active: an iteration with all = true moves exactly as a
+ * plain one (the same bits) and marks every vertex that moved by more
+ * than tol h(v) (NEXT and MOVED) and its neighbours (NEXT), and no vertex
+ * that did not move; then an iteration with one vertex ON moves that
+ * vertex only, gathers its force over the vertex slots (nv units instead
+ * of the 3 nt of the edge sweep, no sums sweep) and takes the scale of
+ * the last whole sweep. */
+static uint8_t ts_act[FX_MAX_V];
+static rmk_real ts_xy1[2u * FX_MAX_V];
+static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
+{
+    unsigned n = 6u;
+    rmk_real side = (rmk_real)n;
+    rmk_real tol = RMK_R(1e-3);
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth s;
+    rmk_smooth_report rep;
+    rmk_smooth_report rep2;
+    size_t v;
+    size_t nv;
+    size_t marked = 0u;
+    size_t v0 = RMK_NONE;
+    bool same = true;
+    bool marks = true;
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    rmk_smooth_defaults(&prm);
+    prm.sdf = &sdf;
+    /* the plain iteration */
+    if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.14), RMK_OK) ||
+        !RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, NULL), RMK_OK)) {
+        return;
+    }
+    nv = (size_t)ts_mesh.nv;
+    for (v = 0u; v < 2u * nv; v++) {
+        ts_xy1[v] = ts_mesh.xy[v];
+    }
+    /* the same with an active set, every vertex on */
+    if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.14), RMK_OK)) {
+        return;
+    }
+    ts_save();
+    if (!RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
+        return;
+    }
+    for (v = 0u; v < nv; v++) {
+        ts_act[v] = 0u;
+    }
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, RMK_R(-1.0), true), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, tol, true), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep), RMK_OK);
+    for (v = 0u; v < 2u * nv; v++) {
+        same = same && ts_mesh.xy[v] == ts_xy1[v];
+    }
+    RMK_CHECK(t, same);
+    for (v = 0u; v < nv; v++) {
+        rmk_real dx = ts_mesh.xy[2u * v] - ts_xy0[2u * v];
+        rmk_real dy = ts_mesh.xy[2u * v + 1u] - ts_xy0[2u * v + 1u];
+        rmk_real len = rmk_sqrt(dx * dx + dy * dy) / ts_mesh.h[v];
+        bool moved = (ts_act[v] & RMK_SMOOTH_ACT_MOVED) != 0u;
+        if (len > RMK_R(2.0) * tol) {
+            marks = marks && moved;
+        }
+        if (len == RMK_R(0.0)) {
+            marks = marks && !moved;
+        }
+        if (moved) {
+            rmk_index e0 = ts_mesh.vtri[v];
+            rmk_index e = e0;
+            unsigned k;
+            marked++;
+            marks = marks && (ts_act[v] & RMK_SMOOTH_ACT_NEXT) != 0u;
+            for (k = 0u; k < 64u; k++) { /* the fan */
+                marks = marks && (ts_act[rmk_edge_dest(&ts_mesh, e)] & RMK_SMOOTH_ACT_NEXT) != 0u;
+                e = rmk_edge_turn_ccw(&ts_mesh, e);
+                if (e == RMK_NONE || e == e0) {
+                    break;
+                }
+            }
+            if (v0 == RMK_NONE && (ts_mesh.vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_CORNER)) == 0u) {
+                v0 = v; /* an interior vertex that moved */
+            }
+        }
+    }
+    RMK_CHECK(t, marks);
+    RMK_CHECK(t, marked > 0u && v0 != RMK_NONE);
+    if (v0 == RMK_NONE) {
+        (void)rmk_smooth_end(&s, &ts_arena);
+        return;
+    }
+    /* one vertex on */
+    for (v = 0u; v < nv; v++) {
+        ts_act[v] = (uint8_t)(v == v0 ? RMK_SMOOTH_ACT_NEXT : 0u);
+    }
+    ts_save();
+    RMK_CHECK_INT(t, rmk_smooth_restart(&s), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, tol, false), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep2), RMK_OK);
+    same = true;
+    for (v = 0u; v < nv; v++) {
+        if (v != v0) {
+            same = same && ts_mesh.xy[2u * v] == ts_xy0[2u * v] &&
+                   ts_mesh.xy[2u * v + 1u] == ts_xy0[2u * v + 1u];
+        }
+    }
+    RMK_CHECK(t, same);
+    RMK_CHECK(t, ts_mesh.xy[2u * v0] != ts_xy0[2u * v0] ||
+                     ts_mesh.xy[2u * v0 + 1u] != ts_xy0[2u * v0 + 1u]);
+    RMK_CHECK(t, (ts_act[v0] & RMK_SMOOTH_ACT_ON) != 0u);
+    RMK_CHECK_INT(t, rep2.units, 3u * nv + (size_t)ts_mesh.nt);
+    RMK_CHECK(t, rep2.scale == rep.scale);
+    RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
+}
+
 static void test_bad_input_is_refused_and_changes_nothing(rmk_test *t)
 {
     rmk_smooth_params prm;
@@ -995,6 +1111,7 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_boundary_moves_are_limited_to_max_boundary_step);
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);
+    RMK_TEST_RUN(t, test_active_set_moves_only_the_on_vertices);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_changes_nothing);
     RMK_TEST_RUN(t, test_forces_take_the_documented_bytes);
 }
