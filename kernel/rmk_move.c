@@ -20,6 +20,12 @@
 #define ST_CHECK 6
 #define ST_MOTION 7
 #define ST_QUALITY 8
+#define ST_BOUNDARY_MARK 9 /* active set: the boundary vertices into the next iteration */
+#define ST_SWEEP_PREP 10   /* active set: which vertices changed since the last sweep */
+
+/* The mover's bits in its active-set bytes, next to rmk_smooth's ACT_*: */
+#define ACT_MARK 16u  /* changed by the mover (corner, split, collapse, flip, polish) */
+#define ACT_SWEEP 32u /* changed since the last sweep: its triangles are visited */
 
 /* How a stage ended. */
 #define RUN_DONE 0
@@ -83,10 +89,12 @@ size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, si
     if (prm == NULL) {
         return 0u;
     }
-    w = sat_add(sat_mul(2u, nv), sat_mul(7u, nt));
+    /* an iteration (at most 2 nv + 7 nt units, 3 nv + nt with an active
+     * set) and its boundary marks (nv) */
+    w = sat_add(sat_mul(4u, nv), sat_mul(7u, nt));
     sub = sat_add(nc, sat_mul((size_t)prm->spring_iters, w));
     total = sat_mul((size_t)prm->max_substeps, sub);
-    total = sat_add(total, sat_add(sat_mul(2u, nt), sat_mul(3u, nv)));
+    total = sat_add(total, sat_add(sat_mul(2u, nt), sat_mul(4u, nv)));
     return sat_add(total, sat_mul(3u * (size_t)RMK_MOVE_OP_UNITS, (size_t)prm->max_ops));
 }
 
@@ -117,6 +125,8 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->project_steps = 2u;
     prm->deadline = 0u;
+    prm->active_tol = RMK_R(0.005);
+    prm->active_full = 8u;
     return RMK_OK;
 }
 
@@ -146,6 +156,8 @@ static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
     to->halvings = from->halvings;
     to->project_steps = from->project_steps;
     to->deadline = from->deadline;
+    to->active_tol = from->active_tol;
+    to->active_full = from->active_full;
 }
 
 static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
@@ -182,7 +194,8 @@ static bool params_ok(const rmk_mover_params *p)
            real_ok(p->flip_q) && p->flip_q >= R0 && p->flip_q <= R1 && real_ok(p->polish_q) &&
            p->polish_q >= R0 && p->polish_q <= p->flip_q &&
            p->max_ops <= RMK_OPS_MAX_DEGREE * 64u && real_ok(p->fscale) && p->fscale > R1 &&
-           real_ok(p->dt) && p->dt > R0 && p->dt <= R1;
+           real_ok(p->dt) && p->dt > R0 && p->dt <= R1 && real_ok(p->active_tol) &&
+           p->active_tol >= R0 && p->active_full >= 1u;
 }
 
 static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
@@ -244,13 +257,17 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
                                          sizeof(rmk_real));
     m->prev = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
                                           sizeof(rmk_real));
-    if (m->corners == NULL || m->vel == NULL || m->prev == NULL) {
+    m->act = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_vertices, 1u);
+    if (m->corners == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
     }
     for (v = 0u; v < 2u * (size_t)mesh->max_vertices; v++) { /* bound: 2 max_vertices */
         m->vel[v] = R0;
         m->prev[v] = v < 2u * (size_t)mesh->nv ? mesh->xy[v] : R0;
+    }
+    for (v = 0u; v < (size_t)mesh->max_vertices; v++) { /* bound: max_vertices */
+        m->act[v] = (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
     }
     st = rmk_smooth_begin(&m->smooth, mesh, arena, &sp);
     if (st != RMK_OK) {
@@ -283,6 +300,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->smooth_started = true;
     m->chunk_cycles = 0u;
     m->periods = 0u;
+    m->cycles = 0u;
+    m->full = true;
     m->error = RMK_OK;
     return RMK_OK;
 }
@@ -353,9 +372,10 @@ static int run_springs(move_call *c, int *how)
     rmk_smooth_report sr;
     size_t k;
     /* bound: each pass spends at least one unit or completes the iteration,
-     * and one iteration is at most 2 nv + 7 nt units; the count cap is that
-     * plus one for the pass that only changes phase. */
-    for (k = 0u; k <= 2u * (size_t)m->mesh->nv + 7u * (size_t)m->mesh->nt + 1u; k++) {
+     * and one iteration is at most 2 nv + 7 nt units (3 nv + nt with an
+     * active set); the count cap is their sum plus one for the pass that
+     * only changes phase. */
+    for (k = 0u; k <= 5u * (size_t)m->mesh->nv + 8u * (size_t)m->mesh->nt + 1u; k++) {
         size_t before = m->smooth.report.units;
         size_t chunk;
         uint32_t t;
@@ -386,6 +406,29 @@ static int run_springs(move_call *c, int *how)
         }
     }
     return RMK_E_INVALID; /* not reached: the iteration ends within its units */
+}
+
+/* With an active set: v and its neighbours changed (the mover moved v or
+ * changed its fan): into the next spring iteration and the next sweep.
+ * bound: a fan walk of at most RMK_OPS_MAX_DEGREE triangles. */
+static void mark_star(rmk_mover *m, rmk_index v)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_index f = mesh->vtri[v];
+    unsigned k;
+    if (m->prm.active_tol <= R0) {
+        return;
+    }
+    m->act[v] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE && f != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE */
+        rmk_index p = rmk_edge_prev(f);
+        m->act[rmk_edge_dest(mesh, f)] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+        m->act[mesh->tri[p]] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+        f = mesh->adj[p];
+        if (f == mesh->vtri[v]) {
+            break;
+        }
+    }
 }
 
 /* One corner towards its place, by at most max_step h. Sets *lagging when
@@ -441,6 +484,7 @@ static int move_corner(move_call *c, rmk_index v, bool *lagging)
             p[0] = q[0];
             p[1] = q[1];
             *lagging = !(full && k == 0u);
+            mark_star(m, v);
             return RMK_OK;
         }
         dx *= RMK_R(0.5);
@@ -582,7 +626,9 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         if (st == RMK_OK) {
             *done = true;
             c->r.collapses++;
-            return legalize(c, w);
+            st = legalize(c, w);
+            mark_star(c->m, w);
+            return st;
         }
         if (st != RMK_E_REFUSED) {
             return st;
@@ -628,7 +674,10 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
         m->prev[2u * (size_t)v + 1u] = m->mesh->xy[2u * (size_t)v + 1u];
         c->r.splits++;
         *done = true;
-        return legalize(c, v);
+        m->act[v] = (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+        st = legalize(c, v);
+        mark_star(m, v);
+        return st;
     }
     if (st == RMK_E_CAPACITY) {
         c->r.capacity_full = true;
@@ -755,6 +804,9 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
             m->sweep_changed = true;
             /* t now holds one of the two new triangles */
             q = rmk_mesh2_triangle_quality(mesh, t);
+            mark_star(m, corner[0]);
+            mark_star(m, corner[1]);
+            mark_star(m, corner[2]);
             break;
         }
     }
@@ -778,6 +830,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
         if (moved) {
             c->r.polished++;
             m->sweep_changed = true;
+            mark_star(m, corner[i]);
         }
     }
     return RMK_OK;
@@ -833,6 +886,19 @@ static int run_sweep(move_call *c, int *how)
             continue;
         }
         sweep_lengths(mesh, t, l2);
+        if (!m->full && (size_t)t % (size_t)m->prm.active_full != m->slice) {
+            const rmk_index *tc = &mesh->tri[3u * (size_t)t];
+            if (((m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]]) & ACT_SWEEP) == 0u) {
+                /* nothing of t changed since the last sweep looked at it:
+                 * only its quality is counted */
+                rmk_real q0 = rmk_tri_quality_sides(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
+                                                    rmk_sqrt(l2[0]));
+                m->min_q = rmk_min(m->min_q, q0);
+                m->sum_q += q0;
+                m->nq++;
+                continue;
+            }
+        }
         if (c->ops < m->prm.max_ops) {
             st = sweep_density(c, t, l2, &changed);
             if (st != RMK_OK) {
@@ -1103,6 +1169,62 @@ static void run_carry(move_call *c, int *how)
     *how = RUN_DONE;
 }
 
+/* Active set: every boundary vertex (not a corner or fixed: those the
+ * springs leave) into the next spring iteration, since the geometry moves
+ * where it likes; one unit per vertex slot. */
+static void run_boundary_mark(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
+        size_t v = m->cursor;
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        m->cursor++;
+        if ((mesh->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY ||
+            v % (size_t)m->prm.active_full == m->slice) {
+            m->act[v] |= (uint8_t)RMK_SMOOTH_ACT_NEXT;
+        }
+    }
+    *how = RUN_DONE;
+}
+
+/* Active set, before the sweep: ACT_SWEEP = the vertex moved by more than
+ * active_tol h in a spring iteration (RMK_SMOOTH_ACT_MOVED) or was changed
+ * by the mover (ACT_MARK) since the last sweep; both cleared. One unit per
+ * vertex slot. */
+static void run_sweep_prep(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
+        size_t v = m->cursor;
+        unsigned a = m->act[v];
+        unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | ACT_MARK | ACT_SWEEP);
+        if (!may_start(c)) {
+            *how = RUN_CUT;
+            return;
+        }
+        c->used++;
+        m->cursor++;
+        if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
+            keep |= ACT_SWEEP;
+        }
+        m->act[v] = (uint8_t)keep;
+    }
+    *how = RUN_DONE;
+}
+
+/* The stage that starts a spring iteration: with an active set (and not a
+ * whole cycle) the boundary marks first. */
+static int spring_stage(const rmk_mover *m)
+{
+    return m->full ? ST_SPRING_START : ST_BOUNDARY_MARK;
+}
+
 /* The report's min q and mean q from the sums m->min_q, sum_q, nq. */
 static void quality_done(move_call *c)
 {
@@ -1143,12 +1265,12 @@ static void run_quality(move_call *c, int *how)
 /* Goes on with the cycle from the stage where the last call stopped, until
  * the cycle is complete (RUN_DONE) or the budget / deadline cuts it.
  * bound: each pass finishes a stage or returns; a cycle has at most
- * 4 + max_substeps (2 + 2 spring_iters) stages. */
+ * 6 + max_substeps (2 + 3 spring_iters) stages. */
 static int run_cycle(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     size_t k;
-    size_t cap = 10u + (size_t)m->prm.max_substeps * (3u + 2u * (size_t)m->prm.spring_iters);
+    size_t cap = 10u + (size_t)m->prm.max_substeps * (3u + 3u * (size_t)m->prm.spring_iters);
     for (k = 0u; k < cap; k++) { /* bound: cap stage passes, see above */
         int st = RMK_OK;
         switch (m->stage) {
@@ -1161,6 +1283,13 @@ static int run_cycle(move_call *c, int *how)
             m->cursor = 0u;
             m->sub = 0u;
             m->lagging = 0u;
+            /* with an active set only the first cycle is a whole one; then
+             * each cycle takes the slot slice cycles mod active_full of the
+             * vertices and triangles in whole, so all are seen every
+             * active_full cycles */
+            m->full = m->prm.active_tol <= R0 || m->cycles == 0u;
+            m->slice = m->cycles % (size_t)m->prm.active_full;
+            m->cycles++;
             break;
         case ST_CORNERS:
             st = run_corners(c, how);
@@ -1170,7 +1299,7 @@ static int run_cycle(move_call *c, int *how)
             if (m->sub == 0u) {
                 m->stage = ST_CARRY;
             } else {
-                m->stage = ST_SPRING_START;
+                m->stage = spring_stage(m);
             }
             m->cursor = 0u;
             m->iter = 0u;
@@ -1180,7 +1309,16 @@ static int run_cycle(move_call *c, int *how)
             if (*how == RUN_CUT) {
                 return RMK_OK;
             }
+            m->stage = spring_stage(m);
+            m->cursor = 0u;
+            break;
+        case ST_BOUNDARY_MARK:
+            run_boundary_mark(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
             m->stage = ST_SPRING_START;
+            m->cursor = 0u;
             break;
         case ST_SPRING_START:
             /* the scale from the last iteration's force sweep: no sums sweep */
@@ -1191,6 +1329,9 @@ static int run_cycle(move_call *c, int *how)
             if (st == RMK_OK && m->sub == 0u && m->iter == 0u && m->prm.carry > R0) {
                 /* the carry of the interior vertices (run_carry left it in vel) */
                 st = rmk_smooth_set_drift(&m->smooth, m->vel);
+            }
+            if (st == RMK_OK && m->prm.active_tol > R0) {
+                st = rmk_smooth_set_active(&m->smooth, m->act, m->prm.active_tol, m->full);
             }
             if (st != RMK_OK) {
                 return st;
@@ -1203,8 +1344,9 @@ static int run_cycle(move_call *c, int *how)
                 return st;
             }
             m->iter++;
+            m->cursor = 0u;
             if (m->iter < m->prm.spring_iters) {
-                m->stage = ST_SPRING_START;
+                m->stage = spring_stage(m);
             } else {
                 m->stage = ST_CHECK;
             }
@@ -1216,7 +1358,11 @@ static int run_cycle(move_call *c, int *how)
             m->sub++;
             m->cursor = 0u;
             if (m->caught_up || m->sub >= m->prm.max_substeps) {
-                m->stage = ST_SWEEP;
+                if (m->prm.active_tol > R0) {
+                    m->stage = ST_SWEEP_PREP;
+                } else {
+                    m->stage = ST_SWEEP;
+                }
                 m->sweep_n = (size_t)m->mesh->nt;
                 if (m->prm.sweep_slots != 0u && m->prm.sweep_slots < m->sweep_n) {
                     m->sweep_n = m->prm.sweep_slots;
@@ -1229,6 +1375,14 @@ static int run_cycle(move_call *c, int *how)
                 m->stage = ST_CORNERS;
                 m->lagging = 0u;
             }
+            break;
+        case ST_SWEEP_PREP:
+            run_sweep_prep(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_SWEEP;
+            m->cursor = 0u;
             break;
         case ST_SWEEP:
             st = run_sweep(c, how);

@@ -52,6 +52,18 @@
  *      sweep (rmk_smooth_restart_lagged; the sweep's splits and collapses
  *      in between change it a little), and only interior vertices next to
  *      the boundary are tested against phi (RMK_SMOOTH_INSIDE_NEAR).
+ *   Active set (active_tol > 0, the default 0.005): after the first, whole
+ *   cycle, each spring iteration moves only the vertices that moved by
+ *   more than active_tol h in the last one, their neighbours, every
+ *   boundary vertex, the vertices the mover changed (corners, splits,
+ *   collapses, flips, polish) and a rolling slice of the vertex slots
+ *   (slot mod active_full = cycle mod active_full), rmk_smooth_set_active;
+ *   the sweep tests only the triangles with such a vertex and the same
+ *   slice of triangle slots (it still measures every triangle's q); so
+ *   every vertex and triangle is seen at least every active_full cycles.
+ *   The springs' scale stays that of the first cycle. One pass over the
+ *   vertex slots before each iteration (the boundary marks) and one
+ *   before the sweep (which vertices changed) are the cost.
  *   A new sub-step follows while the motion is not caught up: a corner is
  *   still away from its place, or the last spring iteration moved a
  *   boundary vertex by more than max_step / 2 h (the geometry still
@@ -64,16 +76,20 @@
  * Work units: a vertex slot in save, carry (one fan walk; a boundary
  * vertex at most halvings + 1 guarded tries) and motion; a corner (one corner function
  * call, at most halvings + 1 guarded tries); a triangle slot of the sweep
- * (three edges, at most 3 size evaluations, 3 flip tests); each split,
+ * (three edges, at most 3 size evaluations, 3 flip tests); a vertex
+ * slot of the boundary marks and of the sweep's preparation (active set:
+ * one byte each); each split,
  * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; and
  * the units of rmk_smooth_step. Worst case of one call, with nc corners,
  * nv vertex slots and nt triangle slots (after the call: slot counts
  * only grow):
  *   units <= budget, and
- *   units <= RMK_MOVE_MAX_UNITS = 3 nv + nt + 3 RMK_MOVE_OP_UNITS max_ops
+ *   units <= RMK_MOVE_MAX_UNITS = 4 nv + 2 nt + 3 RMK_MOVE_OP_UNITS max_ops
  *                                 + S (nc + I W(nv, nt))
- * with S = max_substeps, I = spring_iters and W = 2 nv + 7 nt the units
- * of one spring iteration (rmk_smooth.h): a call never does more than
+ * with S = max_substeps, I = spring_iters and W = 4 nv + 7 nt the units
+ * of one spring iteration (rmk_smooth.h: at most 2 nv + 7 nt, or 3 nv +
+ * nt with an active set) and its boundary marks (nv): a call
+ * never does more than
  * the rest of one cycle, and never starts a unit it cannot pay for
  * (rmk_mover_max_units computes the bound; tests/test_move.c checks both
  * on every call).
@@ -92,8 +108,9 @@
  *
  * Memory: RMK_MOVE_BYTES(mesh->max_vertices) from the arena at init, kept
  * until rmk_mover_end: the spring forces, the corner list, the motion of
- * the last cycle and the positions at the cycle's start (f16: 4 reals and
- * one index per vertex slot, 18 bytes; d32: 36 bytes).
+ * the last cycle, the positions at the cycle's start and the active-set
+ * byte (f16: 4 reals, one index and one byte per vertex slot, 19 bytes;
+ * d32: 37 bytes).
  */
 #ifndef RMK_MOVE_H
 #define RMK_MOVE_H
@@ -166,6 +183,12 @@ typedef struct rmk_mover_params {
     unsigned project_steps;    /* Newton steps of the boundary projection, 1 ..
                                   RMK_PROJECT_MAX_ITER: 2 */
     uint32_t deadline;         /* cycles of rmk_port_cycles() per call; 0 = none */
+    rmk_real active_tol;       /* 0 (default): every vertex in every spring iteration and
+                                  every triangle in every sweep; > 0: an active set
+                                  (below), a vertex that moved by at most this many h
+                                  rests; finite */
+    unsigned active_full;      /* with active_tol: every active_full-th cycle is a whole
+                                  one (every vertex and triangle), >= 1; 8 */
 } rmk_mover_params;
 
 typedef struct rmk_mover_report {
@@ -211,6 +234,10 @@ typedef struct rmk_mover {
     rmk_real min_q, sum_q;     /* the sweep's or the quality stage's sums so far */
     size_t nq;
     bool sweep_changed;        /* the current sweep changed the mesh */
+    uint8_t *act;              /* [max_vertices] active-set bytes (rmk_smooth_set_active) */
+    size_t cycles;             /* cycles started */
+    size_t slice;              /* active set: the slot slice this cycle refreshes */
+    bool full;                 /* this cycle is a whole one (no active set) */
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
     size_t periods;
@@ -220,7 +247,8 @@ typedef struct rmk_mover {
 /* Bytes rmk_mover_init takes. */
 #define RMK_MOVE_BYTES(max_v) \
     (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
-     2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)))
+     2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
+     RMK_ARENA_ARRAY_BYTES((max_v), 1u))
 
 /* The largest number of units one call can spend (see above), for nc
  * corners and the current slot counts; for the worst case over a run use

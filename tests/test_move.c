@@ -388,6 +388,14 @@ static void test_bad_input_gets_its_status(rmk_test *t)
     bad = prm;
     bad.max_step = tm_nan_size(NULL, NULL);
     RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.active_tol = RMK_R(-0.001);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad.active_tol = tm_nan_size(NULL, NULL);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.active_full = 0u;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_mover_init(NULL, &tm_mesh, &tm_arena, &prm), RMK_E_ARG);
     /* a vertex size <= 0, then NaN */
     tm_mesh.h[3] = RMK_R(0.0);
@@ -578,6 +586,92 @@ static void test_full_size_ellipse_keeps_min_q_above_0_3(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)measured, 400);
     RMK_CHECK_INT(t, (int64_t)low, 0);
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+/* The active set (active_tol > 0): the demos at scale 2 and the motion
+ * per period of the 1000-step runs, 300 periods: valid, within the work
+ * bound and above q 0.3; and in period 250 (the geometry moving) fewer
+ * than three quarters of the vertices that move without an active set
+ * move with it (those near the motion; at scale 2 most are near). */
+static rmk_real tm_xy_before[2u * FX_MAX_V];
+
+static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved50)
+{
+    static const rmk_sdf none = { NULL, NULL };
+    rmk_arena arena;
+    rmk_mover_params prm;
+    size_t k;
+    size_t bad = 0u;
+    size_t over = 0u;
+    size_t low = 0u;
+    *moved50 = 0u;
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
+    prm.active_tol = tol;
+    prm.active_full = 8u;
+    if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, kind, RMK_R(2.0), 1000u, &prm, &arena),
+                       RMK_OK)) {
+        return;
+    }
+    for (k = 0u; k < 300u; k++) {
+        rmk_mover_report r;
+        size_t v;
+        int st;
+        if (k == 250u) {
+            for (v = 0u; v < 2u * (size_t)tm_demo.mesh.nv; v++) {
+                tm_xy_before[v] = tm_demo.mesh.xy[v];
+            }
+        }
+        st = rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r);
+        if (st != RMK_OK) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return;
+        }
+        if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
+            bad++;
+        }
+        if (r.work > rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
+                                         tm_demo.mesh.nt)) {
+            over++;
+        }
+        if (r.q_measured && r.min_q < RMK_R(0.3)) {
+            low++;
+        }
+        if (k == 250u) {
+            for (v = 0u; v < (size_t)tm_demo.mesh.nv && 2u * v + 1u < 2u * FX_MAX_V; v++) {
+                if (rmk_mesh2_vertex_live(&tm_demo.mesh, (rmk_index)v) &&
+                    (tm_demo.mesh.xy[2u * v] != tm_xy_before[2u * v] ||
+                     tm_demo.mesh.xy[2u * v + 1u] != tm_xy_before[2u * v + 1u])) {
+                    (*moved50)++;
+                }
+            }
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+    RMK_CHECK_INT(t, (int64_t)over, 0);
+    RMK_CHECK_INT(t, (int64_t)low, 0);
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+static void test_active_set_moves_only_near_the_motion(rmk_test *t)
+{
+    size_t all;
+    size_t some;
+    unsigned c;
+    for (c = 0u; c < 2u; c++) {
+        rmk_demo_move_case kind = c == 0u ? RMK_DEMO_MOVE_ROTATING_ELLIPSE : RMK_DEMO_MOVE_PISTON;
+        tm_active_run(t, kind, RMK_R(0.0), &all);
+        tm_active_run(t, kind, RMK_R(0.01), &some);
+        RMK_CHECK(t, some > 0u);
+        RMK_CHECK(t, 4u * some < 3u * all);
+        if (!t->quick) {
+            rmk_test_write("    active set, period 250: vertices moved ");
+            rmk_test_putu(some);
+            rmk_test_write(" of ");
+            rmk_test_putu(all);
+            rmk_test_write("\n");
+        }
+    }
 }
 
 /* ------------------------------------------------ the caps of the mover */
@@ -1149,6 +1243,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_small_budget_cuts_calls_and_keeps_the_mesh_valid);
     RMK_TEST_RUN(t, test_fast_motion_takes_substeps_and_recovers);
     RMK_TEST_RUN(t, test_full_size_ellipse_keeps_min_q_above_0_3);
+    RMK_TEST_RUN(t, test_active_set_moves_only_near_the_motion);
     RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);

@@ -24,7 +24,8 @@
 
 const char rmk_usage_move[] =
     "usage: rmk move CASE --steps N [--budget B] [-s SCALE] [--every K]\n"
-    "                [--substeps S] [--iters I] [--carry C] [--sweep N] -o DIR\n"
+    "                [--substeps S] [--iters I] [--carry C] [--sweep N]\n"
+    "                [--active TOL] [--full K] -o DIR\n"
     "\n"
     "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, then\n"
     "N control periods of the mover (rmk_mover_period), the geometry moving over\n"
@@ -49,6 +50,9 @@ const char rmk_usage_move[] =
     "  --carry C      the mover's carry, 0 .. 1 (default: the demo's)\n"
     "  --sweep N      triangle slots the mover's sweep visits per cycle, N >= 1\n"
     "                 (default: the demo's; 0 in rmk_mover_params = all)\n"
+    "  --active TOL   the mover's active_tol in h, >= 0: vertices that moved by\n"
+    "                 at most TOL h rest (0: every vertex; default: the demo's)\n"
+    "  --full K       the mover's active_full: every K-th cycle whole (K >= 1)\n"
     "\n"
     "Exit status 1 if a mesh fails its check or the mover fails.\n"
     "\n"
@@ -118,7 +122,7 @@ static int write_frame(const char *dir, const rmk_demo_move *d, FILE *err)
 int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     const char *name = NULL, *dir = NULL;
-    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0;
+    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0, active = -1.0, full = 0.0;
     double t_periods = 0.0, min_q = 2.0, sum_work = 0.0;
     int i, have_steps = 0, st, ret = 0;
     rmk_demo_move_case kind;
@@ -167,6 +171,12 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         } else if (strcmp(a, "--sweep") == 0 && nx) {
             if (!parse_count(argv[++i], 1.0, MOVE_MAX_STEPS, &sweep))
                 return move_usage(err, "--sweep needs a whole number N >= 1, not", argv[i]);
+        } else if (strcmp(a, "--active") == 0 && nx) {
+            if (!parse_real(argv[++i], &active) || !(active >= 0.0) || !(active <= 1.0))
+                return move_usage(err, "--active needs a tolerance from 0 to 1 (in h), not", argv[i]);
+        } else if (strcmp(a, "--full") == 0 && nx) {
+            if (!parse_count(argv[++i], 1.0, 1000000.0, &full))
+                return move_usage(err, "--full needs a whole number K >= 1, not", argv[i]);
         } else if (strcmp(a, "-o") == 0 && nx) {
             dir = argv[++i];
         } else if (a[0] == '-') {
@@ -210,6 +220,8 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     if (iters > 0.0) prm.spring_iters = (unsigned)iters;
     if (carry >= 0.0) prm.carry = (rmk_real)carry;
     if (sweep > 0.0) prm.sweep_slots = (size_t)sweep;
+    if (active >= 0.0) prm.active_tol = (rmk_real)active;
+    if (full > 0.0) prm.active_full = (unsigned)full;
     if (st == RMK_OK) st = rmk_demo_move_setup(d, kind, (rmk_real)scale, n, &prm, &arena);
     if (st != RMK_OK) {
         fprintf(err, "rmk: %s: setting the demo up failed: %s\n", name, rmk_status_str(st));

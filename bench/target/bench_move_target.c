@@ -89,6 +89,7 @@ static void bench_mv_case(rmk_demo_move_case kind)
     uint64_t work_sum = 0u;
     uint32_t max = 0u;
     uint32_t max_step = 0u;
+    uint32_t max_later = 0u;
     uint32_t work_max = 0u;
     uint32_t invalid = 0u;
     uint32_t errors = 0u;
@@ -124,6 +125,9 @@ static void bench_mv_case(rmk_demo_move_case kind)
             max = n;
             max_step = (uint32_t)(k + 1u);
         }
+        if (k > 0u && n > max_later) {
+            max_later = n;
+        }
         if (rc != RMK_OK) {
             errors++;
         }
@@ -158,6 +162,10 @@ static void bench_mv_case(rmk_demo_move_case kind)
     bench_json_u32("vertices_max", vmax);
     bench_json_u32("instr_max", max);
     bench_json_u32("instr_max_step", max_step);
+    /* the first period does the mover's first, whole cycle (with an active
+     * set every later one works on part of the mesh): its max apart */
+    bench_json_u32("instr_max_after_first", max_later);
+    bench_json_u32("instr_first", bench_mv_instr[0]);
     bench_json_u32("instr_p99", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 99u));
     bench_json_u32("instr_p50", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 50u));
     bench_json_ratio("instr_mean", sum, BENCH_MV_STEPS);
