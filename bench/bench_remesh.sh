@@ -9,6 +9,7 @@
 #                min q 0.52, mean q 0.93)
 #   disc_h0.01   `rmk mesh circle -s 0.05`  (uniform unit disc, h = 0.01)
 #   disc_h0.005  `rmk mesh circle -s 0.025` (h = 0.005)
+#   disc_h0.0025 `rmk mesh circle -s 0.0125` (h = 0.0025, ~1.16M triangles)
 #
 # Each line: time_s (rmk's own, without file I/O), wall_s (the whole
 # command, with reading and writing the files), triangles, triangles_per_s
@@ -78,4 +79,6 @@ fi
 # 2. The uniform unit disc (case circle, h = 0.2 x SCALE).
 run disc_h0.01 "" "$rmk" mesh circle -s 0.05 --quiet -o "$out/disc_h0.01.msh"
 run disc_h0.005 "" "$rmk" mesh circle -s 0.025 --quiet -o "$out/disc_h0.005.msh"
+# the size of the bar (~1M triangles; Triangle 1.6 -pq30: 1.84M in 2.2 s)
+run disc_h0.0025 "" "$rmk" mesh circle -s 0.0125 --quiet -o "$out/disc_h0.0025.msh"
 exit $fail

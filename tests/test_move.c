@@ -589,14 +589,16 @@ static void test_full_size_ellipse_keeps_min_q_above_0_3(rmk_test *t)
 }
 
 /* The active set (active_tol > 0): the demos at scale 2 and the motion
- * per period of the 1000-step runs, 300 periods: valid, within the work
- * bound and above q 0.3; and in period 250 (the geometry moving) fewer
+ * per period of the 1000-step runs, 251 periods (101 quick): valid,
+ * within the work bound and above q 0.3; and in period 250 (100 quick:
+ * the geometry moving either way) fewer
  * than three quarters of the vertices that move without an active set
  * move with it (those near the motion; at scale 2 most are near). */
 static rmk_real tm_xy_before[2u * FX_MAX_V];
 
-static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved50)
+static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved_at)
 {
+    size_t at = t->quick ? 100u : 250u; /* the period compared (the geometry moving) */
     static const rmk_sdf none = { NULL, NULL };
     rmk_arena arena;
     rmk_mover_params prm;
@@ -604,7 +606,7 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
     size_t bad = 0u;
     size_t over = 0u;
     size_t low = 0u;
-    *moved50 = 0u;
+    *moved_at = 0u;
     RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
     RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
     prm.active_tol = tol;
@@ -613,11 +615,11 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
                        RMK_OK)) {
         return;
     }
-    for (k = 0u; k < 300u; k++) {
+    for (k = 0u; k < at + 1u; k++) {
         rmk_mover_report r;
         size_t v;
         int st;
-        if (k == 250u) {
+        if (k == at) {
             for (v = 0u; v < 2u * (size_t)tm_demo.mesh.nv; v++) {
                 tm_xy_before[v] = tm_demo.mesh.xy[v];
             }
@@ -637,12 +639,12 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
         if (r.q_measured && r.min_q < RMK_R(0.3)) {
             low++;
         }
-        if (k == 250u) {
+        if (k == at) {
             for (v = 0u; v < (size_t)tm_demo.mesh.nv && 2u * v + 1u < 2u * FX_MAX_V; v++) {
                 if (rmk_mesh2_vertex_live(&tm_demo.mesh, (rmk_index)v) &&
                     (tm_demo.mesh.xy[2u * v] != tm_xy_before[2u * v] ||
                      tm_demo.mesh.xy[2u * v + 1u] != tm_xy_before[2u * v + 1u])) {
-                    (*moved50)++;
+                    (*moved_at)++;
                 }
             }
         }
@@ -666,6 +668,7 @@ static void test_active_set_moves_only_near_the_motion(rmk_test *t)
         RMK_CHECK(t, 4u * some < 3u * all);
         if (!t->quick) {
             rmk_test_write("    active set, period 250: vertices moved ");
+            /* (quick runs, the targets: period 100) */
             rmk_test_putu(some);
             rmk_test_write(" of ");
             rmk_test_putu(all);
@@ -1105,13 +1108,14 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
 
 /* The piston at scale 2 (~130 vertices, a cycle ~1,200 units) for 1000
  * periods of `budget` units each: the periods with a mesh rmk_mesh2_check
- * refuses, cut by the budget, with boundary crossings, and the last min q. */
+ * refuses, cut by the budget, with boundary crossings (tested every
+ * `every`-th period, 0: never; O(nb^2) each), and the last min q. */
 typedef struct tm_budget_run {
     size_t bad, cut, crossed;
     rmk_real final_q;
 } tm_budget_run;
 
-static void tm_piston_budget_run(rmk_test *t, size_t budget, tm_budget_run *out)
+static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_budget_run *out)
 {
     rmk_arena arena;
     size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_PISTON, RMK_R(2.0));
@@ -1142,7 +1146,8 @@ static void tm_piston_budget_run(rmk_test *t, size_t budget, tm_budget_run *out)
         if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK) {
             out->bad++;
         }
-        if (rmk_mesh2_boundary_crossings(&tm_demo.mesh, &pairs) != RMK_OK || pairs != 0u) {
+        if (every != 0u && k % every == 0u &&
+            (rmk_mesh2_boundary_crossings(&tm_demo.mesh, &pairs) != RMK_OK || pairs != 0u)) {
             out->crossed++;
         }
         if (r.q_measured) {
@@ -1163,7 +1168,10 @@ static void tm_piston_budget_run(rmk_test *t, size_t budget, tm_budget_run *out)
 static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
 {
     tm_budget_run run;
-    tm_piston_budget_run(t, 100u, &run);
+    /* the slow targets (quick) skip the crossings of the starved run, which
+     * only the host prints, and test those of the 400-unit run every 10th
+     * period */
+    tm_piston_budget_run(t, 100u, t->quick ? 0u : 1u, &run);
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
     RMK_CHECK(t, run.cut > 500u); /* the budget did cut most calls */
     if (!t->quick) {
@@ -1171,7 +1179,7 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
         rmk_test_putu(run.crossed);
         rmk_test_write("\n");
     }
-    tm_piston_budget_run(t, 400u, &run);
+    tm_piston_budget_run(t, 400u, t->quick ? 10u : 1u, &run);
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK(t, run.cut > 200u);
