@@ -409,26 +409,14 @@ static int run_springs(move_call *c, int *how)
 }
 
 /* With an active set: v and its neighbours changed (the mover moved v or
- * changed its fan): into the next spring iteration and the next sweep.
- * bound: a fan walk of at most RMK_OPS_MAX_DEGREE triangles. */
+ * changed its fan): into the next spring iteration and the next sweep
+ * (one fan walk, rmk_slots_mark_star). */
 static void mark_star(rmk_mover *m, rmk_index v)
 {
-    const rmk_mesh2 *mesh = m->mesh;
-    rmk_index f = mesh->vtri[v];
-    unsigned k;
     if (m->prm.active_tol <= R0) {
         return;
     }
-    m->act[v] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE && f != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE */
-        rmk_index p = rmk_edge_prev(f);
-        m->act[rmk_edge_dest(mesh, f)] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
-        m->act[mesh->tri[p]] |= (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
-        f = mesh->adj[p];
-        if (f == mesh->vtri[v]) {
-            break;
-        }
-    }
+    rmk_slots_mark_star(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK);
 }
 
 /* One corner towards its place, by at most max_step h. Sets *lagging when
@@ -951,6 +939,28 @@ static void report_clear(rmk_mover_report *r)
 
 /* The positions at the start of the cycle (for the motion of the
  * boundary): one unit per vertex slot. */
+/* The next slot of a stage that visits n slots from m->cursor on and can
+ * be cut between any two: true with *v = the slot (its unit spent, the
+ * cursor past it); false at the end (*how = RUN_DONE) or when the budget
+ * or the deadline cuts the call (*how = RUN_CUT; the next call goes on at
+ * the cursor). */
+static bool next_slot(move_call *c, size_t n, size_t *v, int *how)
+{
+    rmk_mover *m = c->m;
+    if (m->cursor >= n) {
+        *how = RUN_DONE;
+        return false;
+    }
+    if (!may_start(c)) {
+        *how = RUN_CUT;
+        return false;
+    }
+    c->used++;
+    *v = m->cursor;
+    m->cursor++;
+    return true;
+}
+
 static void run_save(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -959,18 +969,11 @@ static void run_save(move_call *c, int *how)
         *how = RUN_DONE; /* the positions are for the carry's motion only */
         return;
     }
-    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
-        size_t v = m->cursor;
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
+    size_t v;
+    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
         m->prev[2u * v] = mesh->xy[2u * v];
         m->prev[2u * v + 1u] = mesh->xy[2u * v + 1u];
-        m->cursor++;
     }
-    *how = RUN_DONE;
 }
 
 /* The unit-free tangent (b - a) of boundary vertex v from its two boundary
@@ -1034,19 +1037,12 @@ static void run_motion(move_call *c, int *how)
         *how = RUN_DONE; /* the motion is for the carry only */
         return;
     }
-    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
-        size_t v = m->cursor;
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
+    size_t v;
+    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
         if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY)) == RMK_VF_BOUNDARY) {
             boundary_motion(m, (rmk_index)v);
         }
-        m->cursor++;
     }
-    *how = RUN_DONE;
 }
 
 /* Moves v by (dx, dy) if the guard accepts it, else by the half, a
@@ -1148,14 +1144,8 @@ static void run_carry(move_call *c, int *how)
         *how = RUN_DONE;
         return;
     }
-    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
-        size_t v = m->cursor;
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
-        m->cursor++;
+    size_t v;
+    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
         if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) ==
             0u) {
             carry_vertex(m, (rmk_index)v);
@@ -1166,7 +1156,6 @@ static void run_carry(move_call *c, int *how)
             /* fixed, corner or deleted: no carry */
         }
     }
-    *how = RUN_DONE;
 }
 
 /* Active set: every boundary vertex (not a corner or fixed: those the
@@ -1176,20 +1165,13 @@ static void run_boundary_mark(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
-    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
-        size_t v = m->cursor;
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
-        m->cursor++;
+    size_t v;
+    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
         if ((mesh->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY ||
             v % (size_t)m->prm.active_full == m->slice) {
             m->act[v] |= (uint8_t)RMK_SMOOTH_ACT_NEXT;
         }
     }
-    *how = RUN_DONE;
 }
 
 /* Active set, before the sweep: ACT_SWEEP = the vertex moved by more than
@@ -1200,22 +1182,15 @@ static void run_sweep_prep(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
-    while (m->cursor < (size_t)mesh->nv) { /* bound: nv vertex slots from the cursor */
-        size_t v = m->cursor;
+    size_t v;
+    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
         unsigned a = m->act[v];
         unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | ACT_MARK | ACT_SWEEP);
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
-        m->cursor++;
         if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
             keep |= ACT_SWEEP;
         }
         m->act[v] = (uint8_t)keep;
     }
-    *how = RUN_DONE;
 }
 
 /* The stage that starts a spring iteration: with an active set (and not a
@@ -1241,14 +1216,9 @@ static void run_quality(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
-    while (m->cursor < (size_t)mesh->nt) { /* bound: nt triangle slots from the cursor */
-        rmk_index t = (rmk_index)m->cursor;
-        if (!may_start(c)) {
-            *how = RUN_CUT;
-            return;
-        }
-        c->used++;
-        m->cursor++;
+    size_t slot;
+    while (next_slot(c, (size_t)mesh->nt, &slot, how)) { /* bound: nt slots from the cursor */
+        rmk_index t = (rmk_index)slot;
         if (rmk_mesh2_triangle_live(mesh, t)) {
             rmk_real q = rmk_mesh2_triangle_quality(mesh, t);
             if (q < m->min_q) {
@@ -1258,8 +1228,9 @@ static void run_quality(move_call *c, int *how)
             m->nq++;
         }
     }
-    quality_done(c);
-    *how = RUN_DONE;
+    if (*how == RUN_DONE) {
+        quality_done(c);
+    }
 }
 
 /* Goes on with the cycle from the stage where the last call stopped, until

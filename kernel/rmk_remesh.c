@@ -84,28 +84,10 @@ static void act_mark(rmk_remesh *r, rmk_index v, unsigned bits)
 /* v and its neighbours (at most RMK_OPS_MAX_DEGREE + 1). */
 static void act_star(rmk_remesh *r, rmk_index v, unsigned bits)
 {
-    const rmk_mesh2 *m = r->mesh;
-    rmk_index e0;
-    rmk_index e;
-    unsigned k;
-    if (r->act == NULL || v == RMK_NONE || !rmk_mesh2_vertex_live(m, v)) {
+    if (r->act == NULL || v == RMK_NONE || !rmk_mesh2_vertex_live(r->mesh, v)) {
         return;
     }
-    e0 = m->vtri[v];
-    e = e0;
-    act_mark(r, v, bits);
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        rmk_index next = rmk_edge_turn_ccw(m, e);
-        act_mark(r, rmk_edge_dest(m, e), bits);
-        if (next == RMK_NONE) {
-            act_mark(r, m->tri[rmk_edge_prev(e)], bits); /* a boundary fan's last neighbour */
-            return;
-        }
-        if (next == e0) {
-            return;
-        }
-        e = next;
-    }
+    rmk_slots_mark_star(r->mesh, v, r->act, bits);
 }
 
 /* Boundary repair: an interior vertex c that the springs press against a
@@ -508,26 +490,10 @@ static void mark(rmk_remesh *r, rmk_index v, unsigned bits)
 /* v and its neighbours (at most RMK_OPS_MAX_DEGREE + 1). */
 static void mark_star(rmk_remesh *r, rmk_index v, unsigned bits)
 {
-    const rmk_mesh2 *m = r->mesh;
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
-    unsigned k;
     if (r->dirty == NULL) {
         return;
     }
-    mark(r, v, bits);
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        rmk_index next = rmk_edge_turn_ccw(m, e);
-        mark(r, rmk_edge_dest(m, e), bits);
-        if (next == RMK_NONE) {
-            mark(r, m->tri[rmk_edge_prev(e)], bits); /* a boundary fan's last neighbour */
-            return;
-        }
-        if (next == e0) {
-            return;
-        }
-        e = next;
-    }
+    rmk_slots_mark_star(r->mesh, v, r->dirty, bits);
 }
 
 /* The four vertices of interior edge e's quad. */

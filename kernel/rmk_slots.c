@@ -278,3 +278,25 @@ bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
     unsigned nbr_flags;
     return rmk_slots_move_ok_flags(m, v, q, &nbr_flags);
 }
+
+void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits)
+{
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    bytes[v] = (uint8_t)(bytes[v] | bits);
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        rmk_index next = rmk_edge_turn_ccw(m, e);
+        rmk_index d = rmk_edge_dest(m, e);
+        bytes[d] = (uint8_t)(bytes[d] | bits);
+        if (next == RMK_NONE) {
+            rmk_index last = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
+            bytes[last] = (uint8_t)(bytes[last] | bits);
+            return;
+        }
+        if (next == e0) {
+            return;
+        }
+        e = next;
+    }
+}

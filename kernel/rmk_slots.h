@@ -76,6 +76,11 @@ bool rmk_slots_boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_r
  * and must know whether the count passes 1. bound: a fan has at most nt
  * triangles. Reads only. */
 unsigned rmk_slots_fan_wraps(const rmk_mesh2 *m, rmk_index w);
+
+/* bytes[v] and bytes[u] of every neighbour u of v |= bits (the marks of
+ * the active sets and the polish: v moved or its fan changed). One walk
+ * of v's fan, at most RMK_OPS_MAX_DEGREE triangles; v must be live. */
+void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 
