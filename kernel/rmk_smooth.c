@@ -235,6 +235,34 @@ int rmk_smooth_end(rmk_smooth *s, rmk_arena *arena)
     return st;
 }
 
+/* phi's gradient at x by forward differences from d = phi(x): g[i] =
+ * (phi(x + delta e_i) - d) / (the real distance of the two points);
+ * false when a value is not finite or a step vanishes in rounding. Two
+ * phi calls. */
+static bool forward_gradient(const rmk_sdf *sdf, const rmk_real x[2], rmk_real d, rmk_real delta,
+                             rmk_real g[2])
+{
+    rmk_real y[2];
+    rmk_real fx;
+    rmk_real fy;
+    rmk_real sx;
+    rmk_real sy;
+    y[0] = x[0] + delta;
+    y[1] = x[1];
+    fx = sdf->phi(y, sdf->ctx);
+    sx = y[0] - x[0]; /* the real distance of the two points */
+    y[0] = x[0];
+    y[1] = x[1] + delta;
+    fy = sdf->phi(y, sdf->ctx);
+    sy = y[1] - x[1];
+    if (!rmk_isfinite(fx) || !rmk_isfinite(fy) || !(sx > R0) || !(sy > R0)) {
+        return false;
+    }
+    g[0] = (fx - d) / sx;
+    g[1] = (fy - d) / sy;
+    return true;
+}
+
 /* Newton's method on phi as rmk_project_point (same step sqrt(eps) h,
  * same stop |phi| <= tol, at most max_iter steps, the same failures), the
  * gradient by forward differences (phi(x + delta e_i) - phi(x)) / (the
@@ -259,27 +287,15 @@ static bool project_forward(const rmk_sdf *sdf, rmk_real q[2], rmk_real h, rmk_r
     d = sdf->phi(x, sdf->ctx);
     k = 0u;
     while (k < max_iter && rmk_isfinite(d) && rmk_abs(d) > tol) { /* bound: max_iter steps */
-        rmk_real y[2];
-        rmk_real fx;
-        rmk_real fy;
-        rmk_real sx;
-        rmk_real sy;
+        rmk_real g[2];
         rmk_real gx;
         rmk_real gy;
         rmk_real g2;
-        y[0] = x[0] + delta;
-        y[1] = x[1];
-        fx = sdf->phi(y, sdf->ctx);
-        sx = y[0] - x[0]; /* the real distance of the two points */
-        y[0] = x[0];
-        y[1] = x[1] + delta;
-        fy = sdf->phi(y, sdf->ctx);
-        sy = y[1] - x[1];
-        if (!rmk_isfinite(fx) || !rmk_isfinite(fy) || !(sx > R0) || !(sy > R0)) {
+        if (!forward_gradient(sdf, x, d, delta, g)) {
             return false;
         }
-        gx = (fx - d) / sx;
-        gy = (fy - d) / sy;
+        gx = g[0];
+        gy = g[1];
         g2 = gx * gx + gy * gy;
         if (!(g2 > R0) || !rmk_isfinite(g2)) {
             return false;
@@ -390,22 +406,11 @@ static bool rescue_candidate(const rmk_smooth *s, const rmk_real p[2], rmk_real 
     if (s->prm.grad != NULL) {
         d = s->prm.grad(x, g, sdf->ctx);
     } else {
-        rmk_real delta = rmk_sqrt(RMK_REAL_EPSILON) * hv;
-        rmk_real y[2];
-        rmk_real fx;
-        rmk_real fy;
         d = sdf->phi(x, sdf->ctx);
-        if (!(d >= R0) || !rmk_isfinite(d)) {
-            return false;
+        if (!(d >= R0) || !rmk_isfinite(d) ||
+            !forward_gradient(sdf, x, d, rmk_sqrt(RMK_REAL_EPSILON) * hv, g)) {
+            return false; /* inside (no gradient needed), or no gradient */
         }
-        y[0] = x[0] + delta;
-        y[1] = x[1];
-        fx = sdf->phi(y, sdf->ctx);
-        g[0] = (fx - d) / (y[0] - x[0]);
-        y[0] = x[0];
-        y[1] = x[1] + delta;
-        fy = sdf->phi(y, sdf->ctx);
-        g[1] = (fy - d) / (y[1] - x[1]);
     }
     if (!(d >= R0) || !rmk_isfinite(d)) {
         return false; /* inside: the candidate's own halvings decide */
