@@ -44,7 +44,7 @@ fuzz_corpus_ops_f16 := ops
 fuzz_corpus_ops_d32 := ops
 
 FUZZ_KERNEL_SRCS := $(sort $(wildcard kernel/*.c)) arena/rmk_arena.c port/host/rmk_port_host.c
-FUZZ_TOOL_SRCS := tools/meshio.c tools/meshio_lex.c tools/meshio_msh.c tools/meshio_medit.c \
+FUZZ_TOOL_SRCS := tools/meshio.c tools/meshio_fmt.c tools/meshio_lex.c tools/meshio_msh.c tools/meshio_medit.c \
                   tools/meshio_vtk.c tools/meshio_svg.c tools/kmesh.c
 fuzz_objs = $(patsubst %.c,$(FUZZ_DIR)/obj/$(1)/%.o,$(2))
 FUZZ_BINS := $(addprefix $(FUZZ_DIR)/fuzz_,$(FUZZERS))

@@ -11,6 +11,7 @@
  * (without one, a .sol of the same basename is removed).
  */
 #include "meshio.h"
+#include "meshio_fmt.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -230,37 +231,76 @@ int meshio_write_medit(const char *path, const meshio_mesh *m, meshio_error *err
     int bad;
     char sol[4096];
     const meshio_field *fd = NULL;
+    meshio_out *o;
     f = fopen(path, "w");
     if (f == NULL) return meshio_fail(err, path, 0, "cannot create: %s", strerror(errno));
-    fprintf(f, "MeshVersionFormatted 2\n\nDimension 2\n\nVertices\n%zu\n", m->nv);
-    for (i = 0; i < m->nv; i++)
-        fprintf(f, "%.17g %.17g %ld\n", m->xy[2 * i], m->xy[2 * i + 1], m->vref ? (long)m->vref[i] : 0L);
-    fprintf(f, "\nTriangles\n%zu\n", m->nt);
-    for (i = 0; i < m->nt; i++)
-        fprintf(f, "%lu %lu %lu %ld\n", (unsigned long)m->tri[3 * i] + 1, (unsigned long)m->tri[3 * i + 1] + 1,
-                (unsigned long)m->tri[3 * i + 2] + 1, m->tref ? (long)m->tref[i] : 0L);
-    fprintf(f, "\nEnd\n");
-    bad = ferror(f);
+    o = malloc(sizeof *o);
+    if (o == NULL) {
+        fclose(f);
+        return meshio_fail(err, path, 0, "out of memory");
+    }
+    meshio_out_init(o, f);
+    meshio_out_str(o, "MeshVersionFormatted 2\n\nDimension 2\n\nVertices\n");
+    meshio_out_u64(o, m->nv);
+    meshio_out_char(o, '\n');
+    for (i = 0; i < m->nv; i++) {
+        meshio_out_g17(o, m->xy[2 * i]);
+        meshio_out_char(o, ' ');
+        meshio_out_g17(o, m->xy[2 * i + 1]);
+        meshio_out_char(o, ' ');
+        meshio_out_i64(o, m->vref ? (int64_t)m->vref[i] : 0);
+        meshio_out_char(o, '\n');
+    }
+    meshio_out_str(o, "\nTriangles\n");
+    meshio_out_u64(o, m->nt);
+    meshio_out_char(o, '\n');
+    for (i = 0; i < m->nt; i++) {
+        for (k = 0; k < 3; k++) {
+            meshio_out_u64(o, (uint64_t)m->tri[3 * i + k] + 1u);
+            meshio_out_char(o, ' ');
+        }
+        meshio_out_i64(o, m->tref ? (int64_t)m->tref[i] : 0);
+        meshio_out_char(o, '\n');
+    }
+    meshio_out_str(o, "\nEnd\n");
+    bad = meshio_out_flush(o) != 0 || ferror(f);
     if (fclose(f) != 0) bad = 1;
-    if (bad) return meshio_fail(err, path, 0, "write error");
+    if (bad) {
+        free(o);
+        return meshio_fail(err, path, 0, "write error");
+    }
     /* The size field: the one named "h" (what gradlimit and sizefield
      * write), else the first scalar field. */
     fd = meshio_find_field(m, "h");
     if (fd != NULL && fd->ncomp != 1) fd = NULL;
     for (k = 0; k < m->nfields && fd == NULL; k++)
         if (m->fields[k].ncomp == 1) fd = &m->fields[k];
-    if (meshio_sol_path(path, sol, sizeof sol) != 0) return meshio_fail(err, path, 0, "path too long");
+    if (meshio_sol_path(path, sol, sizeof sol) != 0) {
+        free(o);
+        return meshio_fail(err, path, 0, "path too long");
+    }
     if (fd == NULL) {
         /* No sizes: drop a stale .sol so that the pair stays consistent. */
+        free(o);
         remove(sol);
         return 0;
     }
     f = fopen(sol, "w");
-    if (f == NULL) return meshio_fail(err, sol, 0, "cannot create: %s", strerror(errno));
-    fprintf(f, "MeshVersionFormatted 2\n\nDimension 2\n\nSolAtVertices\n%zu\n1 1\n", m->nv);
-    for (i = 0; i < m->nv; i++) fprintf(f, "%.17g\n", fd->values[i]);
-    fprintf(f, "\nEnd\n");
-    bad = ferror(f);
+    if (f == NULL) {
+        free(o);
+        return meshio_fail(err, sol, 0, "cannot create: %s", strerror(errno));
+    }
+    meshio_out_init(o, f);
+    meshio_out_str(o, "MeshVersionFormatted 2\n\nDimension 2\n\nSolAtVertices\n");
+    meshio_out_u64(o, m->nv);
+    meshio_out_str(o, "\n1 1\n");
+    for (i = 0; i < m->nv; i++) {
+        meshio_out_g17(o, fd->values[i]);
+        meshio_out_char(o, '\n');
+    }
+    meshio_out_str(o, "\nEnd\n");
+    bad = meshio_out_flush(o) != 0 || ferror(f);
+    free(o);
     if (fclose(f) != 0) bad = 1;
     if (bad) return meshio_fail(err, sol, 0, "write error");
     return 0;

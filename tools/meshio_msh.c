@@ -9,6 +9,7 @@
  * or the entity tag of the block (4.1).
  */
 #include "meshio.h"
+#include "meshio_fmt.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -548,57 +549,78 @@ int meshio_read_msh(const char *path, meshio_mesh *m, meshio_error *err)
 
 /* ---- writer ---- */
 
-static void put_name(FILE *f, const char *name)
+/* One $NodeData or $ElementData block of n tuples. */
+static void put_data(meshio_out *o, const char *kind, const meshio_field *fd, size_t n)
 {
-    fputc('"', f);
-    for (; *name; name++) fputc(*name == '"' ? '_' : *name, f);
-    fputc('"', f);
+    size_t i;
+    int c;
+    meshio_out_str(o, "$");
+    meshio_out_str(o, kind);
+    meshio_out_str(o, "\n1\n\"");
+    for (i = 0; fd->name[i] != '\0'; i++) meshio_out_char(o, fd->name[i] == '"' ? '_' : fd->name[i]);
+    meshio_out_str(o, "\"\n1\n0\n3\n0\n");
+    meshio_out_i64(o, fd->ncomp);
+    meshio_out_char(o, '\n');
+    meshio_out_u64(o, n);
+    meshio_out_char(o, '\n');
+    for (i = 0; i < n; i++) {
+        meshio_out_u64(o, i + 1);
+        for (c = 0; c < fd->ncomp; c++) {
+            meshio_out_char(o, ' ');
+            meshio_out_g17(o, fd->values[(size_t)fd->ncomp * i + (size_t)c]);
+        }
+        meshio_out_char(o, '\n');
+    }
+    meshio_out_str(o, "$End");
+    meshio_out_str(o, kind);
+    meshio_out_char(o, '\n');
 }
 
 int meshio_write_msh(const char *path, const meshio_mesh *m, meshio_error *err)
 {
     FILE *f = fopen(path, "w");
+    meshio_out *o;
     size_t i, k;
     int bad;
     if (f == NULL) return meshio_fail(err, path, 0, "cannot create: %s", strerror(errno));
-    fprintf(f, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
-    fprintf(f, "$Nodes\n%zu\n", m->nv);
-    for (i = 0; i < m->nv; i++)
-        fprintf(f, "%zu %.17g %.17g 0\n", i + 1, m->xy[2 * i], m->xy[2 * i + 1]);
-    fprintf(f, "$EndNodes\n$Elements\n%zu\n", m->nt);
+    o = malloc(sizeof *o);
+    if (o == NULL) {
+        fclose(f);
+        return meshio_fail(err, path, 0, "out of memory");
+    }
+    meshio_out_init(o, f);
+    meshio_out_str(o, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n");
+    meshio_out_u64(o, m->nv);
+    meshio_out_char(o, '\n');
+    for (i = 0; i < m->nv; i++) {
+        meshio_out_u64(o, i + 1);
+        meshio_out_char(o, ' ');
+        meshio_out_g17(o, m->xy[2 * i]);
+        meshio_out_char(o, ' ');
+        meshio_out_g17(o, m->xy[2 * i + 1]);
+        meshio_out_str(o, " 0\n");
+    }
+    meshio_out_str(o, "$EndNodes\n$Elements\n");
+    meshio_out_u64(o, m->nt);
+    meshio_out_char(o, '\n');
     for (i = 0; i < m->nt; i++) {
-        long ref = m->tref ? (long)m->tref[i] : 0L;
-        fprintf(f, "%zu 2 2 %ld %ld %lu %lu %lu\n", i + 1, ref, ref, (unsigned long)m->tri[3 * i] + 1,
-                (unsigned long)m->tri[3 * i + 1] + 1, (unsigned long)m->tri[3 * i + 2] + 1);
-    }
-    fprintf(f, "$EndElements\n");
-    for (k = 0; k < m->nfields; k++) {
-        const meshio_field *fd = &m->fields[k];
-        fprintf(f, "$NodeData\n1\n");
-        put_name(f, fd->name);
-        fprintf(f, "\n1\n0\n3\n0\n%d\n%zu\n", fd->ncomp, m->nv);
-        for (i = 0; i < m->nv; i++) {
-            int c;
-            fprintf(f, "%zu", i + 1);
-            for (c = 0; c < fd->ncomp; c++) fprintf(f, " %.17g", fd->values[(size_t)fd->ncomp * i + (size_t)c]);
-            fputc('\n', f);
+        int64_t ref = m->tref ? (int64_t)m->tref[i] : 0;
+        meshio_out_u64(o, i + 1);
+        meshio_out_str(o, " 2 2 ");
+        meshio_out_i64(o, ref);
+        meshio_out_char(o, ' ');
+        meshio_out_i64(o, ref);
+        for (k = 0; k < 3; k++) {
+            meshio_out_char(o, ' ');
+            meshio_out_u64(o, (uint64_t)m->tri[3 * i + k] + 1u);
         }
-        fprintf(f, "$EndNodeData\n");
+        meshio_out_char(o, '\n');
     }
-    for (k = 0; k < m->nefields; k++) {
-        const meshio_field *fd = &m->efields[k];
-        fprintf(f, "$ElementData\n1\n");
-        put_name(f, fd->name);
-        fprintf(f, "\n1\n0\n3\n0\n%d\n%zu\n", fd->ncomp, m->nt);
-        for (i = 0; i < m->nt; i++) {
-            int c;
-            fprintf(f, "%zu", i + 1);
-            for (c = 0; c < fd->ncomp; c++) fprintf(f, " %.17g", fd->values[(size_t)fd->ncomp * i + (size_t)c]);
-            fputc('\n', f);
-        }
-        fprintf(f, "$EndElementData\n");
-    }
-    bad = ferror(f);
+    meshio_out_str(o, "$EndElements\n");
+    for (k = 0; k < m->nfields; k++) put_data(o, "NodeData", &m->fields[k], m->nv);
+    for (k = 0; k < m->nefields; k++) put_data(o, "ElementData", &m->efields[k], m->nt);
+    bad = meshio_out_flush(o) != 0 || ferror(f);
+    free(o);
     if (fclose(f) != 0) bad = 1;
     if (bad) return meshio_fail(err, path, 0, "write error");
     return 0;

@@ -4,9 +4,11 @@
  * every element field.
  */
 #include "meshio.h"
+#include "meshio_fmt.h"
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* VTK names may not hold blanks. */
@@ -34,8 +36,12 @@ static void put_array(FILE *f, const meshio_field *fd, size_t n)
         fprintf(f, " %zu %zu double\n", nc, n);
     }
     for (i = 0; i < n; i++)
-        for (c = 0; c < nc; c++)
-            fprintf(f, "%.17g%c", fd->values[nc * i + c], c + 1 == nc ? '\n' : ' ');
+        for (c = 0; c < nc; c++) {
+            char num[MESHIO_FMT_MAX];
+            meshio_fmt_g17(num, fd->values[nc * i + c]);
+            fputs(num, f);
+            fputc(c + 1 == nc ? '\n' : ' ', f);
+        }
 }
 
 int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err)
@@ -46,11 +52,40 @@ int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err)
     if (f == NULL) return meshio_fail(err, path, 0, "cannot create: %s", strerror(errno));
     fprintf(f, "# vtk DataFile Version 3.0\nrmk mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n");
     fprintf(f, "POINTS %zu double\n", m->nv);
-    for (i = 0; i < m->nv; i++) fprintf(f, "%.17g %.17g 0\n", m->xy[2 * i], m->xy[2 * i + 1]);
-    fprintf(f, "CELLS %zu %zu\n", m->nt, 4 * m->nt);
-    for (i = 0; i < m->nt; i++)
-        fprintf(f, "3 %lu %lu %lu\n", (unsigned long)m->tri[3 * i], (unsigned long)m->tri[3 * i + 1],
-                (unsigned long)m->tri[3 * i + 2]);
+    {
+        /* The two big sections through the block writer (meshio_fmt.h). */
+        meshio_out *o = malloc(sizeof *o);
+        if (o == NULL) {
+            fclose(f);
+            return meshio_fail(err, path, 0, "out of memory");
+        }
+        meshio_out_init(o, f);
+        for (i = 0; i < m->nv; i++) {
+            meshio_out_g17(o, m->xy[2 * i]);
+            meshio_out_char(o, ' ');
+            meshio_out_g17(o, m->xy[2 * i + 1]);
+            meshio_out_str(o, " 0\n");
+        }
+        meshio_out_str(o, "CELLS ");
+        meshio_out_u64(o, m->nt);
+        meshio_out_char(o, ' ');
+        meshio_out_u64(o, 4 * (uint64_t)m->nt);
+        meshio_out_char(o, '\n');
+        for (i = 0; i < m->nt; i++) {
+            meshio_out_char(o, '3');
+            for (k = 0; k < 3; k++) {
+                meshio_out_char(o, ' ');
+                meshio_out_u64(o, m->tri[3 * i + k]);
+            }
+            meshio_out_char(o, '\n');
+        }
+        bad = meshio_out_flush(o);
+        free(o);
+        if (bad != 0) {
+            fclose(f);
+            return meshio_fail(err, path, 0, "write error");
+        }
+    }
     fprintf(f, "CELL_TYPES %zu\n", m->nt);
     for (i = 0; i < m->nt; i++) fputs("5\n", f);
     if (m->nfields > 0) {

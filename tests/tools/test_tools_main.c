@@ -13,6 +13,7 @@ void suite_tools_elementdata(rmk_test *t);
 void suite_tools_cli_size(rmk_test *t);
 void suite_tools_svg(rmk_test *t);
 void suite_tools_move(rmk_test *t);
+void suite_tools_fmt(rmk_test *t);
 
 void rmk_test_write(const char *text)
 {
@@ -28,6 +29,7 @@ int main(void)
     suite_tools_cli_size(&t);
     suite_tools_svg(&t);
     suite_tools_move(&t);
+    suite_tools_fmt(&t);
     rmk_test_putu(t.passed);
     rmk_test_write(" passed, ");
     rmk_test_putu(t.failed);
