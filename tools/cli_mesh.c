@@ -292,7 +292,7 @@ int rmk_cmd_mesh(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     }
     bytes = RMK_MESH2_BYTES(max_v, max_t) + RMK_GENERATE_SCRATCH_BYTES(4 * max_v, max_v, max_t) +
             RMK_REMESH_BYTES(max_v, max_t) + 4096;
-    buf = malloc(bytes);
+    buf = tool_arena_alloc(bytes);
     if (buf == NULL) { fprintf(err, "rmk: out of memory\n"); return 1; }
     t0 = seconds();
     st = rmk_arena_init(&arena, buf, bytes);

@@ -1,8 +1,28 @@
 /* kmesh.c - see kmesh.h. */
+#define _DEFAULT_SOURCE /* madvise's MADV_HUGEPAGE (Linux) beside _POSIX_C_SOURCE */
 #include "kmesh.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+
+/* Arenas from 8 MiB up are aligned to 2 MiB and offered to the kernel as
+ * transparent huge pages: the 225 MB arena of the 1.16M-triangle disc
+ * otherwise takes ~43,000 first-touch page faults (docs/formats.md). */
+#define BIG_ARENA ((size_t)8 << 20)
+#define HUGE_PAGE ((size_t)2 << 20)
+
+void *tool_arena_alloc(size_t bytes)
+{
+    void *p = NULL;
+    if (bytes < BIG_ARENA) return malloc(bytes); /* malloc's alignment covers RMK_ARENA_ALIGN */
+    bytes = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
+    if (posix_memalign(&p, HUGE_PAGE, bytes) != 0) return NULL;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(p, bytes, MADV_HUGEPAGE); /* advice only: without it, small pages */
+#endif
+    return p;
+}
 
 static int is_vertex_status(int st)
 {
@@ -32,7 +52,7 @@ int tool_kmesh_load_cap(tool_kmesh *k, const meshio_mesh *m, size_t max_v, size_
         return RMK_E_CAPACITY;
     }
     bytes = RMK_MESH2_BYTES(max_v, max_t) + RMK_MESH2_IMPORT_SCRATCH_BYTES(m->nv, m->nt) + scratch_bytes;
-    k->buffer = malloc(bytes); /* malloc's alignment covers RMK_ARENA_ALIGN */
+    k->buffer = tool_arena_alloc(bytes);
     xy = malloc(2 * m->nv * sizeof *xy);
     tri = malloc(3 * m->nt * sizeof *tri);
     if (k->buffer == NULL || xy == NULL || tri == NULL) {

@@ -28,6 +28,9 @@ int tool_kmesh_load(tool_kmesh *k, const meshio_mesh *m, size_t scratch_bytes, c
 int tool_kmesh_load_cap(tool_kmesh *k, const meshio_mesh *m, size_t max_v, size_t max_t,
                         size_t scratch_bytes, const char *path, FILE *err);
 void tool_kmesh_free(tool_kmesh *k);
+/* A buffer for an arena, freed with free(): from 8 MiB up aligned to
+ * 2 MiB and marked for transparent huge pages. NULL when out of memory. */
+void *tool_arena_alloc(size_t bytes);
 
 /* The live vertices and triangles of a kernel mesh, renumbered densely,
  * into a fresh meshio mesh, with the sizes mesh->h as the node field "h".
