@@ -118,7 +118,7 @@ size_t rmk_demo_move_bytes(rmk_demo_move_case kind, rmk_real scale)
      * takes its bytes; the mover comes after both. */
     gen = RMK_GENERATE_SCRATCH_BYTES(4u * mv, mv, mt);
     drv = RMK_REMESH_BYTES(mv, mt);
-    mov = RMK_MOVE_BYTES(mv);
+    mov = RMK_MOVE_BYTES(mv, mt);
     work = gen > drv ? gen : drv;
     work = work > mov ? work : mov;
     return RMK_MESH2_BYTES(mv, mt) + work + 4u * RMK_ARENA_ALIGN;

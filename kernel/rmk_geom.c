@@ -1120,15 +1120,68 @@ rmk_real rmk_geom_node_phi_grad(const rmk_geom_node *nd, const rmk_real p[2], rm
 
 /* ------------------------------------------------------------ evaluation */
 
+/* May operator op, whose left operand has the value a, keep a without the
+ * value of its right operand, the primitive nd, at p? Only an ellipse is
+ * worth the test (its distance is an iteration): the ellipse lies between
+ * the discs of radius min(a, b) and max(a, b) about its centre, so with
+ * d = |p - centre| its phi is in [d - max, d - min], inside and outside.
+ * Widened by RMK_GEOM_KEEP_MARGIN (far above the iteration's error), a
+ * bound that decides the operator decides it for the computed value too:
+ * a union keeps a where phi > a (rmk_min), an intersection where phi < a
+ * and a difference where -phi < a (rmk_max keeps a unless the other value
+ * is strictly larger), the same value and gradient as the full
+ * evaluation. false for a value that is not finite. */
+static bool keeps_left(const rmk_geom_node *nd, rmk_geom_kind op, rmk_real a,
+                       const rmk_real p[2])
+{
+    const rmk_geom_ellipse *e;
+    rmk_real dx;
+    rmk_real dy;
+    rmk_real d;
+    rmk_real big;
+    rmk_real margin;
+    if (nd->kind != RMK_GEOM_ELLIPSE || !(rmk_abs(a) <= RMK_REAL_MAX)) {
+        return false;
+    }
+    e = &nd->u.ellipse;
+    dx = p[0] - e->cx;
+    dy = p[1] - e->cy;
+    d = rmk_sqrt(dx * dx + dy * dy);
+    if (!(d <= RMK_REAL_MAX)) {
+        return false; /* not finite */
+    }
+    big = rmk_max(e->a, e->b);
+    margin = RMK_GEOM_KEEP_MARGIN * (d + big + rmk_abs(a));
+    if (op == RMK_GEOM_INTERSECTION) {
+        return d - rmk_min(e->a, e->b) + margin < a;
+    }
+    if (op == RMK_GEOM_UNION) {
+        return d - big - margin > a;
+    }
+    return -(d - big - margin) < a; /* difference */
+}
+
+/* Is node i (of n) a primitive whose operator, node i + 1, keeps its left
+ * operand, the top of the value stack (sp values), at p (keeps_left)? */
+static bool skip_operand(const rmk_geom *g, size_t i, size_t n, const rmk_real *stack,
+                         unsigned sp, const rmk_real p[2])
+{
+    return sp >= 1u && i + 1u < n && is_op(g->node[i + 1u].kind) &&
+           keeps_left(&g->node[i], g->node[i + 1u].kind, stack[sp - 1u], p); /* sp, i: the caller's test too */
+}
+
 rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2])
 {
     rmk_real stack[RMK_GEOM_MAX_DEPTH];
     unsigned sp = 0u;
     size_t i;
     size_t n = g->n < g->capacity ? g->n : g->capacity;
+    bool kept = false; /* the last primitive was left out: its operator keeps the top */
     for (i = 0u; i < n; i++) { /* bound: n <= capacity nodes, one pass */
         const rmk_geom_node *nd = &g->node[i];
-        if (is_op(nd->kind)) {
+        if (kept) {
+            kept = false; /* this operator's result is the top as it is */
+        } else if (is_op(nd->kind)) {
             rmk_real a;
             rmk_real b;
             if (sp < 2u) {
@@ -1144,6 +1197,8 @@ rmk_real rmk_geom_eval(const rmk_geom *g, const rmk_real p[2])
                 a = rmk_max(a, -b);
             }
             stack[sp - 1u] = a;
+        } else if (sp >= 1u && i + 1u < n && skip_operand(g, i, n, stack, sp, p)) {
+            kept = true;
         } else {
             if (sp >= RMK_GEOM_MAX_DEPTH) {
                 return RMK_REAL_MAX; /* unreachable for a validated geometry */
@@ -1171,11 +1226,14 @@ rmk_real rmk_geom_eval_grad(const rmk_geom *g, const rmk_real p[2], rmk_real gra
     unsigned sp = 0u;
     size_t i;
     size_t n = g->n < g->capacity ? g->n : g->capacity;
+    bool kept = false; /* the last primitive was left out: its operator keeps the top */
     grad[0] = R1; /* for the unreachable exits */
     grad[1] = R0;
     for (i = 0u; i < n; i++) { /* bound: n <= capacity nodes, one pass */
         const rmk_geom_node *nd = &g->node[i];
-        if (is_op(nd->kind)) {
+        if (kept) {
+            kept = false; /* this operator's result is the top as it is */
+        } else if (is_op(nd->kind)) {
             rmk_real a;
             rmk_real b;
             rmk_real *ga;
@@ -1208,6 +1266,8 @@ rmk_real rmk_geom_eval_grad(const rmk_geom *g, const rmk_real p[2], rmk_real gra
                     ga[1] = -gb[1];
                 }
             }
+        } else if (sp >= 1u && i + 1u < n && skip_operand(g, i, n, stack, sp, p)) {
+            kept = true;
         } else {
             if (sp >= RMK_GEOM_MAX_DEPTH) {
                 return RMK_REAL_MAX; /* unreachable for a validated geometry */

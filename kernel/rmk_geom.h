@@ -80,6 +80,16 @@
 #define RMK_GEOM_ELLIPSE_STOP RMK_R(2.44140625e-04) /* 2^-12 */
 #endif
 
+/* rmk_geom_eval / rmk_geom_eval_grad leave out an ellipse whose operator
+ * keeps its left operand whatever the ellipse's value within bounds of
+ * it (d - max(a, b) <= phi <= d - min(a, b), d the distance to its
+ * centre) widened by this fraction of d + max(a, b) + |left value|, over
+ * 3,000 times the iteration's largest measured error (2.6 ulp in float
+ * of the scale max(a, b, |x|, |y|) <= d + max(a, b); docs/geometry.md),
+ * so the operator's result is the one the full evaluation gives, bit for
+ * bit. */
+#define RMK_GEOM_KEEP_MARGIN RMK_R(0.0009765625) /* 2^-10 */
+
 /* Corners (rmk_geom_corner_fn): a polygon vertex is a corner where the
  * polygon turns by more than RMK_GEOM_CORNER_DEG degrees;
  * RMK_GEOM_CORNER_COS2 = cos^2 of that angle. A corner lies on the

@@ -53,12 +53,17 @@ static bool coord_ok(rmk_real x)
     return rmk_isfinite(x) && rmk_abs(x) <= RMK_MESH2_COORD_MAX;
 }
 
-static int size_status(rmk_real h)
+/* The common case first: a value in (0, RMK_REAL_MAX] is finite and > 0
+ * (NaN fails either comparison); only a bad value tells which status. */
+static inline int size_status(rmk_real h)
 {
+    if (h > R0 && h <= RMK_REAL_MAX) {
+        return RMK_OK;
+    }
     if (!rmk_isfinite(h)) {
         return RMK_E_NONFINITE;
     }
-    return h > R0 ? RMK_OK : RMK_E_HRANGE;
+    return RMK_E_HRANGE;
 }
 
 static int size_at(const rmk_mesh2 *mesh, const rmk_density_size *sz, rmk_index v, rmk_real *h)
@@ -258,7 +263,10 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->prev = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
                                           sizeof(rmk_real));
     m->act = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_vertices, 1u);
-    if (m->corners == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL) {
+    m->qc = (rmk_real *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles * sizeof(rmk_real),
+                                        sizeof(rmk_real));
+    if (m->corners == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL ||
+        m->qc == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
     }
@@ -287,6 +295,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     params_copy(&m->prm, prm);
     m->sweep_cursor = 0u;
     m->sweep_n = 0u;
+    m->qc_from = 0u;
+    m->qc_wrap = 0u;
     m->stage = ST_SAVE;
     m->cursor = 0u;
     m->sub = 0u;
@@ -705,13 +715,21 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
+    /* the arrays and parameters read once (an operation that changes the
+     * mesh ends the loop; a refused one leaves it as it was) */
+    const rmk_index *adj = &mesh->adj[3u * (size_t)t];
+    const rmk_index *corner = &mesh->tri[3u * (size_t)t];
+    const rmk_real *hv = mesh->h;
+    bool vsize = m->prm.size.fn == NULL;
+    rmk_real alpha = m->prm.alpha;
+    rmk_real beta = m->prm.beta;
     unsigned i;
     *changed = false;
     for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
         rmk_index e = (rmk_index)(3u * (size_t)t + i);
-        rmk_index tw = mesh->adj[e];
-        rmk_index a = mesh->tri[e];
-        rmk_index b = mesh->tri[3u * (size_t)t + (i == 2u ? 0u : i + 1u)];
+        rmk_index tw = adj[i];
+        rmk_index a;
+        rmk_index b;
         rmk_real h;
         rmk_real l2 = l2s[i];
         rmk_real s;
@@ -719,10 +737,12 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
         if (tw != RMK_NONE && tw < e) {
             continue; /* the twin's triangle names this edge */
         }
-        if (m->prm.size.fn == NULL) {
+        a = corner[i];
+        b = corner[i == 2u ? 0u : i + 1u];
+        if (vsize) {
             /* rmk_density_size_mid's vertex-size formula, inline: the sweep
              * visits every edge of the mesh each cycle */
-            h = RMK_R(0.5) * (mesh->h[a] + mesh->h[b]);
+            h = RMK_R(0.5) * (hv[a] + hv[b]);
             st = size_status(h);
         } else {
             st = rmk_density_size_mid(mesh, &m->prm.size, a, b, &h);
@@ -731,7 +751,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
             c->r.index = (size_t)e;
             return st;
         }
-        s = m->prm.alpha * h;
+        s = alpha * h;
         if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
             if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
                 return RMK_OK;
@@ -740,7 +760,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
             c->ops++;
             st = try_split(c, e, h, changed);
         } else {
-            s = m->prm.beta * h;
+            s = beta * h;
             if (l2 >= s * s) {
                 continue;
             }
@@ -864,7 +884,14 @@ static int run_sweep(move_call *c, int *how)
             return RMK_OK;
         }
         if (m->sweep_cursor >= (size_t)mesh->nt) {
+            if (m->cursor > 0u) {
+                m->qc_wrap = (size_t)mesh->nt; /* the slots visited so far end here */
+            }
             m->sweep_cursor = 0u;
+        }
+        if (m->cursor == 0u) {
+            m->qc_from = m->sweep_cursor;
+            m->qc_wrap = 0u;
         }
         t = (rmk_index)m->sweep_cursor;
         m->sweep_cursor++;
@@ -884,6 +911,7 @@ static int run_sweep(move_call *c, int *how)
                 m->min_q = rmk_min(m->min_q, q0);
                 m->sum_q += q0;
                 m->nq++;
+                m->qc[t] = q0;
                 continue;
             }
         }
@@ -904,6 +932,7 @@ static int run_sweep(move_call *c, int *how)
             }
             m->sum_q += q;
             m->nq++;
+            m->qc[t] = q;
             st = sweep_flip(c, t, q);
             if (st != RMK_OK) {
                 return st;
@@ -939,15 +968,19 @@ static void report_clear(rmk_mover_report *r)
 
 /* The positions at the start of the cycle (for the motion of the
  * boundary): one unit per vertex slot. */
-/* The next slot of a stage that visits n slots from m->cursor on and can
- * be cut between any two: true with *v = the slot (its unit spent, the
- * cursor past it); false at the end (*how = RUN_DONE) or when the budget
- * or the deadline cuts the call (*how = RUN_CUT; the next call goes on at
- * the cursor). */
-static bool next_slot(move_call *c, size_t n, size_t *v, int *how)
+/* The next run of slots of a stage that visits n slots from m->cursor on
+ * and can be cut between any two: true with [*from, *to) = the run (its
+ * units spent, the cursor past it): all the budget allows without a
+ * deadline, one slot with one (may_start reads the clock before each);
+ * false at the end (*how = RUN_DONE) or when the budget or the deadline
+ * cuts the call (*how = RUN_CUT; the next call goes on at the cursor).
+ * The same slots, units and cuts as one slot at a time. */
+static inline bool next_slots(move_call *c, size_t n, size_t *from, size_t *to, int *how)
 {
     rmk_mover *m = c->m;
-    if (m->cursor >= n) {
+    size_t k = m->cursor;
+    size_t span;
+    if (k >= n) {
         *how = RUN_DONE;
         return false;
     }
@@ -955,9 +988,18 @@ static bool next_slot(move_call *c, size_t n, size_t *v, int *how)
         *how = RUN_CUT;
         return false;
     }
-    c->used++;
-    *v = m->cursor;
-    m->cursor++;
+    span = n - k;
+    if (m->prm.deadline != 0u) {
+        span = 1u;
+    } else if (span > c->budget - c->used) {
+        span = c->budget - c->used; /* at least 1: may_start saw used < budget */
+    } else {
+        /* the rest of the stage fits the budget */
+    }
+    c->used += span;
+    m->cursor = k + span;
+    *from = k;
+    *to = k + span;
     return true;
 }
 
@@ -970,9 +1012,13 @@ static void run_save(move_call *c, int *how)
         return;
     }
     size_t v;
-    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
-        m->prev[2u * v] = mesh->xy[2u * v];
-        m->prev[2u * v + 1u] = mesh->xy[2u * v + 1u];
+    size_t end;
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        for (; v < end; v++) { /* bound: the run's end - v slots */
+            m->prev[2u * v] = mesh->xy[2u * v];
+            m->prev[2u * v + 1u] = mesh->xy[2u * v + 1u];
+        }
     }
 }
 
@@ -1038,9 +1084,13 @@ static void run_motion(move_call *c, int *how)
         return;
     }
     size_t v;
-    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
-        if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY)) == RMK_VF_BOUNDARY) {
-            boundary_motion(m, (rmk_index)v);
+    size_t end;
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        for (; v < end; v++) { /* bound: the run's end - v slots */
+            if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY)) == RMK_VF_BOUNDARY) {
+                boundary_motion(m, (rmk_index)v);
+            }
         }
     }
 }
@@ -1145,15 +1195,19 @@ static void run_carry(move_call *c, int *how)
         return;
     }
     size_t v;
-    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
-        if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) ==
-            0u) {
-            carry_vertex(m, (rmk_index)v);
-        } else if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED |
-                                      RMK_VF_CORNER)) == RMK_VF_BOUNDARY) {
-            carry_boundary_vertex(m, (rmk_index)v);
-        } else {
-            /* fixed, corner or deleted: no carry */
+    size_t end;
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        for (; v < end; v++) { /* bound: the run's end - v slots */
+            if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED | RMK_VF_CORNER)) ==
+                0u) {
+                carry_vertex(m, (rmk_index)v);
+            } else if ((mesh->vflag[v] & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_FIXED |
+                                          RMK_VF_CORNER)) == RMK_VF_BOUNDARY) {
+                carry_boundary_vertex(m, (rmk_index)v);
+            } else {
+                /* fixed, corner or deleted: no carry */
+            }
         }
     }
 }
@@ -1166,10 +1220,25 @@ static void run_boundary_mark(move_call *c, int *how)
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
     size_t v;
-    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
-        if ((mesh->vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY ||
-            v % (size_t)m->prm.active_full == m->slice) {
-            m->act[v] |= (uint8_t)RMK_SMOOTH_ACT_NEXT;
+    size_t end;
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        /* the loads out of the loop (a byte store may alias them), and
+         * v mod active_full counted along */
+        const uint8_t *vflag = mesh->vflag;
+        uint8_t *act = m->act;
+        size_t full = (size_t)m->prm.active_full;
+        size_t slice = m->slice;
+        size_t r = v % full;
+        for (; v < end; v++) { /* bound: the run's end - v slots */
+            if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY ||
+                r == slice) {
+                act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
+            }
+            r++;
+            if (r == full) {
+                r = 0u;
+            }
         }
     }
 }
@@ -1183,13 +1252,18 @@ static void run_sweep_prep(move_call *c, int *how)
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
     size_t v;
-    while (next_slot(c, (size_t)mesh->nv, &v, how)) { /* bound: nv vertex slots from the cursor */
-        unsigned a = m->act[v];
-        unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | ACT_MARK | ACT_SWEEP);
-        if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
-            keep |= ACT_SWEEP;
+    size_t end;
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        uint8_t *act = m->act; /* out of the loop: a byte store may alias it */
+        for (; v < end; v++) { /* bound: the run's end - v slots */
+            unsigned a = act[v];
+            unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | ACT_MARK | ACT_SWEEP);
+            if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
+                keep |= ACT_SWEEP;
+            }
+            act[v] = (uint8_t)keep;
         }
-        m->act[v] = (uint8_t)keep;
     }
 }
 
@@ -1209,24 +1283,65 @@ static void quality_done(move_call *c)
     c->r.q_measured = true;
 }
 
+/* Did the sweep that just ended visit slot t? It visited the slots from
+ * qc_from on, up to sweep_cursor or, when it wrapped, up to qc_wrap and
+ * then from 0 up to sweep_cursor (it visits at most the nt slots there
+ * were at its start, so it wraps at most once and ends before qc_from). */
+static bool sweep_visited(const rmk_mover *m, size_t t)
+{
+    if (m->qc_wrap == 0u) {
+        return t >= m->qc_from && t < m->sweep_cursor;
+    }
+    return (t >= m->qc_from && t < m->qc_wrap) || t < m->sweep_cursor;
+}
+
 /* min q and mean q of the mesh at the end of the cycle (nothing moves
  * after this stage); one unit per triangle slot. Skipped when the sweep
- * measured them (run_sweep). */
+ * measured them (run_sweep). With an active set a triangle the sweep
+ * measured (its q in qc) and left as it was takes that q: every vertex
+ * the sweep moved, and every vertex of a triangle it made (split,
+ * collapse, flip), has ACT_MARK since the sweep's start (mark_star and
+ * run_sweep_prep's clear), so a triangle without such a corner is the one
+ * measured, at the same places. qc holds rmk_tri_quality_sides of the
+ * lengths of sweep_lengths, rmk_tri_quality's bits, and the sums run in
+ * slot order as before: the same min q and mean q. */
 static void run_quality(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
+    bool cached = m->prm.active_tol > R0;
     size_t slot;
-    while (next_slot(c, (size_t)mesh->nt, &slot, how)) { /* bound: nt slots from the cursor */
-        rmk_index t = (rmk_index)slot;
-        if (rmk_mesh2_triangle_live(mesh, t)) {
-            rmk_real q = rmk_mesh2_triangle_quality(mesh, t);
-            if (q < m->min_q) {
-                m->min_q = q;
+    size_t end;
+    /* bound: nt slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nt, &slot, &end, how)) {
+        /* the sums in locals over the run (the same operations in the
+         * same order) */
+        const uint8_t *act = m->act;
+        const rmk_real *qc = m->qc;
+        rmk_real lo = m->min_q;
+        rmk_real sum = m->sum_q;
+        size_t nq = m->nq;
+        for (; slot < end; slot++) { /* bound: the run's end - slot slots */
+            const rmk_index *tc = &mesh->tri[3u * slot];
+            rmk_real q;
+            if (tc[0] == RMK_NONE) {
+                continue;
             }
-            m->sum_q += q;
-            m->nq++;
+            if (cached && ((act[tc[0]] | act[tc[1]] | act[tc[2]]) & ACT_MARK) == 0u &&
+                sweep_visited(m, slot)) {
+                q = qc[slot];
+            } else {
+                q = rmk_mesh2_triangle_quality(mesh, (rmk_index)slot);
+            }
+            if (q < lo) {
+                lo = q;
+            }
+            sum += q;
+            nq++;
         }
+        m->min_q = lo;
+        m->sum_q = sum;
+        m->nq = nq;
     }
     if (*how == RUN_DONE) {
         quality_done(c);

@@ -106,11 +106,13 @@
  * vertex count stays within the mesh's capacity: a split that finds no
  * slot is refused and counted (report.capacity_full).
  *
- * Memory: RMK_MOVE_BYTES(mesh->max_vertices) from the arena at init, kept
- * until rmk_mover_end: the spring forces, the corner list, the motion of
- * the last cycle, the positions at the cycle's start and the active-set
- * byte (f16: 4 reals, one index and one byte per vertex slot, 19 bytes;
- * d32: 37 bytes).
+ * Memory: RMK_MOVE_BYTES(mesh->max_vertices, mesh->max_triangles) from
+ * the arena at init, kept until rmk_mover_end: the spring forces, the
+ * corner list, the motion of the last cycle, the positions at the cycle's
+ * start and the active-set byte (f16: 4 reals, one index and one byte per
+ * vertex slot, 19 bytes; d32: 37 bytes), and one real per triangle slot
+ * (the sweep's q of each triangle, which the quality stage reuses where
+ * the sweep changed nothing).
  */
 #ifndef RMK_MOVE_H
 #define RMK_MOVE_H
@@ -235,6 +237,9 @@ typedef struct rmk_mover {
     size_t nq;
     bool sweep_changed;        /* the current sweep changed the mesh */
     uint8_t *act;              /* [max_vertices] active-set bytes (rmk_smooth_set_active) */
+    rmk_real *qc;              /* [max_triangles] active set: each slot's q as the sweep measured it */
+    size_t qc_from;            /* the sweep's first slot */
+    size_t qc_wrap;            /* the slot count where the sweep wrapped to slot 0; 0: not yet */
     size_t cycles;             /* cycles started */
     size_t slice;              /* active set: the slot slice this cycle refreshes */
     bool full;                 /* this cycle is a whole one (no active set) */
@@ -244,11 +249,12 @@ typedef struct rmk_mover {
     int error;                 /* a failed call's status; the mover refuses to go on */
 } rmk_mover;
 
-/* Bytes rmk_mover_init takes. */
-#define RMK_MOVE_BYTES(max_v) \
+/* Bytes rmk_mover_init takes for a mesh of max_v vertex and max_t
+ * triangle slots. */
+#define RMK_MOVE_BYTES(max_v, max_t) \
     (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
      2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
-     RMK_ARENA_ARRAY_BYTES((max_v), 1u))
+     RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)))
 
 /* The largest number of units one call can spend (see above), for nc
  * corners and the current slot counts; for the worst case over a run use
@@ -260,12 +266,13 @@ size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, si
 int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf);
 
 /* Checks the parameters and the mesh (rmk_mesh2_check; with vertex sizes
- * every live h finite and > 0), takes RMK_MOVE_BYTES(mesh->max_vertices)
- * and lists the corners. Errors (nothing taken): RMK_E_ARG, RMK_E_INVALID
- * (mesh check), RMK_E_NONFINITE / RMK_E_HRANGE (a vertex size),
- * RMK_E_NOMEM. Between init and end nothing else may allocate from the
- * arena; the caller may change the mesh between calls only through rmk's
- * operators (the corner list is kept: corners are never removed). */
+ * every live h finite and > 0), takes RMK_MOVE_BYTES(mesh->max_vertices,
+ * mesh->max_triangles) and lists the corners. Errors (nothing taken):
+ * RMK_E_ARG, RMK_E_INVALID (mesh check), RMK_E_NONFINITE / RMK_E_HRANGE
+ * (a vertex size), RMK_E_NOMEM. Between init and end nothing else may
+ * allocate from the arena; the caller may change the mesh between calls
+ * only through rmk's operators (the corner list is kept: corners are
+ * never removed). */
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm);
 
 /* One control period (see above) within `budget` units and the deadline.

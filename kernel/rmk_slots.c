@@ -134,13 +134,16 @@ static bool winds_once(const rmk_mesh2 *m, rmk_index w, rmk_index v, const rmk_r
  * only an uncertain one by the exact rmk_orient2d. With `count`, *wraps
  * gets the number of corners covering +x from q (rmk_slots_corner_east);
  * (*lb, *lc) are b and c of the last triangle of the walk. At most nt
- * steps. */
-static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], bool count,
-                          unsigned *wraps, rmk_index *lb, rmk_index *lc, unsigned *nflags)
+ * steps. Inline with a constant `count`: one loop for interior vertices
+ * and one for boundary vertices. */
+static inline bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                 bool count, unsigned *wraps, rmk_index *lb, rmk_index *lc,
+                                 unsigned *nflags)
 {
     const rmk_index *tri = m->tri;
     const rmk_index *adj = m->adj;
     const rmk_real *xy = m->xy;
+    const uint8_t *vflag = m->vflag;
     size_t nt = (size_t)m->nt;
     size_t e0 = (size_t)m->vtri[v];
     size_t e = e0;
@@ -156,7 +159,7 @@ static bool fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2], 
     for (k = 0u; k < nt; k++) { /* bound: a fan has at most nt triangles */
         size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge c -> v */
         rmk_index c = tri[pe];
-        nf |= (unsigned)m->vflag[c];
+        nf |= (unsigned)vflag[c];
         const rmk_real *pc = &xy[2u * (size_t)c];
         rmk_real cx = pc[0] - qx;
         rmk_real cy = pc[1] - qy;
@@ -263,14 +266,16 @@ bool rmk_slots_boundary_windings_ok(const rmk_mesh2 *m, rmk_index v, const rmk_r
 bool rmk_slots_move_ok_flags(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
                              unsigned *nbr_flags)
 {
-    bool boundary = (m->vflag[v] & RMK_VF_BOUNDARY) != 0u;
     unsigned wraps;
     rmk_index bl;
     rmk_index cl;
-    if (!fan_ccw_wraps(m, v, q, boundary, &wraps, &bl, &cl, nbr_flags)) {
+    if ((m->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        return fan_ccw_wraps(m, v, q, false, &wraps, &bl, &cl, nbr_flags);
+    }
+    if (!fan_ccw_wraps(m, v, q, true, &wraps, &bl, &cl, nbr_flags)) {
         return false;
     }
-    return !boundary || rmk_slots_boundary_windings_ok(m, v, q, wraps, bl, cl);
+    return rmk_slots_boundary_windings_ok(m, v, q, wraps, bl, cl);
 }
 
 bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])

@@ -85,16 +85,18 @@ static void report_copy(rmk_smooth_report *dst, const rmk_smooth_report *src)
     dst->units = src->units;
 }
 
-/* A size value must be finite and > 0. */
-static int size_ok(rmk_real h)
+/* A size value must be finite and > 0. The common case first: a value in
+ * (0, RMK_REAL_MAX] is both (NaN fails either comparison), two
+ * comparisons; only a bad value tells which status. */
+static inline int size_ok(rmk_real h)
 {
+    if (h > R0 && h <= RMK_REAL_MAX) {
+        return RMK_OK;
+    }
     if (!rmk_isfinite(h)) {
         return RMK_E_NONFINITE;
     }
-    if (!(h > R0)) {
-        return RMK_E_HRANGE;
-    }
-    return RMK_OK;
+    return RMK_E_HRANGE;
 }
 
 
@@ -721,18 +723,34 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
 }
 
 /* The push of edge (a, w) on a (the force of sweep_edges' edge, with the
- * sign for a), added to *fx, *fy; the status of the size. */
-static inline int gather_edge(const rmk_mesh2 *m, rmk_size_fn fn, void *ctx, rmk_real scale,
-                              size_t a, rmk_index w, rmk_real *fx, rmk_real *fy,
-                              size_t *pushing)
+ * sign for a), added to *fx, *fy; the status of the size. a is at
+ * (ax, ay); with the vertex sizes (vsize: fn NULL) its size ha was checked
+ * by the caller. The operations of edge_size and sweep_edges, so the same
+ * bits and statuses. */
+static inline int gather_edge(const rmk_real *xy, const rmk_real *hv, bool vsize, rmk_size_fn fn,
+                              void *ctx, rmk_real scale, rmk_real ax, rmk_real ay, rmk_real ha,
+                              size_t w, rmk_real *fx, rmk_real *fy, size_t *pushing)
 {
-    const rmk_real *pa = &m->xy[2u * a];
-    const rmk_real *pb = &m->xy[2u * (size_t)w];
-    rmk_real dx = pb[0] - pa[0];
-    rmk_real dy = pb[1] - pa[1];
+    const rmk_real *pb = &xy[2u * w];
+    rmk_real dx = pb[0] - ax;
+    rmk_real dy = pb[1] - ay;
     rmk_real l;
     rmk_real h;
-    int st = edge_size(m->h, fn, ctx, (rmk_index)a, w, pa, pb, &h);
+    int st;
+    if (vsize) {
+        rmk_real hw = hv[w];
+        st = size_ok(hw);
+        if (st != RMK_OK) {
+            return st;
+        }
+        h = (ha + hw) * RMK_R(0.5);
+    } else {
+        rmk_real p[2];
+        p[0] = (ax + pb[0]) * RMK_R(0.5);
+        p[1] = (ay + pb[1]) * RMK_R(0.5);
+        h = fn(p, ctx);
+    }
+    st = size_ok(h);
     if (st != RMK_OK) {
         return st;
     }
@@ -746,6 +764,80 @@ static inline int gather_edge(const rmk_mesh2 *m, rmk_size_fn fn, void *ctx, rmk
     return RMK_OK;
 }
 
+/* One step of a walk around a's fan: e is a half-edge from a; *w = its
+ * other end, *ep = the half-edge before it in its triangle (into a: the
+ * turn, or at the boundary the incoming boundary edge, whose origin
+ * tri[*ep] is the fan's last neighbour). Returns adj[*ep], the next
+ * half-edge from a, or RMK_NONE. One local index for both. */
+static inline size_t fan_step(const rmk_index *tri, const rmk_index *adj, size_t e, size_t *w,
+                              size_t *ep)
+{
+    size_t i = e % 3u;
+    size_t en = i == 2u ? e - 2u : e + 1u;
+    *ep = i == 0u ? e + 2u : e - 1u;
+    *w = (size_t)tri[en];
+    return (size_t)adj[*ep];
+}
+
+/* The forces of sweep_gather (below) at ON vertex a, any size field,
+ * every status checked as edge_size does: *fx, *fy the sum, *edges and
+ * *pushing counted on, report.index set on a bad size. */
+static int gather_vertex(rmk_smooth *s, size_t a, rmk_real *fx, rmk_real *fy, size_t *edges,
+                         size_t *pushing)
+{
+    const rmk_mesh2 *m = s->mesh;
+    rmk_size_fn fn = s->prm.size.fn;
+    void *ctx = s->prm.size.ctx;
+    rmk_real scale = s->report.scale;
+    bool vsize = fn == NULL;
+    size_t e0 = (size_t)m->vtri[a];
+    size_t e = e0;
+    rmk_real ax = m->xy[2u * a];
+    rmk_real ay = m->xy[2u * a + 1u];
+    rmk_real ha = R0;
+    int st;
+    unsigned k;
+    *fx = R0;
+    *fy = R0;
+    if (vsize) {
+        /* a's size once for its fan (edge_size checks it first) */
+        ha = m->h[a];
+        st = size_ok(ha);
+        if (st != RMK_OK) {
+            s->report.index = e0;
+            return st;
+        }
+    }
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        size_t w;
+        size_t ep;
+        size_t n = fan_step(m->tri, m->adj, e, &w, &ep);
+        st = gather_edge(m->xy, m->h, vsize, fn, ctx, scale, ax, ay, ha, w, fx, fy, pushing);
+        if (st != RMK_OK) {
+            s->report.index = e;
+            return st;
+        }
+        (*edges)++;
+        if (n == (size_t)RMK_NONE) {
+            /* a boundary fan: the last neighbour, across the incoming
+             * boundary edge */
+            st = gather_edge(m->xy, m->h, vsize, fn, ctx, scale, ax, ay, ha, (size_t)m->tri[ep],
+                             fx, fy, pushing);
+            if (st != RMK_OK) {
+                s->report.index = ep;
+            } else {
+                (*edges)++;
+            }
+            return st;
+        }
+        if (n == e0) {
+            return RMK_OK;
+        }
+        e = n;
+    }
+    return RMK_OK;
+}
+
 /* The force sweep of an active-set iteration over the vertex slots
  * [from, to): an ON vertex (not fixed or a corner) sums the pushes of its
  * edges (the same force per edge as sweep_edges) into its own force only,
@@ -753,56 +845,91 @@ static inline int gather_edge(const rmk_mesh2 *m, rmk_size_fn fn, void *ctx, rmk
  * vertex left out is written (a fan longer than RMK_OPS_MAX_DEGREE, which
  * the operators do not make, counts its first RMK_OPS_MAX_DEGREE edges).
  * The size checks and report.index as sweep_edges (index: the half-edge
- * from the vertex, or the boundary edge into it). */
+ * from the vertex, or the boundary edge into it).
+ *
+ * With the vertex sizes the walk here takes the common case: the sizes of
+ * a and of each neighbour in (0, RMK_REAL_MAX / 2], so each is finite and
+ * > 0 and so is their mean (the sum cannot overflow, the half of two
+ * positive values cannot vanish): no status can be other than RMK_OK, and
+ * h, hence each push, is edge_size's. A vertex with any other size is
+ * done again from its start by gather_vertex, which checks each. */
 static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
 {
     const rmk_mesh2 *m = s->mesh;
+    const rmk_index *tri = m->tri;
+    const rmk_index *adj = m->adj;
+    const rmk_real *xy = m->xy;
+    const rmk_real *hv = m->h;
+    const uint8_t *vflag = m->vflag;
     const uint8_t *act = s->act;
     rmk_real *f = s->force;
-    rmk_size_fn fn = s->prm.size.fn;
-    void *ctx = s->prm.size.ctx;
+    bool vsize = s->prm.size.fn == NULL;
     rmk_real scale = s->report.scale;
+    rmk_real half = RMK_REAL_MAX * RMK_R(0.5);
     size_t edges = s->report.edges;
     size_t pushing = s->report.pushing;
     size_t v = from;
     int st = RMK_OK;
     while (v < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
         size_t a = v++;
-        rmk_index e0;
-        rmk_index e;
         rmk_real fx = R0;
         rmk_real fy = R0;
-        unsigned k;
+        rmk_real ha;
+        bool fast;
         if ((act[a] & RMK_SMOOTH_ACT_ON) == 0u ||
-            (m->vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+            (vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
             continue;
         }
-        e0 = m->vtri[a];
-        e = e0;
-        for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-            rmk_index n = rmk_edge_turn_ccw(m, e);
-            st = gather_edge(m, fn, ctx, scale, a, rmk_edge_dest(m, e), &fx, &fy, &pushing);
-            if (st != RMK_OK) {
-                s->report.index = (size_t)e;
-                break;
-            }
-            edges++;
-            if (n == RMK_NONE) {
-                /* a boundary fan: the last neighbour, across the incoming
-                 * boundary edge */
-                st = gather_edge(m, fn, ctx, scale, a, m->tri[rmk_edge_prev(e)], &fx, &fy,
-                                 &pushing);
-                if (st != RMK_OK) {
-                    s->report.index = (size_t)rmk_edge_prev(e);
-                } else {
-                    edges++;
+        ha = hv[a];
+        fast = vsize && ha > R0 && ha <= half;
+        if (fast) {
+            size_t e0 = (size_t)m->vtri[a];
+            size_t e = e0;
+            rmk_real ax = xy[2u * a];
+            rmk_real ay = xy[2u * a + 1u];
+            size_t ne = 0u;
+            size_t np = 0u;
+            unsigned k;
+            for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+                size_t w;
+                size_t ep;
+                size_t n = fan_step(tri, adj, e, &w, &ep);
+                bool last = n == (size_t)RMK_NONE;
+                unsigned j;
+                /* the edge to w, and at the boundary the one to the last
+                 * neighbour too; bound: 2 edges */
+                for (j = 0u; j < (last ? 2u : 1u) && fast; j++) {
+                    size_t b = j == 0u ? w : (size_t)tri[ep];
+                    const rmk_real *pb = &xy[2u * b];
+                    rmk_real hb = hv[b];
+                    rmk_real dx = pb[0] - ax;
+                    rmk_real dy = pb[1] - ay;
+                    if (hb > R0 && hb <= half) {
+                        rmk_real l0 = scale * ((ha + hb) * RMK_R(0.5));
+                        rmk_real l = rmk_sqrt(dx * dx + dy * dy);
+                        if (l < l0 && l > R0) {
+                            rmk_real g = (l0 - l) / l; /* force (l0 - l) along the unit vector */
+                            fx -= g * dx;
+                            fy -= g * dy;
+                            np++;
+                        }
+                        ne++;
+                    } else {
+                        fast = false; /* a size to check: the whole fan again */
+                    }
                 }
-                break;
+                if (last || n == e0 || !fast) {
+                    break;
+                }
+                e = n;
             }
-            if (n == e0) {
-                break;
+            if (fast) {
+                edges += ne;
+                pushing += np;
             }
-            e = n;
+        }
+        if (!fast) {
+            st = gather_vertex(s, a, &fx, &fy, &edges, &pushing);
         }
         f[2u * a] = fx;
         f[2u * a + 1u] = fy;

@@ -419,6 +419,32 @@ static void test_bad_input_gets_its_status(rmk_test *t)
     RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
     RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
     RMK_CHECK(t, rmk_arena_used(&tm_arena) == used);
+    /* a vertex size that goes bad between calls once the active set is in
+     * use: the size of boundary vertex 1 (always in the active set), then
+     * that of its neighbour above; the force gather finds either, and the
+     * call stops with its status, the mesh valid */
+    {
+        unsigned pass;
+        for (pass = 0u; pass < 2u; pass++) {
+            size_t k;
+            RMK_CHECK_INT(t, tm_setup(), RMK_OK);
+            RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK);
+            for (k = 0u; k < 3u; k++) {
+                RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+            }
+            if (pass == 0u) {
+                tm_mesh.h[1] = RMK_R(-1.0);
+            } else {
+                tm_mesh.h[TM_NX + 2u] = tm_nan_size(NULL, NULL);
+            }
+            RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r),
+                          pass == 0u ? RMK_E_HRANGE : RMK_E_NONFINITE);
+            tm_mesh.h[1] = (rmk_real)TM_H; /* the sizes good again: the mesh as the call left it */
+            tm_mesh.h[TM_NX + 2u] = (rmk_real)TM_H;
+            RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+            RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+        }
+    }
     /* a failing corner function: its status comes back */
     bad = prm;
     bad.corner = tm_bad_corner;
@@ -435,13 +461,13 @@ static void test_arena_too_small_at_every_size(rmk_test *t)
 {
     rmk_mover_params prm;
     rmk_arena small;
-    static uint64_t buf[(RMK_MOVE_BYTES(TM_MAX_V) + 64u) / sizeof(uint64_t) + 1u];
+    static uint64_t buf[(RMK_MOVE_BYTES(TM_MAX_V, TM_MAX_T) + 64u) / sizeof(uint64_t) + 1u];
     size_t need;
     size_t n;
     size_t fails = 0u;
     RMK_CHECK_INT(t, tm_setup(), RMK_OK);
     RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
-    need = RMK_MOVE_BYTES(TM_MAX_V);
+    need = RMK_MOVE_BYTES(TM_MAX_V, TM_MAX_T);
     for (n = 1u; n < need; n++) {
         int st;
         if (rmk_arena_init(&small, buf, n) != RMK_OK) {
@@ -590,11 +616,52 @@ static void test_full_size_ellipse_keeps_min_q_above_0_3(rmk_test *t)
 
 /* The active set (active_tol > 0): the demos at scale 2 and the motion
  * per period of the 1000-step runs, 251 periods (101 quick): valid,
- * within the work bound and above q 0.3; and in period 250 (100 quick:
+ * within the work bound and above q 0.3, the report's min q and mean q
+ * those of the mesh bit for bit (the quality stage reuses the sweep's q
+ * of the triangles it left as they were); and in period 250 (100 quick:
  * the geometry moving either way) fewer
  * than three quarters of the vertices that move without an active set
  * move with it (those near the motion; at scale 2 most are near). */
 static rmk_real tm_xy_before[2u * FX_MAX_V];
+
+/* The mover's report of q, recomputed from the mesh as the period left
+ * it: *lo = the lowest q, *slot_mean = the mean summed in slot order (the
+ * quality stage's order) and *sweep_mean = the mean summed in the order
+ * of the last sweep (its first slot on, wrapping to 0 where it did: the
+ * report's order when the sweep changed nothing). */
+static void tm_q_recount(const rmk_mover *mv, rmk_real *lo, rmk_real *slot_mean,
+                         rmk_real *sweep_mean)
+{
+    const rmk_mesh2 *m = mv->mesh;
+    rmk_real sum = RMK_R(0.0);
+    size_t n = 0u;
+    size_t pass;
+    size_t t;
+    *lo = RMK_R(1.0);
+    for (t = 0u; t < (size_t)m->nt; t++) {
+        if (rmk_mesh2_triangle_live(m, (rmk_index)t)) {
+            rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
+            *lo = q < *lo ? q : *lo;
+            sum += q;
+            n++;
+        }
+    }
+    *slot_mean = n > 0u ? sum / (rmk_real)n : RMK_R(0.0);
+    sum = RMK_R(0.0);
+    n = 0u;
+    for (pass = 0u; pass < 2u; pass++) {
+        size_t from = pass == 0u ? mv->qc_from : 0u;
+        size_t to = pass == 0u ? (mv->qc_wrap == 0u ? mv->sweep_cursor : mv->qc_wrap)
+                               : (mv->qc_wrap == 0u ? 0u : mv->sweep_cursor);
+        for (t = from; t < to && t < (size_t)m->nt; t++) {
+            if (rmk_mesh2_triangle_live(m, (rmk_index)t)) {
+                sum += rmk_mesh2_triangle_quality(m, (rmk_index)t);
+                n++;
+            }
+        }
+    }
+    *sweep_mean = n > 0u ? sum / (rmk_real)n : RMK_R(0.0);
+}
 
 static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved_at)
 {
@@ -606,6 +673,7 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
     size_t bad = 0u;
     size_t over = 0u;
     size_t low = 0u;
+    size_t q_off = 0u;
     *moved_at = 0u;
     RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
     RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
@@ -639,6 +707,17 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
         if (r.q_measured && r.min_q < RMK_R(0.3)) {
             low++;
         }
+        if (r.q_measured) {
+            /* the report's q is the mesh's, bit for bit (the quality
+             * stage takes the sweep's q of the triangles it left) */
+            rmk_real lo;
+            rmk_real slot_mean;
+            rmk_real sweep_mean;
+            tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
+            if (r.min_q != lo || (r.mean_q != slot_mean && r.mean_q != sweep_mean)) {
+                q_off++;
+            }
+        }
         if (k == at) {
             for (v = 0u; v < (size_t)tm_demo.mesh.nv && 2u * v + 1u < 2u * FX_MAX_V; v++) {
                 if (rmk_mesh2_vertex_live(&tm_demo.mesh, (rmk_index)v) &&
@@ -652,6 +731,7 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
     RMK_CHECK_INT(t, (int64_t)bad, 0);
     RMK_CHECK_INT(t, (int64_t)over, 0);
     RMK_CHECK_INT(t, (int64_t)low, 0);
+    RMK_CHECK_INT(t, (int64_t)q_off, 0);
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
@@ -1245,6 +1325,115 @@ static void test_every_budget_leaves_a_valid_mesh(rmk_test *t)
     RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
 }
 
+/* ------------------------------------- the geometry the demos evaluate */
+
+static bool tm_same_bits(rmk_real a, rmk_real b)
+{
+    const unsigned char *pa = (const unsigned char *)&a;
+    const unsigned char *pb = (const unsigned char *)&b;
+    size_t i;
+    for (i = 0u; i < sizeof(rmk_real); i++) {
+        if (pa[i] != pb[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* rmk_geom_eval and rmk_geom_eval_grad leave out an ellipse where bounds
+ * of its distance decide its operator (RMK_GEOM_KEEP_MARGIN): a box and
+ * an ellipse (either axis the longer, four rotations) under each
+ * operator, at random points of [-1.5, 1.5]^2 (and of a band around the
+ * box's side, where the box's value is small), give the bits of the full
+ * evaluation: the operator applied to both nodes' own values (the rule
+ * of rmk_min / rmk_max, the left operand on a tie) and gradients. */
+static void test_geometry_left_out_ellipse_changes_no_bit(rmk_test *t)
+{
+    static const rmk_geom_kind ops[3] = { RMK_GEOM_DIFFERENCE, RMK_GEOM_UNION,
+                                          RMK_GEOM_INTERSECTION };
+    static const rmk_real rot[4][2] = { { RMK_R(1.0), RMK_R(0.0) }, { RMK_R(0.0), RMK_R(1.0) },
+                                        { RMK_R(0.6), RMK_R(0.8) }, { RMK_R(0.8), RMK_R(-0.6) } };
+    size_t per = t->quick ? 100u : 4000u; /* points per geometry */
+    uint32_t seed = 12345u;
+    size_t bad = 0u;
+    size_t n = 0u;
+    unsigned o;
+    unsigned r;
+    unsigned ax;
+    for (o = 0u; o < 3u; o++) {
+        for (r = 0u; r < 4u; r++) {
+            for (ax = 0u; ax < 2u; ax++) {
+                rmk_geom_node nodes[3];
+                rmk_geom g;
+                size_t k;
+                int st = rmk_geom_init(&g, nodes, 3u);
+                if (st == RMK_OK) {
+                    st = rmk_geom_add_box(&g, RMK_R(-1.0), RMK_R(-1.0), RMK_R(1.0), RMK_R(1.0));
+                }
+                if (st == RMK_OK) {
+                    st = rmk_geom_add_ellipse(&g, RMK_R(0.1), RMK_R(-0.05),
+                                              ax == 0u ? RMK_R(0.5) : RMK_R(0.2),
+                                              ax == 0u ? RMK_R(0.2) : RMK_R(0.5), rot[r][0],
+                                              rot[r][1]);
+                }
+                if (st == RMK_OK) {
+                    st = rmk_geom_add_op(&g, ops[o]);
+                }
+                if (st == RMK_OK) {
+                    st = rmk_geom_finish(&g, NULL);
+                }
+                if (!RMK_CHECK_INT(t, st, RMK_OK)) {
+                    return;
+                }
+                for (k = 0u; k < per; k++) {
+                    rmk_real p[2];
+                    rmk_real ga[2];
+                    rmk_real gb[2];
+                    rmk_real gg[2];
+                    rmk_real a;
+                    rmk_real b;
+                    rmk_real want;
+                    const rmk_real *gw = ga;
+                    rmk_real sign = RMK_R(1.0);
+                    rmk_real v;
+                    unsigned i;
+                    for (i = 0u; i < 2u; i++) {
+                        seed = seed * 1664525u + 1013904223u;
+                        p[i] = (rmk_real)((double)(seed >> 8) / 16777216.0 * 3.0 - 1.5);
+                    }
+                    if ((k & 1u) != 0u) {
+                        p[0] = RMK_R(0.9) + (p[0] + RMK_R(1.5)) / RMK_R(15.0); /* 0.9 .. 1.1 */
+                    }
+                    a = rmk_geom_node_phi_grad(&nodes[0], p, ga);
+                    b = rmk_geom_node_phi_grad(&nodes[1], p, gb);
+                    want = a;
+                    if (ops[o] == RMK_GEOM_DIFFERENCE && -b > a) {
+                        want = -b;
+                        gw = gb;
+                        sign = RMK_R(-1.0);
+                    } else if (ops[o] == RMK_GEOM_UNION && b < a) {
+                        want = b;
+                        gw = gb;
+                    } else if (ops[o] == RMK_GEOM_INTERSECTION && b > a) {
+                        want = b;
+                        gw = gb;
+                    } else {
+                        /* the left operand */
+                    }
+                    v = rmk_geom_eval_grad(&g, p, gg);
+                    if (!tm_same_bits(rmk_geom_eval(&g, p), want) || !tm_same_bits(v, want) ||
+                        !tm_same_bits(gg[0], sign * gw[0]) || !tm_same_bits(gg[1], sign * gw[1])) {
+                        bad++;
+                    }
+                    n++;
+                }
+            }
+        }
+    }
+    RMK_CHECK(t, n == 24u * per);
+    RMK_CHECK_INT(t, (int64_t)bad, 0);
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -1263,4 +1452,5 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_spring_chunks_give_the_same_mesh);
     RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
     RMK_TEST_RUN(t, test_every_budget_leaves_a_valid_mesh);
+    RMK_TEST_RUN(t, test_geometry_left_out_ellipse_changes_no_bit);
 }
