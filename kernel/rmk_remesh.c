@@ -9,8 +9,12 @@
 
 /* Sweeps of vertex moves over the quad after a polish flip (flip_relax):
  * one sweep kept 1 of 20 flips on the circle, 4 sweeps raised min q on
- * five of the six CASES.md cases (docs/remesh.md); 10 gave the same. */
-#define RMK_REMESH_FLIP_RELAX_SWEEPS 4u
+ * five of the six CASES.md cases (docs/remesh.md); 10 gave the same; 2
+ * (with 2 polish rounds) the same q on the six cases to 0.002 and on the
+ * band remesh, 20 % less time in the degree clean-up ("Round 6"). */
+#ifndef RMK_REMESH_FLIP_RELAX_SWEEPS
+#define RMK_REMESH_FLIP_RELAX_SWEEPS 2u
+#endif
 
 /* Rounds of the compass search at the worst fans (worst_search), each after
  * a sweep that measures the mesh's min q; the band above that min q in which
@@ -34,6 +38,9 @@
 #ifndef RMK_REMESH_MEAN_SKIP
 #define RMK_REMESH_MEAN_SKIP RMK_R(0.99)
 #endif
+/* ... with this margin in the first marks of the mean sweeps (a superset:
+ * q of a triangle with its corners in another order may round apart) */
+#define RMK_REMESH_MEAN_MARGIN RMK_R(1e-4)
 
 /* The polish moves (ST_POPT) leave a vertex whose fan's min q is at
  * least this alone (rmk_smooth_vertex_opt_below), and their first round
@@ -88,6 +95,38 @@ static void act_star(rmk_remesh *r, rmk_index v, unsigned bits)
         return;
     }
     rmk_slots_mark_star(r->mesh, v, r->act, bits);
+}
+
+/* The domain a polish move of v must ask: none for an interior vertex
+ * whose neighbours are all interior. A move is taken only where v's fan
+ * stays counter-clockwise, i.e. inside the polygon of its neighbours, so
+ * inside the mesh's interior triangles, which are inside the domain (the
+ * springs' RMK_SMOOTH_INSIDE_NEAR, rmk_smooth.h step 4): phi < 0 there is
+ * known and costs no call (near the boundary of rmk_bsdf a call scans
+ * segments). A boundary vertex, one with a boundary neighbour and a fan
+ * longer than RMK_OPS_MAX_DEGREE get the domain. */
+static const rmk_sdf *move_sdf(const rmk_remesh *r, rmk_index v)
+{
+    const rmk_mesh2 *m = r->mesh;
+    rmk_index e0 = m->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    if (r->prm.sdf == NULL || (m->vflag[v] & RMK_VF_BOUNDARY) != 0u) {
+        return r->prm.sdf;
+    }
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        if ((m->vflag[rmk_edge_dest(m, e)] & RMK_VF_BOUNDARY) != 0u) {
+            return r->prm.sdf;
+        }
+        e = rmk_edge_turn_ccw(m, e);
+        if (e == RMK_NONE) {
+            return r->prm.sdf; /* an open fan at an interior vertex: not expected */
+        }
+        if (e == e0) {
+            return NULL;
+        }
+    }
+    return r->prm.sdf;
 }
 
 /* Boundary repair: an interior vertex c that the springs press against a
@@ -477,6 +516,7 @@ static bool fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsu
 #define DIRTY_FLIP_B 4u
 #define DIRTY_TOPO 8u  /* the degree clean-up: tried again after a change nearby */
 #define DIRTY_MEAN 16u /* the mean sweeps: tried again after a neighbour moved */
+#define DIRTY_MEANQ 32u /* the last floor sweep: a corner of a triangle below RMK_REMESH_MEAN_SKIP */
 #define DIRTY_FLIPS (DIRTY_FLIP_A | DIRTY_FLIP_B)
 #define DIRTY_ALL (DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO | DIRTY_MEAN)
 
@@ -570,6 +610,29 @@ static void dirty_take_buffer(rmk_remesh *r)
     for (v = 0u; v < n; v++) { /* bound: max_vertices slots */
         r->dirty[v] = (uint8_t)(DIRTY_TOPO | DIRTY_MEAN); /* the rest: ST_PINIT */
     }
+}
+
+/* The first mean sweep (ST_PMEAN) tries the vertices marked DIRTY_MEAN,
+ * until then every vertex (dirty_take_buffer; nothing takes the bit
+ * before). mean_move leaves a vertex whose fan's min q is at least
+ * RMK_REMESH_MEAN_SKIP alone, so only a corner of a triangle below it
+ * (marked by the last floor sweep; the margin covers the rounding of q
+ * with the corners in another order) can move, or a vertex whose
+ * neighbour moved in the sweep, which that move marks: the same moves.
+ * One slot per vertex. */
+static size_t mean_marks_take(rmk_remesh *r)
+{
+    size_t v;
+    size_t n = (size_t)r->mesh->nv;
+    if (r->dirty == NULL) {
+        return 0u; /* no marks: every vertex is tried */
+    }
+    for (v = 0u; v < n; v++) { /* bound: nv vertex slots */
+        unsigned d = r->dirty[v];
+        d = (d & ~(DIRTY_MEAN | DIRTY_MEANQ)) | ((d & DIRTY_MEANQ) != 0u ? DIRTY_MEAN : 0u);
+        r->dirty[v] = (uint8_t)d;
+    }
+    return n;
 }
 
 /* The first marks of the polish (ST_PINIT, one triangle slot): the
@@ -722,9 +785,15 @@ static bool flip_relax(rmk_remesh *r, rmk_index e)
     if (rmk_mesh2_flip(m, e, NULL) != RMK_OK) {
         return false;
     }
-    for (k = 0u; k < 4u * RMK_REMESH_FLIP_RELAX_SWEEPS; k++) { /* bound: 4 vertices x SWEEPS */
-        bool moved = false;
-        (void)rmk_smooth_vertex_opt(m, r->prm.sdf, q4[k % 4u], &moved);
+    {
+        /* a sweep of the four that moves nothing leaves the same state, so
+         * every later sweep would move nothing either: stop there */
+        unsigned since = 0u; /* tries since the last move */
+        for (k = 0u; k < 4u * RMK_REMESH_FLIP_RELAX_SWEEPS && since < 4u; k++) { /* bound: 4 vertices x SWEEPS */
+            bool moved = false;
+            (void)rmk_smooth_vertex_opt(m, move_sdf(r, q4[k % 4u]), q4[k % 4u], &moved);
+            since = moved ? 0u : since + 1u;
+        }
     }
     if (quad_q(m, q4, &min1, &sum1) && (min1 > min0 || (!(min1 < min0) && sum1 > sum0))) {
         for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
@@ -892,7 +961,7 @@ static bool coord_in_range(rmk_real x)
 static bool mean_move(rmk_remesh *r, rmk_index v, rmk_real floor)
 {
     rmk_mesh2 *m = r->mesh;
-    const rmk_sdf *sdf = r->prm.sdf;
+    const rmk_sdf *sdf = move_sdf(r, v);
     rmk_real *p = &m->xy[2u * (size_t)v];
     rmk_real tg[4][2];
     rmk_real min0;
@@ -1023,7 +1092,7 @@ static bool polish_valence(rmk_remesh *r, rmk_index v)
  * inside, coordinates in range. */
 static bool worst_ok(const rmk_remesh *r, rmk_index v, const rmk_real c[2], bool boundary)
 {
-    const rmk_sdf *sdf = r->prm.sdf;
+    const rmk_sdf *sdf = move_sdf(r, v);
     if (!coord_in_range(c[0]) || !coord_in_range(c[1])) {
         return false;
     }
@@ -1448,6 +1517,9 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->stall_q = RMK_R(-1.0);
     r->stop_why = RMK_REMESH_RUNNING;
     r->bfix_done = false;
+    r->dens_ended = false;
+    r->early_q = R0;
+    r->early_at = 0u;
     r->sum_q = R0;
     r->nq = 0u;
     r->stage = ST_ITER;
@@ -1506,7 +1578,8 @@ static int smooth_start(rmk_remesh *r, bool lagged, size_t *used)
         st = rmk_smooth_set_active(&r->smooth, r->act, r->prm.active_tol, all);
     }
     if (st == RMK_OK && !(r->prm.q_min_goal > R0) && !(r->prm.q_mean_goal > R0) &&
-        next % RMK_REMESH_STALL_EVERY != 0u && next < r->prm.max_iter) {
+        next % RMK_REMESH_STALL_EVERY != 0u && next < r->prm.max_iter &&
+        !(r->dens_ended && r->bfix_done && r->early_at == 0u) && next != r->early_at) {
         st = rmk_smooth_skip_quality(&r->smooth);
     }
     r->stage = ST_SMOOTH;
@@ -1554,6 +1627,21 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
         stalled = r->stall_q >= R0 && sr->mean_q - r->stall_q < gain;
         r->stall_q = sr->mean_q;
     }
+    if (r->early_at > 0u && rep->iterations == r->early_at) {
+        /* the early test of a long density phase (RMK_REMESH_STALL_EARLY) */
+        rmk_real gain = rmk_max(RMK_REMESH_STALL_GAIN,
+                                RMK_REMESH_STALL_REL * (RMK_R(1.0) - sr->mean_q));
+        stalled = stalled || sr->mean_q - r->early_q < gain;
+    } else if (r->dens_ended && r->bfix_done && r->early_at == 0u) {
+        /* the first iteration after the boundary count correction that
+         * follows a density phase which ended at STALL_EARLY or later: the
+         * reference of the early test, RMK_REMESH_STALL_EARLY_GAP later */
+        r->dens_ended = false;
+        r->early_q = sr->mean_q;
+        r->early_at = rep->iterations + RMK_REMESH_STALL_EARLY_GAP;
+    } else {
+        /* no early test here */
+    }
     settled = sr->max_move < r->prm.dptol && sr->max_boundary < r->prm.dptol;
     if (settled && r->smooth.act != NULL && !r->smooth.act_all) {
         /* the moves of an active-set iteration are of its ON part: the
@@ -1587,6 +1675,8 @@ static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
     }
     if (dr->splits + dr->collapses == 0u) {
         r->density_on = false;
+        /* a long density phase: the early stall test (after_iteration) */
+        r->dens_ended = r->report.iterations >= RMK_REMESH_STALL_EARLY;
     }
     r->flip_full = true; /* the pass changed fans everywhere: every edge */
     r->stage = ST_FLIP;
@@ -1701,20 +1791,26 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     r->flips_in_pass = 0u;
                 }
             } else if (r->flip_cursor < 3u * (size_t)m->nt) {
-                rmk_index e = (rmk_index)r->flip_cursor;
-                bool flipped = false;
-                r->flip_cursor++;
-                used++;
-                if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
-                    e < m->adj[e] &&
-                    !(r->prm.flip_rule == RMK_FLIP_DELAUNAY && delaunay_kept(m, e))) {
-                    st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin,
-                                           &flipped, NULL);
-                    if (flipped) {
-                        r->flips_in_pass++;
-                        r->report.flips++;
-                        if (r->act != NULL) {
-                            mark_act_quad(r, e);
+                /* a whole pass: a tight loop over the half-edge slots the
+                 * budget allows (the same order and units as one per round) */
+                size_t nh = 3u * (size_t)m->nt;
+                bool delaunay = r->prm.flip_rule == RMK_FLIP_DELAUNAY;
+                /* bound: 3 nt half-edge slots */
+                while (r->flip_cursor < nh && used < budget && st == RMK_OK) {
+                    rmk_index e = (rmk_index)r->flip_cursor;
+                    bool flipped = false;
+                    r->flip_cursor++;
+                    used++;
+                    if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
+                        e < m->adj[e] && !(delaunay && delaunay_kept(m, e))) {
+                        st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin,
+                                               &flipped, NULL);
+                        if (flipped) {
+                            r->flips_in_pass++;
+                            r->report.flips++;
+                            if (r->act != NULL) {
+                                mark_act_quad(r, e);
+                            }
                         }
                     }
                 }
@@ -1843,7 +1939,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->flip_cursor++;
                 used++;
                 if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_OPT)) {
-                    st = rmk_smooth_vertex_opt_below(m, r->prm.sdf, v, RMK_REMESH_OPT_BAND, &moved);
+                    st = rmk_smooth_vertex_opt_below(m, move_sdf(r, v), v, RMK_REMESH_OPT_BAND,
+                                                     &moved);
                     if (moved) {
                         r->report.polish_moves++;
                         mark_star(r, v, DIRTY_OPT | DIRTY_TOPO);
@@ -1863,7 +1960,11 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 }
             }
             break;
-        case ST_PFLOOR:
+        case ST_PFLOOR: {
+            /* the last floor sweep before the mean sweeps also marks their
+             * first tries (mean_marks_take) */
+            bool mean_marks = r->dirty != NULL && r->prm.mean_sweeps > 0u &&
+                              r->worst_round + 1u > (unsigned)RMK_REMESH_WORST_ROUNDS;
             while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
                 size_t t = r->flip_cursor;
                 r->flip_cursor++;
@@ -1874,6 +1975,12 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                         r->floor_q = q;
                     }
                     r->nq++;
+                    if (mean_marks && q < RMK_REMESH_MEAN_SKIP + RMK_REMESH_MEAN_MARGIN) {
+                        const rmk_index *c = &m->tri[3u * t];
+                        mark(r, c[0], DIRTY_MEANQ);
+                        mark(r, c[1], DIRTY_MEANQ);
+                        mark(r, c[2], DIRTY_MEANQ);
+                    }
                 }
             }
             if (r->flip_cursor >= (size_t)m->nt) {
@@ -1885,12 +1992,14 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 } else if (r->prm.mean_sweeps > 0u) {
                     r->stage = ST_PMEAN;
                     r->polish_round = 0u;
+                    used += mean_marks_take(r);
                 } else {
                     r->stage = ST_PQ;
                     r->sum_q = R0;
                 }
             }
             break;
+        }
         case ST_PWORST:
             /* over the triangles: the corners of one within the band of
              * the floor are searched (a vertex with several such triangles

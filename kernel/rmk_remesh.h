@@ -72,8 +72,8 @@
  * evaluation of the compass search (at most 1 + 6 x 4 x 8 per vertex).
  * The valence insertion and the boundary count correction are charged
  * when they run (nv and 6 nt units), and so are the counts of marked
- * vertices before an active-set flip sweep and spring iteration (nv
- * each). The
+ * vertices before an active-set flip sweep and spring iteration and the
+ * first marks of the mean sweeps (nv each). The
  * start of a density pass and its change to the collapse phase list the
  * candidates in one go (two sweeps over the half-edges, 2 size calls per
  * edge each); that is charged as 6 nt units when it happens, so a call can
@@ -135,7 +135,9 @@
  * triangles 0.33 -> 0.53 from iteration 30 to 40, which ran it 10
  * iterations longer), and the polish, not the springs, sets the final min
  * q (docs/remesh.md, "Round 4"). */
+#ifndef RMK_REMESH_STALL_EVERY
 #define RMK_REMESH_STALL_EVERY 10u
+#endif
 
 /* Boundary count correction (rmk_remesh.c boundary_fix): runs when the
  * boundary has more than EXCESS times the vertices the interior spacing
@@ -161,17 +163,35 @@
 #ifndef RMK_REMESH_STALL_FROM
 #define RMK_REMESH_STALL_FROM 40u
 #endif
+/* Early stall test: a density phase that ends at iteration STALL_EARLY
+ * or later (a graded remesh: the 93k-triangle band's passes run to
+ * iteration 20) takes the mean q of the first iteration after the
+ * boundary count correction as a reference and runs the stall test
+ * (same gain) STALL_EARLY_GAP iterations later, before STALL_FROM
+ * (docs/remesh.md, "Round 6"). A mesh whose density phase ends earlier
+ * (the six CASES.md cases at scale 1, the uniform discs) is not
+ * affected. */
+#ifndef RMK_REMESH_STALL_EARLY
+#define RMK_REMESH_STALL_EARLY 20u
+#endif
+#ifndef RMK_REMESH_STALL_EARLY_GAP
+#define RMK_REMESH_STALL_EARLY_GAP 2u
+#endif
 
-/* Default polish rounds (rmk_remesh_params.polish_rounds). */
+/* Default polish rounds (rmk_remesh_params.polish_rounds): on the
+ * 93k-triangle band the min q stopped rising after round 4 of 8 while
+ * every round cost the same (the moves go on everywhere); 2 rounds and 3
+ * mean sweeps keep the six CASES.md cases above their bars, also at the
+ * scales 0.9 - 1.1 as often as 8 and 6 did (docs/remesh.md, "Round 6"). */
 #ifndef RMK_REMESH_POLISH_ROUNDS
-#define RMK_REMESH_POLISH_ROUNDS 8u
+#define RMK_REMESH_POLISH_ROUNDS 2u
 #endif
 
 /* Default mean sweeps after the polish rounds (rmk_remesh_params.mean_sweeps):
  * moves that raise the sum of q over a vertex's fan while no triangle of
  * it drops below the mesh's min q. docs/remesh.md, "Round 4". */
 #ifndef RMK_REMESH_MEAN_SWEEPS
-#define RMK_REMESH_MEAN_SWEEPS 6u
+#define RMK_REMESH_MEAN_SWEEPS 3u
 #endif
 
 /* Boundary valence insertion (rmk_remesh_params.valence_every, default
@@ -288,6 +308,10 @@ typedef struct rmk_remesh {
     rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
     rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */
     bool bfix_done;           /* the boundary count correction has run */
+    bool dens_ended;          /* a long density phase has ended: the early stall test's
+                                 reference follows (RMK_REMESH_STALL_EARLY) */
+    rmk_real early_q;         /* mean q of that reference */
+    size_t early_at;          /* the iteration of the early stall test (0: none) */
     size_t valence_next;      /* iteration of the next valence insertion (0: not yet) */
     rmk_remesh_stop stop_why; /* the stop, published in report.stop after the polish */
     rmk_real sum_q;
