@@ -1102,7 +1102,16 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
 
 /* min q and sum of q over v's fan with v at p; false if a triangle would
  * not be strictly counter-clockwise or the fan is longer than
- * OPT_MAX_FAN. */
+ * OPT_MAX_FAN. The spoke v -> c of one triangle is the spoke v -> b of the
+ * next one (rmk_edge_turn_ccw), so each spoke's difference and length are
+ * formed once. The q are rmk_tri_quality(p, b, c) =
+ * rmk_tri_quality_sides(|c - b|, |p - c|, |b - p|) bit for bit (the sign
+ * of a difference does not change its square); the orientation is the
+ * exact sign of rmk_orient2d(p, b, c), from rmk_orient2d_filter on the
+ * spokes (b - p, c - p: orient(b, c, p), the same determinant) and
+ * rmk_orient2d where the filter cannot tell. (Keeping the link lengths
+ * |c - b| of the first call for the candidates' calls took more
+ * instructions than measuring them again, and a fan-sized array.) */
 static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_real floor,
                         rmk_real *qmin, rmk_real *qsum)
 {
@@ -1112,17 +1121,33 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
     unsigned wraps = 0u;
     rmk_real lo = RMK_R(2.0);
     rmk_real sum = R0;
+    const rmk_real *b0 = &m->xy[2u * (size_t)rmk_edge_dest(m, e0)];
+    rmk_real bx = b0[0] - p[0]; /* b - p of the current triangle */
+    rmk_real by = b0[1] - p[1];
+    rmk_real sb = rmk_sqrt(bx * bx + by * by); /* |b - p| */
     for (k = 0u; k < OPT_MAX_FAN; k++) { /* at most OPT_MAX_FAN triangles */
         rmk_index bi = rmk_edge_dest(m, e);
         rmk_index ci = m->tri[rmk_edge_prev(e)];
         const rmk_real *b = &m->xy[2u * (size_t)bi];
         const rmk_real *c = &m->xy[2u * (size_t)ci];
+        rmk_real cx = c[0] - p[0];
+        rmk_real cy = c[1] - p[1];
+        rmk_real sc;
         rmk_real q;
-        if (rmk_orient2d(p, b, c) <= 0) {
+        int o = rmk_orient2d_filter(bx, by, cx, cy);
+        if (o == 0) {
+            o = rmk_orient2d(p, b, c);
+        }
+        if (o <= 0) {
             return false;
         }
         wraps += rmk_slots_corner_east(p, b, c);
-        q = rmk_tri_quality(p, b, c);
+        {
+            rmk_real ex = c[0] - b[0];
+            rmk_real ey = c[1] - b[1];
+            sc = rmk_sqrt(cx * cx + cy * cy); /* |p - c|: the next triangle's |b - p| */
+            q = rmk_tri_quality_sides(rmk_sqrt(ex * ex + ey * ey), sc, sb);
+        }
         if (q < floor) {
             return false; /* the fan's min would be below floor: the caller refuses it */
         }
@@ -1130,6 +1155,9 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
             lo = q;
         }
         sum += q;
+        bx = cx;
+        by = cy;
+        sb = sc;
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
             *qmin = lo;
