@@ -5,7 +5,7 @@
 #   make check      every test: host (4 configurations), sanitized host,
 #                   tools, freestanding proof, the four QEMU targets
 #   make size       kernel .text/.data/.bss per target (-Os)
-#   make stack      worst-case stack of each public function (cortex-m4f)
+#   make stack      worst-case stack of each public function (cortex-m4f f16, cortex-m7 d32)
 #
 # Every compile uses -ffp-contract=off: the same real type gives the same
 # bits on the host and on every target.

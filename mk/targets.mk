@@ -15,7 +15,7 @@
 #   target-<t>          build one ELF
 #   freestanding        prove the kernel links with nothing but itself (+ libgcc on soft float)
 #   size                .text/.data/.bss of the kernel per target (-Os)
-#   stack               worst-case stack per public function (cortex-m4f, -Os)
+#   stack               worst-case stack per public function (cortex-m4f f16, cortex-m7 d32; -Os)
 #   clean-targets       remove what these rules built
 
 # Where this file's tree is: empty when included as mk/targets.mk from the
@@ -161,11 +161,18 @@ size: $(foreach t,$(TGT_NAMES),$(BUILD)/$(t)/kernel-Os.o)
 	    awk -v t=$(t) 'NR == 2 { printf "%-12s %10d %10d %10d %10d\n", t, $$1, $$2, $$3, $$1 + $$2 + $$3 }';) \
 	echo "(kernel + arena only, -Os, $(words $(TGT_KSRCS)) sources; text includes .rodata)"
 
-# Worst-case stack per public function, from GCC's call graphs (cortex-m4f, -Os).
+# Worst-case stack per public function, from GCC's call graphs (-Os): the
+# float configuration on cortex-m4f against RMK_STACK_BUDGET (2048), the
+# double one on cortex-m7 against RMK_STACK_BUDGET_D32 (3072: its reals are
+# 8 bytes; docs/footprint.md).
+RMK_STACK_BUDGET_D32 ?= 3072
 TGT_STACK_OBJS := $(call tgt_obj,stack,cortex-m4f,$(TGT_KSRCS))
+TGT_STACK_OBJS_D32 := $(call tgt_obj,stack,cortex-m7,$(TGT_KSRCS))
 $(foreach s,$(TGT_KSRCS),$(eval $(call tgt_compile,cortex-m4f,$(call tgt_obj,stack,cortex-m4f,$(s)),$(s),$$(TGT_OS_CFLAGS) -fstack-usage -fcallgraph-info=su)))
-stack: $(TGT_STACK_OBJS)
-	@python3 $(TGT_ROOT)scripts/stack-report.py $(TGT_STACK_OBJS:.o=.ci)
+$(foreach s,$(TGT_KSRCS),$(eval $(call tgt_compile,cortex-m7,$(call tgt_obj,stack,cortex-m7,$(s)),$(s),$$(TGT_OS_CFLAGS) -fstack-usage -fcallgraph-info=su)))
+stack: $(TGT_STACK_OBJS) $(TGT_STACK_OBJS_D32)
+	@python3 $(TGT_ROOT)scripts/stack-report.py --target cortex-m4f $(TGT_STACK_OBJS:.o=.ci)
+	@RMK_STACK_BUDGET=$(RMK_STACK_BUDGET_D32) python3 $(TGT_ROOT)scripts/stack-report.py --target cortex-m7 $(TGT_STACK_OBJS_D32:.o=.ci)
 
 clean-targets:
 	rm -rf $(foreach t,$(TGT_NAMES),$(BUILD)/$(t)) $(BUILD)/stack

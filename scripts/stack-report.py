@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""stack-report.py FILE.ci... - worst-case stack of every public rmk function.
+"""stack-report.py [--target NAME] FILE.ci... - worst-case stack of every public rmk function.
 
 Reads the call graphs GCC writes with -fstack-usage -fcallgraph-info=su
 (one VCG file per object, `.ci`). Each defined function is a node whose label
@@ -46,10 +46,14 @@ def parse(paths):
 
 
 def main(argv):
-    if len(argv) < 2:
-        print("usage: stack-report.py FILE.ci...", file=sys.stderr)
+    args = argv[1:]
+    target = "cortex-m4f"
+    if len(args) >= 2 and args[0] == "--target":
+        target, args = args[1], args[2:]
+    if not args:
+        print("usage: stack-report.py [--target NAME] FILE.ci...", file=sys.stderr)
         return 2
-    frames, callees = parse(argv[1:])
+    frames, callees = parse(args)
     if not frames:
         print("stack-report: no functions found in the .ci files", file=sys.stderr)
         return 1
@@ -105,7 +109,7 @@ def main(argv):
 
     public = sorted(t for t in frames if ":" not in t and t.startswith("rmk_"))
     name_w = max([len("function")] + [len(t) for t in public])
-    print("worst-case stack per public function (cortex-m4f, -Os; bytes)")
+    print("worst-case stack per public function (%s, -Os; bytes)" % target)
     print("%-*s %6s %8s  %s" % (name_w, "function", "frame", "worst", "deepest path / flags"))
     for t in public:
         total, path, flags = worst.get(t, (frames[t][0], [t], set()))
