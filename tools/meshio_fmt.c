@@ -222,6 +222,14 @@ void meshio_out_i64(meshio_out *o, int64_t v)
     o->n += meshio_fmt_i64(out_room(o, MESHIO_FMT_MAX), v);
 }
 
+void meshio_out_xy0(meshio_out *o, double x, double y)
+{
+    meshio_out_g17(o, x);
+    meshio_out_char(o, ' ');
+    meshio_out_g17(o, y);
+    meshio_out_str(o, " 0\n");
+}
+
 int meshio_out_flush(meshio_out *o)
 {
     out_drain(o);

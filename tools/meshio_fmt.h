@@ -41,6 +41,8 @@ void meshio_out_char(meshio_out *o, char c);
 void meshio_out_g17(meshio_out *o, double x);
 void meshio_out_u64(meshio_out *o, uint64_t v);
 void meshio_out_i64(meshio_out *o, int64_t v);
+/* "x y 0\n": a planar point with z = 0 (the .msh and .vtk node rows). */
+void meshio_out_xy0(meshio_out *o, double x, double y);
 /* Writes what is buffered; 0, or -1 if any write failed. */
 int meshio_out_flush(meshio_out *o);
 

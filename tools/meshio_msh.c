@@ -595,10 +595,7 @@ int meshio_write_msh(const char *path, const meshio_mesh *m, meshio_error *err)
     for (i = 0; i < m->nv; i++) {
         meshio_out_u64(o, i + 1);
         meshio_out_char(o, ' ');
-        meshio_out_g17(o, m->xy[2 * i]);
-        meshio_out_char(o, ' ');
-        meshio_out_g17(o, m->xy[2 * i + 1]);
-        meshio_out_str(o, " 0\n");
+        meshio_out_xy0(o, m->xy[2 * i], m->xy[2 * i + 1]);
     }
     meshio_out_str(o, "$EndNodes\n$Elements\n");
     meshio_out_u64(o, m->nt);

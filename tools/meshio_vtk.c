@@ -60,12 +60,7 @@ int meshio_write_vtk(const char *path, const meshio_mesh *m, meshio_error *err)
             return meshio_fail(err, path, 0, "out of memory");
         }
         meshio_out_init(o, f);
-        for (i = 0; i < m->nv; i++) {
-            meshio_out_g17(o, m->xy[2 * i]);
-            meshio_out_char(o, ' ');
-            meshio_out_g17(o, m->xy[2 * i + 1]);
-            meshio_out_str(o, " 0\n");
-        }
+        for (i = 0; i < m->nv; i++) meshio_out_xy0(o, m->xy[2 * i], m->xy[2 * i + 1]);
         meshio_out_str(o, "CELLS ");
         meshio_out_u64(o, m->nt);
         meshio_out_char(o, ' ');
