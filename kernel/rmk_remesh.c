@@ -1289,6 +1289,15 @@ static int flip_test(rmk_remesh *r, rmk_index e, bool *flipped)
     return st;
 }
 
+/* Will the active-set flip pass visit b after v in this pass? A marked
+ * vertex of a higher slot: it tests its spokes then (the positions do not
+ * move during a sweep, and a flip in between marks its quad), so v leaves
+ * the edges that b's walk covers (v -> b, and the link edges at b) to it. */
+static bool flip_later(const rmk_remesh *r, rmk_index v, rmk_index b)
+{
+    return b > v && (r->act[b] & (RMK_SMOOTH_ACT_MOVED | ACT_FLIP)) != 0u;
+}
+
 /* The flip sweep at vertex v (active set): its spokes and the link edges
  * opposite it, i.e. every edge whose quad has v; the walk starts again
  * after a flip (v's fan changed), at most RMK_OPS_MAX_DEGREE times; a walk
@@ -1308,9 +1317,13 @@ static int flip_vertex(rmk_remesh *r, rmk_index v)
         bool flipped = false;
         /* bound: RMK_OPS_MAX_DEGREE triangles */
         for (k = 0u; k < RMK_OPS_MAX_DEGREE && !flipped && st == RMK_OK; k++) {
-            st = flip_test(r, e, &flipped); /* the spoke v -> b */
-            if (!flipped && st == RMK_OK) {
-                st = flip_test(r, rmk_edge_next(e), &flipped); /* the link edge b -> c */
+            rmk_index en = rmk_edge_next(e);
+            bool later_b = flip_later(r, v, m->tri[en]);
+            if (!later_b) {
+                st = flip_test(r, e, &flipped); /* the spoke v -> b */
+            }
+            if (!flipped && st == RMK_OK && !later_b && !flip_later(r, v, m->tri[rmk_edge_prev(e)])) {
+                st = flip_test(r, en, &flipped); /* the link edge b -> c */
             }
             if (!flipped) {
                 e = rmk_edge_turn_ccw(m, e);
@@ -1772,16 +1785,21 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             if (act_on(r) && !r->flip_full) {
                 /* active set: the vertex slots with a mark, their edges;
                  * a tight loop over the slots the budget allows */
+                size_t v0 = r->flip_cursor;
+                size_t end = (size_t)m->nv;
+                size_t i;
+                if (end - v0 > budget - used) {
+                    end = v0 + (budget - used);
+                }
                 /* bound: nv slots */
-                while (r->flip_cursor < (size_t)m->nv && used < budget && st == RMK_OK) {
-                    rmk_index v = (rmk_index)r->flip_cursor;
-                    r->flip_cursor++;
-                    used++;
-                    if ((r->act[v] & (RMK_SMOOTH_ACT_MOVED | ACT_FLIP)) != 0u &&
-                        rmk_mesh2_vertex_live(m, v)) {
-                        st = flip_vertex(r, v);
+                for (i = v0; i < end && st == RMK_OK; i++) {
+                    if ((r->act[i] & (RMK_SMOOTH_ACT_MOVED | ACT_FLIP)) != 0u &&
+                        rmk_mesh2_vertex_live(m, (rmk_index)i)) {
+                        st = flip_vertex(r, (rmk_index)i);
                     }
                 }
+                used += i - v0;
+                r->flip_cursor = i;
                 if (r->flip_cursor >= (size_t)m->nv && st == RMK_OK) {
                     r->flip_pass++;
                     r->flip_cursor = 0u;
@@ -1793,16 +1811,24 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             } else if (r->flip_cursor < 3u * (size_t)m->nt) {
                 /* a whole pass: a tight loop over the half-edge slots the
                  * budget allows (the same order and units as one per round) */
-                size_t nh = 3u * (size_t)m->nt;
+                /* (local cursor and end: the slots this call may visit) */
+                size_t e0 = r->flip_cursor;
+                size_t end = 3u * (size_t)m->nt;
+                size_t i;
+                size_t t3 = e0 - e0 % 3u; /* the first half-edge of i's triangle */
                 bool delaunay = r->prm.flip_rule == RMK_FLIP_DELAUNAY;
+                if (end - e0 > budget - used) {
+                    end = e0 + (budget - used);
+                }
                 /* bound: 3 nt half-edge slots */
-                while (r->flip_cursor < nh && used < budget && st == RMK_OK) {
-                    rmk_index e = (rmk_index)r->flip_cursor;
-                    bool flipped = false;
-                    r->flip_cursor++;
-                    used++;
-                    if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
-                        e < m->adj[e] && !(delaunay && delaunay_kept(m, e))) {
+                for (i = e0; i < end && st == RMK_OK; i++) {
+                    rmk_index e = (rmk_index)i;
+                    if (i - t3 == 3u) {
+                        t3 = i;
+                    }
+                    if (m->tri[t3] != RMK_NONE && m->adj[i] != RMK_NONE &&
+                        e < m->adj[i] && !(delaunay && delaunay_kept(m, e))) {
+                        bool flipped = false;
                         st = rmk_mesh2_flip_if(m, e, r->prm.flip_rule, r->prm.flip_margin,
                                                &flipped, NULL);
                         if (flipped) {
@@ -1814,6 +1840,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                         }
                     }
                 }
+                used += i - e0;
+                r->flip_cursor = i;
             } else {
                 r->flip_pass++;
                 r->flip_cursor = 0u;
@@ -1903,25 +1931,37 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
             break;
         case ST_PFLIP:
             /* a tight loop over the half-edge slots the budget allows */
-            /* bound: 3 nt slots */
-            while (r->flip_cursor < 3u * (size_t)m->nt && used < budget && st == RMK_OK) {
-                rmk_index e = (rmk_index)r->flip_cursor;
-                bool flipped = false;
-                r->flip_cursor++;
-                used++;
-                if (r->flip_cursor == 1u) {
+            {
+                size_t e0 = r->flip_cursor;
+                size_t end = 3u * (size_t)m->nt;
+                size_t i;
+                size_t t3 = e0 - e0 % 3u; /* the first half-edge of i's triangle */
+                if (end - e0 > budget - used) {
+                    end = e0 + (budget - used);
+                }
+                if (e0 == 0u && end > 0u) {
                     dirty_next_pass(r);
                 }
-                if (rmk_mesh2_triangle_live(m, rmk_edge_tri(e)) && m->adj[e] != RMK_NONE &&
-                    e < m->adj[e] && quad_dirty(r, e)) {
-                    st = rmk_mesh2_flip_if(m, e, RMK_FLIP_QUALITY, r->prm.flip_margin,
-                                           &flipped, NULL);
-                    if (flipped) {
-                        r->flips_in_pass++;
-                        r->report.flips++;
-                        mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO);
+                /* bound: 3 nt slots */
+                for (i = e0; i < end && st == RMK_OK; i++) {
+                    rmk_index e = (rmk_index)i;
+                    if (i - t3 == 3u) {
+                        t3 = i;
+                    }
+                    if (m->tri[t3] != RMK_NONE && m->adj[i] != RMK_NONE &&
+                        e < m->adj[i] && quad_dirty(r, e)) {
+                        bool flipped = false;
+                        st = rmk_mesh2_flip_if(m, e, RMK_FLIP_QUALITY, r->prm.flip_margin,
+                                               &flipped, NULL);
+                        if (flipped) {
+                            r->flips_in_pass++;
+                            r->report.flips++;
+                            mark_quad(r, e, DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO);
+                        }
                     }
                 }
+                used += i - e0;
+                r->flip_cursor = i;
             }
             if (r->flip_cursor >= 3u * (size_t)m->nt && st == RMK_OK) {
                 r->flip_pass++;
