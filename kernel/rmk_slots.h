@@ -19,6 +19,7 @@
 #include <stdbool.h>
 #include "rmk_mesh2.h"
 #include "rmk_ops.h"
+#include "rmk_predicates.h"
 
 /* Is a vertex slot available? */
 bool rmk_slots_vertex_available(const rmk_mesh2 *m);
@@ -63,6 +64,86 @@ bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2]);
  * touches the boundary (RMK_VF_BOUNDARY) at no extra walk. */
 bool rmk_slots_move_ok_flags(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
                              unsigned *nbr_flags);
+/* Every triangle (v, b, c) of v's fan strictly counter-clockwise with v at
+ * q? One walk from vtri[v]: b - q is formed once per neighbour (c of one
+ * triangle is b of the next), the orientation of (b, c, q) - a cyclic
+ * shift, so the same exact sign - is decided by rmk_orient2d_filter, and
+ * only an uncertain one by the exact rmk_orient2d. With `count`, *wraps
+ * gets the number of corners covering +x from q (rmk_slots_corner_east);
+ * (*lb, *lc) are b and c of the last triangle of the walk. At most nt
+ * steps. Inline with a constant `count`: one loop for interior vertices
+ * and one for boundary vertices. Here for rmk_slots_move_ok_flags and
+ * rmk_slots_move_ok_inline. (*nflags: the OR of the vflag of c over the
+ * walk.) */
+static inline bool rmk_slots_fan_ccw_wraps(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                           bool count, unsigned *wraps, rmk_index *lb, rmk_index *lc,
+                                           unsigned *nflags)
+{
+    const rmk_index *tri = m->tri;
+    const rmk_index *adj = m->adj;
+    const rmk_real *xy = m->xy;
+    const uint8_t *vflag = m->vflag;
+    size_t nt = (size_t)m->nt;
+    size_t e0 = (size_t)m->vtri[v];
+    size_t e = e0;
+    rmk_real qx = q[0];
+    rmk_real qy = q[1];
+    rmk_index b = tri[e % 3u == 2u ? e - 2u : e + 1u];
+    const rmk_real *pb = &xy[2u * (size_t)b];
+    rmk_real bx = pb[0] - qx;
+    rmk_real by = pb[1] - qy;
+    unsigned w = 0u;
+    unsigned nf = 0u;
+    size_t k;
+    for (k = 0u; k < nt; k++) { /* bound: a fan has at most nt triangles */
+        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge c -> v */
+        rmk_index c = tri[pe];
+        nf |= (unsigned)vflag[c];
+        const rmk_real *pc = &xy[2u * (size_t)c];
+        rmk_real cx = pc[0] - qx;
+        rmk_real cy = pc[1] - qy;
+        rmk_index next = adj[pe];
+        int o = rmk_orient2d_filter(bx, by, cx, cy);
+        if (o == 0) {
+            o = rmk_orient2d(q, pb, pc);
+        }
+        if (o <= 0) {
+            return false;
+        }
+        if (count) {
+            w += rmk_slots_corner_east(q, pb, pc);
+        }
+        if (next == RMK_NONE || (size_t)next == e0) {
+            *wraps = w;
+            *lb = b;
+            *lc = c;
+            *nflags = nf;
+            return true;
+        }
+        e = (size_t)next;
+        b = c;
+        pb = pc;
+        bx = cx;
+        by = cy;
+    }
+    return false;
+}
+
+/* rmk_slots_move_ok_flags with the walk of an interior v inline (the
+ * springs' moves, one guard per try): the same walk, so the same answer
+ * and flags; a boundary v goes to rmk_slots_move_ok_flags. */
+static inline bool rmk_slots_move_ok_inline(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2],
+                                            unsigned *nbr_flags)
+{
+    if ((m->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        unsigned wraps;
+        rmk_index bl;
+        rmk_index cl;
+        return rmk_slots_fan_ccw_wraps(m, v, q, false, &wraps, &bl, &cl, nbr_flags);
+    }
+    return rmk_slots_move_ok_flags(m, v, q, nbr_flags);
+}
+
 /* The winding part of rmk_slots_move_ok for a boundary vertex v tried at
  * q, after a walk of v's fan at q found every triangle counter-clockwise:
  * wraps is the walk's count of v's corners covering +x (rmk_slots_corner_east),

@@ -143,16 +143,20 @@ int rmk_smooth_set_active(rmk_smooth *s, uint8_t *act, rmk_real tol, bool all)
  * RMK_OPS_MAX_DEGREE + 1 vertices. */
 static void act_mark_star(const rmk_mesh2 *m, uint8_t *act, size_t v)
 {
-    rmk_index e0 = m->vtri[v];
-    rmk_index e = e0;
+    const rmk_index *tri = m->tri; /* in locals: the byte stores may alias m */
+    const rmk_index *adj = m->adj;
+    size_t e0 = (size_t)m->vtri[v];
+    size_t e = e0;
     unsigned k;
     act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED);
     for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        rmk_index w = rmk_edge_dest(m, e);
-        rmk_index n = rmk_edge_turn_ccw(m, e);
+        size_t i = e % 3u;
+        size_t ep = i == 0u ? e + 2u : e - 1u; /* the half-edge into v */
+        size_t w = (size_t)tri[i == 2u ? e - 2u : e + 1u];
+        size_t n = (size_t)adj[ep];
         act[w] = (uint8_t)(act[w] | RMK_SMOOTH_ACT_NEXT);
-        if (n == RMK_NONE) {
-            w = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
+        if (n == (size_t)RMK_NONE) {
+            w = (size_t)tri[ep]; /* a boundary fan's last neighbour */
             act[w] = (uint8_t)(act[w] | RMK_SMOOTH_ACT_NEXT);
             return;
         }
@@ -533,7 +537,7 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
              * RMK_SMOOTH_INSIDE_NEAR a vertex away from the boundary needs
              * no phi call (both tests are pure: the order changes nothing
              * else) */
-            ok = coord_ok(c[0]) && coord_ok(c[1]) && rmk_slots_move_ok_flags(m, (rmk_index)v, c, &nf);
+            ok = coord_ok(c[0]) && coord_ok(c[1]) && rmk_slots_move_ok_inline(m, (rmk_index)v, c, &nf);
             if (ok && !boundary && sdf != NULL && !(near_only && (nf & RMK_VF_BOUNDARY) == 0u)) {
                 ok = sdf->phi(c, sdf->ctx) < limit; /* false for NaN */
                 if (!ok && !rescue && rescue_candidate(s, p, hv, &limit, &dx, &dy)) {
@@ -646,6 +650,7 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
     rmk_size_fn fn = s->prm.size.fn;
     void *ctx = s->prm.size.ctx;
     rmk_real scale = s->report.scale;
+    rmk_real half = RMK_REAL_MAX * RMK_R(0.5);
     rmk_real sl = s->sum_l2;
     rmk_real sh = s->sum_h2;
     size_t edges = s->report.edges;
@@ -657,10 +662,21 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
     int st = RMK_OK;
     while (e < to && st == RMK_OK) { /* bound: to - from slots, one triangle per pass */
         const rmk_index *c = &m->tri[3u * t];
-        size_t stop = e + (3u - i) < to ? e + (3u - i) : to;
+        size_t stop;
         if (c[0] == RMK_NONE) {
-            e = stop;
+            /* a run of dead triangles (the free slots of a mesh that
+             * shrank) skipped at one test each: e goes to the first slot
+             * of the next live one, or to `to` */
+            size_t tend = (to - 1u) / 3u + 1u; /* past the triangle of slot to - 1 (to > e) */
+            t++;
+            while (t < tend && m->tri[3u * t] == RMK_NONE) { /* bound: tend - t triangles */
+                t++;
+            }
+            e = 3u * t < to ? 3u * t : to;
+            i = 0u;
+            continue;
         }
+        stop = e + (3u - i) < to ? e + (3u - i) : to;
         for (; e < stop; e++) { /* bound: the 3 slots of one triangle */
             rmk_index tw = adj[e];
             rmk_index a;
@@ -683,10 +699,17 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
             dx = pb[0] - pa[0];
             dy = pb[1] - pa[1];
             l2 = dx * dx + dy * dy;
-            st = edge_size(hv, fn, ctx, a, b, pa, pb, &h);
-            if (st != RMK_OK) {
-                s->report.index = e;
-                break;
+            if (fn == NULL && hv[a] > R0 && hv[a] <= half && hv[b] > R0 && hv[b] <= half) {
+                /* the common case of the vertex sizes (as sweep_gather):
+                 * both finite and > 0, so is their mean: edge_size's h
+                 * and status */
+                h = (hv[a] + hv[b]) * RMK_R(0.5);
+            } else {
+                st = edge_size(hv, fn, ctx, a, b, pa, pb, &h);
+                if (st != RMK_OK) {
+                    s->report.index = e;
+                    break;
+                }
             }
             sl += l2;
             sh += h * h;
@@ -992,17 +1015,20 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
             switch (s->phase) {
             case PH_CLEAR: {
                 size_t v;
+                rmk_real *force = s->force;
+                bool all = s->act_all; /* in locals: the byte stores below may alias s */
+                bool clear = s->act == NULL || all;
                 /* bound: lim - from slots (none in an active-set iteration) */
-                for (v = from; v < lim && (s->act == NULL || s->act_all); v++) {
-                    s->force[2u * v] = R0;
-                    s->force[2u * v + 1u] = R0;
+                for (v = from; v < lim && clear; v++) {
+                    force[2u * v] = R0;
+                    force[2u * v + 1u] = R0;
                 }
                 if (s->act != NULL) { /* (an active-set force sweep writes, not adds) */
                     uint8_t *act = s->act;
                     for (v = from; v < lim; v++) { /* bound: lim - from slots */
                         unsigned a = act[v];
                         unsigned b = a & ~(RMK_SMOOTH_ACT_ON | RMK_SMOOTH_ACT_NEXT);
-                        if (s->act_all || (a & RMK_SMOOTH_ACT_NEXT) != 0u) {
+                        if (all || (a & RMK_SMOOTH_ACT_NEXT) != 0u) {
                             b |= RMK_SMOOTH_ACT_ON;
                         }
                         act[v] = (uint8_t)b;
