@@ -5,6 +5,7 @@
  * give, and meshio_out must write every byte in order across its block
  * boundary. The reference is the C library's snprintf.
  */
+#include "kmesh.h"
 #include "meshio_fmt.h"
 #include "tt_util.h"
 
@@ -126,10 +127,30 @@ done:
     free(o);
 }
 
+/* The tool's arenas (kmesh.c tool_arena_alloc): from 8 MiB up aligned to
+ * 2 MiB (the huge-page path), below that malloc's, both usable to the
+ * last byte and freed with free(). */
+static void test_arena_alloc(rmk_test *t)
+{
+    static const size_t sizes[3] = {4096u, (size_t)8 << 20, ((size_t)20 << 20) + 12345u};
+    size_t i;
+    for (i = 0; i < 3; i++) {
+        unsigned char *p = tool_arena_alloc(sizes[i]);
+        if (!RMK_CHECK(t, p != NULL)) continue;
+        if (sizes[i] >= ((size_t)8 << 20)) RMK_CHECK_INT(t, (uint64_t)((uintptr_t)p % ((uintptr_t)2 << 20)), 0);
+        RMK_CHECK_INT(t, (uint64_t)((uintptr_t)p % 16u), 0);
+        p[0] = 1u;
+        p[sizes[i] - 1u] = 2u;
+        RMK_CHECK(t, p[0] == 1u && p[sizes[i] - 1u] == 2u);
+        free(p);
+    }
+}
+
 void suite_tools_fmt(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_g17_special_values);
     RMK_TEST_RUN(t, test_g17_random_values);
     RMK_TEST_RUN(t, test_integers);
     RMK_TEST_RUN(t, test_out_blocks);
+    RMK_TEST_RUN(t, test_arena_alloc);
 }
