@@ -266,6 +266,19 @@ static bool segments_meet(const rmk_real *a, const rmk_real *b, const rmk_real *
     return o1 * o2 <= 0 && o3 * o4 <= 0;
 }
 
+/* Is half-edge slot e a boundary half-edge (no twin) of a live triangle?
+ * Then *a -> *b are its vertices. */
+static bool boundary_half_edge(const rmk_mesh2 *m, size_t e, rmk_index *a, rmk_index *b)
+{
+    rmk_index he = (rmk_index)e;
+    if (m->adj[e] != RMK_NONE || !rmk_mesh2_triangle_live(m, rmk_edge_tri(he))) {
+        return false;
+    }
+    *a = m->tri[e];
+    *b = rmk_edge_dest(m, he);
+    return true;
+}
+
 int rmk_mesh2_boundary_crossings(const rmk_mesh2 *m, size_t *pairs)
 {
     size_t ne;
@@ -280,19 +293,15 @@ int rmk_mesh2_boundary_crossings(const rmk_mesh2 *m, size_t *pairs)
         rmk_index a;
         rmk_index b;
         size_t j;
-        if (m->adj[i] != RMK_NONE || m->tri[3u * (i / 3u)] == RMK_NONE) {
+        if (!boundary_half_edge(m, i, &a, &b)) {
             continue;
         }
-        a = m->tri[i];
-        b = m->tri[i % 3u == 2u ? i - 2u : i + 1u];
         for (j = i + 1u; j < ne; j++) { /* bound: 3 nt half-edge slots */
             rmk_index c;
             rmk_index d;
-            if (m->adj[j] != RMK_NONE || m->tri[3u * (j / 3u)] == RMK_NONE) {
+            if (!boundary_half_edge(m, j, &c, &d)) {
                 continue;
             }
-            c = m->tri[j];
-            d = m->tri[j % 3u == 2u ? j - 2u : j + 1u];
             if (c == a || c == b || d == a || d == b) {
                 continue; /* neighbours along the boundary meet at their vertex */
             }

@@ -88,6 +88,15 @@ static void report_copy(rmk_smooth_report *dst, const rmk_smooth_report *src)
 /* A size value must be finite and > 0. The common case first: a value in
  * (0, RMK_REAL_MAX] is both (NaN fails either comparison), two
  * comparisons; only a bad value tells which status. */
+/* A vertex size that needs no status test where two are averaged: in
+ * (0, RMK_REAL_MAX / 2], so finite and > 0, the sum of two cannot
+ * overflow and half of it cannot vanish: edge_size's h, status RMK_OK.
+ * The sweeps' common case (sweep_edges, sweep_gather). */
+static inline bool size_plain(rmk_real h)
+{
+    return h > R0 && h <= RMK_REAL_MAX * RMK_R(0.5);
+}
+
 static inline int size_ok(rmk_real h)
 {
     if (h > R0 && h <= RMK_REAL_MAX) {
@@ -650,7 +659,6 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
     rmk_size_fn fn = s->prm.size.fn;
     void *ctx = s->prm.size.ctx;
     rmk_real scale = s->report.scale;
-    rmk_real half = RMK_REAL_MAX * RMK_R(0.5);
     rmk_real sl = s->sum_l2;
     rmk_real sh = s->sum_h2;
     size_t edges = s->report.edges;
@@ -699,10 +707,9 @@ static inline int sweep_edges(rmk_smooth *s, bool forces, size_t from, size_t to
             dx = pb[0] - pa[0];
             dy = pb[1] - pa[1];
             l2 = dx * dx + dy * dy;
-            if (fn == NULL && hv[a] > R0 && hv[a] <= half && hv[b] > R0 && hv[b] <= half) {
-                /* the common case of the vertex sizes (as sweep_gather):
-                 * both finite and > 0, so is their mean: edge_size's h
-                 * and status */
+            if (fn == NULL && size_plain(hv[a]) && size_plain(hv[b])) {
+                /* the common case of the vertex sizes: edge_size's h and
+                 * status */
                 h = (hv[a] + hv[b]) * RMK_R(0.5);
             } else {
                 st = edge_size(hv, fn, ctx, a, b, pa, pb, &h);
@@ -871,11 +878,9 @@ static int gather_vertex(rmk_smooth *s, size_t a, rmk_real *fx, rmk_real *fy, si
  * from the vertex, or the boundary edge into it).
  *
  * With the vertex sizes the walk here takes the common case: the sizes of
- * a and of each neighbour in (0, RMK_REAL_MAX / 2], so each is finite and
- * > 0 and so is their mean (the sum cannot overflow, the half of two
- * positive values cannot vanish): no status can be other than RMK_OK, and
- * h, hence each push, is edge_size's. A vertex with any other size is
- * done again from its start by gather_vertex, which checks each. */
+ * a and of each neighbour size_plain, so no status can be other than
+ * RMK_OK and h, hence each push, is edge_size's. A vertex with any other
+ * size is done again from its start by gather_vertex, which checks each. */
 static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
 {
     const rmk_mesh2 *m = s->mesh;
@@ -888,7 +893,6 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
     rmk_real *f = s->force;
     bool vsize = s->prm.size.fn == NULL;
     rmk_real scale = s->report.scale;
-    rmk_real half = RMK_REAL_MAX * RMK_R(0.5);
     size_t edges = s->report.edges;
     size_t pushing = s->report.pushing;
     size_t v = from;
@@ -904,7 +908,7 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
             continue;
         }
         ha = hv[a];
-        fast = vsize && ha > R0 && ha <= half;
+        fast = vsize && size_plain(ha);
         if (fast) {
             size_t e0 = (size_t)m->vtri[a];
             size_t e = e0;
@@ -927,7 +931,7 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
                     rmk_real hb = hv[b];
                     rmk_real dx = pb[0] - ax;
                     rmk_real dy = pb[1] - ay;
-                    if (hb > R0 && hb <= half) {
+                    if (size_plain(hb)) {
                         rmk_real l0 = scale * ((ha + hb) * RMK_R(0.5));
                         rmk_real l = rmk_sqrt(dx * dx + dy * dy);
                         if (l < l0 && l > R0) {
