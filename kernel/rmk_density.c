@@ -34,8 +34,10 @@ static int size_status(rmk_real h)
     return h > RMK_R(0.0) ? RMK_OK : RMK_E_HRANGE;
 }
 
-int rmk_density_size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a,
-                         rmk_index b, rmk_real *h)
+/* rmk_density_size_mid, inline for the sweeps over every edge (the
+ * listing, the length test of a collapse). */
+static inline int size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a,
+                           rmk_index b, rmk_real *h)
 {
     if (size->fn == NULL) {
         *h = RMK_R(0.5) * (m->h[a] + m->h[b]); /* the split operator's formula */
@@ -46,6 +48,12 @@ int rmk_density_size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_i
         *h = size->fn(p, size->ctx);
     }
     return size_status(*h);
+}
+
+int rmk_density_size_mid(const rmk_mesh2 *m, const rmk_density_size *size, rmk_index a,
+                         rmk_index b, rmk_real *h)
+{
+    return size_mid(m, size, a, b, h);
 }
 
 static rmk_real dist2(const rmk_mesh2 *m, rmk_index a, rmk_index b)
@@ -80,7 +88,7 @@ static unsigned bin_of(rmk_real q, rmk_real s, bool split)
 }
 
 /* Is the edge of canonical half-edge e a candidate of the phase? Sets *bin. */
-static int classify(const rmk_density *d, rmk_index e, bool split, bool *cand, unsigned *bin)
+static inline int classify(const rmk_density *d, rmk_index e, bool split, bool *cand, unsigned *bin)
 {
     const rmk_mesh2 *m = d->mesh;
     rmk_index a = m->tri[e];
@@ -93,7 +101,7 @@ static int classify(const rmk_density *d, rmk_index e, bool split, bool *cand, u
     if (!split && (d->fresh[a] != 0u || d->fresh[b] != 0u)) {
         return RMK_OK; /* never collapse what this pass created */
     }
-    st = rmk_density_size_mid(m, &d->opt.size, a, b, &h);
+    st = size_mid(m, &d->opt.size, a, b, &h);
     if (st != RMK_OK) {
         return st;
     }
@@ -107,10 +115,28 @@ static int classify(const rmk_density *d, rmk_index e, bool split, bool *cand, u
     return RMK_OK;
 }
 
-/* Lists the candidates of the phase: one sweep counts per bin, a second
- * places them (counting sort, highest bin first, half-edge order inside a
- * bin), keeping at most d->cap. Each sweep visits the 3 nt half-edges once
- * and evaluates the size once per edge. */
+/* The candidate of half-edge he (bin `bin`) at its place in the list, if
+ * its bin has room left (the lowest bins are dropped beyond d->cap). */
+static void place(rmk_density *d, rmk_index he, unsigned bin, size_t *pos, const size_t *end)
+{
+    const rmk_mesh2 *m = d->mesh;
+    if (pos[bin] < end[bin]) {
+        d->pairs[2u * pos[bin]] = m->tri[he];
+        d->pairs[2u * pos[bin] + 1u] = m->tri[rmk_edge_next(he)];
+        pos[bin]++;
+    }
+}
+
+/* Lists the candidates of the phase (counting sort: highest bin first,
+ * half-edge order inside a bin, at most d->cap kept). A first sweep over
+ * the 3 nt half-edges classifies each edge once (one size and one length),
+ * counts per bin and keeps the candidates' half-edges, in half-edge order,
+ * at the top of the pairs array (up to 2 cap / 3 of them, so that the
+ * list's 2 entries per candidate at the bottom never reach them); a second
+ * pass places them, classifying only the kept ones again (a pass after the
+ * first few lists a few hundred candidates of ~100k edges). With more
+ * candidates than that the second pass sweeps every half-edge again. The
+ * same list either way. */
 static int build_list(rmk_density *d, bool split)
 {
     const rmk_mesh2 *m = d->mesh;
@@ -119,53 +145,72 @@ static int build_list(rmk_density *d, bool split)
     size_t end[RMK_DENSITY_BINS];
     size_t total = 0u;
     size_t nh = 3u * (size_t)m->nt;
+    size_t keep_cap = 2u * d->cap / 3u;
+    rmk_index *kept = &d->pairs[2u * d->cap - keep_cap];
+    size_t nkept = 0u;
+    size_t at = 0u;
     size_t e;
     unsigned k;
-    int pass;
     for (k = 0u; k < RMK_DENSITY_BINS; k++) { /* bound: RMK_DENSITY_BINS */
         count[k] = 0u;
     }
-    for (pass = 0; pass < 2; pass++) { /* bound: 2 sweeps (count, place) */
-        if (pass == 1) {
-            size_t at = 0u;
-            /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter:
-             * exactly RMK_DENSITY_BINS iterations */
-            for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* bound: RMK_DENSITY_BINS steps */
-                size_t room = d->cap - at;
-                pos[k] = at;
-                at += count[k] < room ? count[k] : room;
-                end[k] = at;
-                total += count[k];
-            }
-            d->count = at;
-            d->report.dropped += total - at;
+    for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
+        rmk_index he = (rmk_index)e;
+        rmk_index o = m->adj[he];
+        bool cand;
+        unsigned bin = 0u;
+        int st;
+        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) || (o != RMK_NONE && o < he)) {
+            continue; /* dead, or the edge is named by its smaller half-edge */
         }
+        st = classify(d, he, split, &cand, &bin);
+        if (st != RMK_OK) {
+            d->report.index = e;
+            return st;
+        }
+        if (cand) {
+            count[bin]++;
+            if (total < keep_cap) {
+                kept[total] = he;
+            }
+            total++;
+        }
+    }
+    nkept = total;
+    total = 0u;
+    /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter:
+     * exactly RMK_DENSITY_BINS iterations */
+    for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* bound: RMK_DENSITY_BINS steps */
+        size_t room = d->cap - at;
+        pos[k] = at;
+        at += count[k] < room ? count[k] : room;
+        end[k] = at;
+        total += count[k];
+    }
+    d->count = at;
+    d->report.dropped += total - at;
+    if (nkept <= keep_cap) {
+        size_t i;
+        for (i = 0u; i < nkept; i++) { /* bound: nkept <= 2 cap / 3 kept candidates */
+            bool cand;
+            unsigned bin = 0u;
+            /* the same edge, the same mesh: the same bin, RMK_OK */
+            (void)classify(d, kept[i], split, &cand, &bin);
+            place(d, kept[i], bin, pos, end);
+        }
+    } else {
         for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
             rmk_index he = (rmk_index)e;
             rmk_index o = m->adj[he];
             bool cand;
             unsigned bin = 0u;
-            int st;
             if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) || (o != RMK_NONE && o < he)) {
-                continue; /* dead, or the edge is named by its smaller half-edge */
-            }
-            st = classify(d, he, split, &cand, &bin);
-            if (st != RMK_OK) {
-                d->report.index = e;
-                return st;
-            }
-            if (!cand) {
                 continue;
             }
-            if (pass == 0) {
-                count[bin]++;
-            } else if (pos[bin] < end[bin]) {
-                d->pairs[2u * pos[bin]] = m->tri[he];
-                d->pairs[2u * pos[bin] + 1u] = m->tri[rmk_edge_next(he)];
-                pos[bin]++;
-            } else {
-                /* not reached: pass 1 meets exactly the candidates pass 0 counted; the test only
-                 * keeps the writes inside the bin */
+            /* classified in the first sweep: RMK_OK */
+            (void)classify(d, he, split, &cand, &bin);
+            if (cand) {
+                place(d, he, bin, pos, end);
             }
         }
     }
@@ -236,7 +281,7 @@ int rmk_density_collapse_makes_long(const rmk_mesh2 *m, const rmk_density_size *
             if (x[i] == w || x[i] == c || x[i] == dd) {
                 continue;
             }
-            st = rmk_density_size_mid(m, size, w, x[i], &h);
+            st = size_mid(m, size, w, x[i], &h);
             if (st != RMK_OK) {
                 return st;
             }
@@ -356,23 +401,29 @@ static int visit_collapse(rmk_density *d, rmk_index a, rmk_index b)
         rmk_op_why why = RMK_WHY_NONE;
         rmk_index kept = RMK_NONE;
         bool too_long;
-        int st = rmk_mesh2_collapse_check(m, e, dir, NULL, &why);
-        if (st == RMK_OK) {
-            st = rmk_density_collapse_makes_long(m, &d->opt.size, d->opt.alpha, e, u, w,
-                                                 &too_long);
-            if (st != RMK_OK) {
-                d->report.index = e;
-                return st;
-            }
-            if (too_long) {
-                d->report.collapse_long++;
-                continue;
-            }
+        int st;
+        /* The length test first (it reads only), then the collapse with
+         * its own checks: one plan of the operator per collapse instead of
+         * a check and the collapse (each walks both fans). A direction the
+         * length test refuses is checked by the operator too, so the
+         * refusals are counted as before: the operator's reason first. */
+        st = rmk_density_collapse_makes_long(m, &d->opt.size, d->opt.alpha, e, u, w, &too_long);
+        if (st != RMK_OK) {
+            d->report.index = e;
+            return st;
+        }
+        if (!too_long) {
             st = rmk_mesh2_collapse(m, e, dir, &kept, &why);
             if (st == RMK_OK) {
                 mark_star(d, kept);
                 d->report.collapses++;
                 return RMK_OK;
+            }
+        } else {
+            st = rmk_mesh2_collapse_check(m, e, dir, NULL, &why);
+            if (st == RMK_OK) {
+                d->report.collapse_long++;
+                continue;
             }
         }
         if (st != RMK_E_REFUSED) {

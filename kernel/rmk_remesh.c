@@ -929,16 +929,32 @@ static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_r
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
     unsigned k;
+    /* the spoke p -> c of one triangle is the spoke p -> b of the next
+     * (rmk_edge_turn_ccw): each spoke's length is formed once. The q are
+     * rmk_tri_quality(p, b, c) = rmk_tri_quality_sides(|c - b|, |p - c|,
+     * |b - p|) bit for bit (a difference's sign does not change its
+     * square), as in rmk_smooth.c's fan_quality. */
+    const rmk_real *b0 = &m->xy[2u * (size_t)rmk_edge_dest(m, e0)];
+    rmk_real bx = b0[0] - p[0];
+    rmk_real by = b0[1] - p[1];
+    rmk_real sb = rmk_sqrt(bx * bx + by * by); /* |b - p| */
     *qmin = RMK_R(1.0);
     *qsum = R0;
     for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        rmk_real q = rmk_tri_quality(p, &m->xy[2u * (size_t)rmk_edge_dest(m, e)],
-                                     &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]]);
+        const rmk_real *bp = &m->xy[2u * (size_t)rmk_edge_dest(m, e)];
+        const rmk_real *cp = &m->xy[2u * (size_t)m->tri[rmk_edge_prev(e)]];
+        rmk_real cx = cp[0] - p[0];
+        rmk_real cy = cp[1] - p[1];
+        rmk_real ex = cp[0] - bp[0];
+        rmk_real ey = cp[1] - bp[1];
+        rmk_real sc = rmk_sqrt(cx * cx + cy * cy); /* |p - c|: the next triangle's |b - p| */
+        rmk_real q = rmk_tri_quality_sides(rmk_sqrt(ex * ex + ey * ey), sc, sb);
         *qmin = rmk_min(*qmin, q);
         *qsum += q;
         if (q < floor) {
             return;
         }
+        sb = sc;
         e = rmk_edge_turn_ccw(m, e);
         if (e == RMK_NONE || e == e0) {
             return;
@@ -1531,6 +1547,9 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->stop_why = RMK_REMESH_RUNNING;
     r->bfix_done = false;
     r->dens_ended = false;
+    r->density_next = 0u;
+    r->density_soon = false;
+    r->density_big = false;
     r->early_q = R0;
     r->early_at = 0u;
     r->sum_q = R0;
@@ -1641,13 +1660,19 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
         r->stall_q = sr->mean_q;
     }
     if (r->early_at > 0u && rep->iterations == r->early_at) {
-        /* the early test of a long density phase (RMK_REMESH_STALL_EARLY) */
+        /* the early test after a density phase with a big pass, again
+         * every RMK_REMESH_STALL_EARLY_GAP iterations before
+         * RMK_REMESH_STALL_FROM while the mean still gains */
         rmk_real gain = rmk_max(RMK_REMESH_STALL_GAIN,
                                 RMK_REMESH_STALL_REL * (RMK_R(1.0) - sr->mean_q));
         stalled = stalled || sr->mean_q - r->early_q < gain;
+        if (!stalled && rep->iterations + RMK_REMESH_STALL_EARLY_GAP < RMK_REMESH_STALL_FROM) {
+            r->early_q = sr->mean_q;
+            r->early_at = rep->iterations + RMK_REMESH_STALL_EARLY_GAP;
+        }
     } else if (r->dens_ended && r->bfix_done && r->early_at == 0u) {
         /* the first iteration after the boundary count correction that
-         * follows a density phase which ended at STALL_EARLY or later: the
+         * follows a density phase with a big pass: the
          * reference of the early test, RMK_REMESH_STALL_EARLY_GAP later */
         r->dens_ended = false;
         r->early_q = sr->mean_q;
@@ -1678,6 +1703,9 @@ static void after_iteration(rmk_remesh *r, const rmk_smooth_report *sr)
 /* The end of a density pass: count, decide whether the density phase goes on. */
 static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
 {
+    size_t slots = (size_t)r->mesh->nv;
+    size_t changed = dr->splits + dr->collapses;
+    bool soon = r->density_soon; /* this pass came RMK_REMESH_DENSITY_SOON after a big one */
     int st = rmk_density_end(&r->dens, r->arena);
     r->dens_active = false;
     r->report.density_passes++;
@@ -1686,10 +1714,21 @@ static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
     if (dr->capacity_full) {
         r->report.capacity_full = true;
     }
-    if (dr->splits + dr->collapses == 0u) {
+    r->density_soon = changed > slots / RMK_REMESH_DENSITY_BIG &&
+                      RMK_REMESH_DENSITY_SOON < r->prm.density_every;
+    if (r->density_soon) {
+        /* much left to do: the next pass sooner (RMK_REMESH_DENSITY_SOON) */
+        r->density_big = true;
+        r->density_next = r->report.iterations + RMK_REMESH_DENSITY_SOON;
+    }
+    if (changed == 0u || (RMK_REMESH_DENSITY_QUIET > 0u && !soon &&
+                          changed <= slots / RMK_REMESH_DENSITY_QUIET)) {
+        /* nothing changed, or next to nothing (RMK_REMESH_DENSITY_QUIET)
+         * in a pass that came density_every iterations after the last */
         r->density_on = false;
-        /* a long density phase: the early stall test (after_iteration) */
-        r->dens_ended = r->report.iterations >= RMK_REMESH_STALL_EARLY;
+        /* a density phase with a big pass (the mesh was far from its
+         * sizes): the early stall test (after_iteration) */
+        r->dens_ended = r->density_big;
     }
     r->flip_full = true; /* the pass changed fans everywhere: every edge */
     r->stage = ST_FLIP;
@@ -1716,7 +1755,8 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
         rmk_mesh2 *m = r->mesh;
         switch (r->stage) {
         case ST_ITER:
-            if (r->density_on && r->report.iterations % r->prm.density_every == 0u) {
+            if (r->density_on && r->report.iterations >= r->density_next) {
+                r->density_next = r->report.iterations + r->prm.density_every;
                 st = rmk_density_begin(&r->dens, m, r->arena, &r->dopt);
                 if (st != RMK_OK) {
                     r->report.index = r->dens.report.index;

@@ -6,9 +6,11 @@
  * the parameters and the measurements.
  *
  * One iteration:
- *   1. density pass (rmk_density_*) when the iteration is a multiple of
- *      density_every, while the density phase lasts: it ends at the first
- *      pass that neither splits nor collapses, or after density_until
+ *   1. density pass (rmk_density_*) density_every iterations after the
+ *      last one (the first at iteration 0; RMK_REMESH_DENSITY_SOON after
+ *      a pass that changed much, RMK_REMESH_DENSITY_BIG), while the
+ *      density phase lasts: it ends at the first pass that changes next to
+ *      nothing (RMK_REMESH_DENSITY_QUIET), or after density_until
  *      iterations, whichever comes first (DistMesh-like: first get the
  *      node count right, then let the springs settle without changes);
  *   2. flip sweeps with flip_rule (rmk_mesh2_flip_if), until a sweep
@@ -163,17 +165,43 @@
 #ifndef RMK_REMESH_STALL_FROM
 #define RMK_REMESH_STALL_FROM 40u
 #endif
-/* Early stall test: a density phase that ends at iteration STALL_EARLY
- * or later (a graded remesh: the 93k-triangle band's passes run to
- * iteration 20) takes the mean q of the first iteration after the
- * boundary count correction as a reference and runs the stall test
- * (same gain) STALL_EARLY_GAP iterations later, before STALL_FROM
- * (docs/remesh.md, "Round 6"). A mesh whose density phase ends earlier
- * (the six CASES.md cases at scale 1, the uniform discs) is not
- * affected. */
-#ifndef RMK_REMESH_STALL_EARLY
-#define RMK_REMESH_STALL_EARLY 20u
+/* A density pass that splits and collapses at most one edge per
+ * RMK_REMESH_DENSITY_QUIET vertex slots ends the density phase as one
+ * that found nothing would (0: only a pass that found nothing). The
+ * 93k-triangle band's passes at iterations 0 - 20 made 37708, 16360,
+ * 8044, 1016, 26 and 14 changes (47k slots): the last two passes and
+ * the four spring iterations between them changed the result by less
+ * than 0.001 in min and mean q (docs/remesh.md, "Round 8"). */
+#ifndef RMK_REMESH_DENSITY_QUIET
+#define RMK_REMESH_DENSITY_QUIET 512u
 #endif
+/* A density pass that splits and collapses more than one edge per
+ * RMK_REMESH_DENSITY_BIG vertex slots is followed by the next one after
+ * RMK_REMESH_DENSITY_SOON iterations instead of density_every: a pass
+ * halves or doubles an edge at most once, so such a mesh is still far
+ * from its sizes, and one spring iteration in between spreads the new
+ * vertices enough for the next pass. A quiet pass (above) that came that
+ * soon does not end the density phase: the springs had no time to show
+ * what is still too long or short (a band twice as wide ended its phase
+ * so and kept mean l/h 1.12). The band's first two passes are big; no
+ * pass of the six CASES.md cases at scale 1 (graded start lattices) or of
+ * the uniform discs is (docs/remesh.md, "Round 8"). */
+#ifndef RMK_REMESH_DENSITY_BIG
+#define RMK_REMESH_DENSITY_BIG 4u
+#endif
+#ifndef RMK_REMESH_DENSITY_SOON
+#define RMK_REMESH_DENSITY_SOON 1u
+#endif
+/* Early stall test: a density phase with a big pass
+ * (RMK_REMESH_DENSITY_BIG: the mesh was far from its sizes, as the band
+ * and tests/test_remesh.c's 10x jump are) takes the mean q of the first
+ * iteration after the boundary count correction as a reference and runs
+ * the stall test (same gain) every STALL_EARLY_GAP iterations from then
+ * on, before STALL_FROM: such a mesh gets its quality from the polish
+ * (docs/remesh.md, "Rounds 6 and 8"; until round 8 the test was taken
+ * once, after a density phase that ended at iteration 20 or later). Other
+ * meshes (the six CASES.md cases at scales 0.9 - 1.1, the uniform discs)
+ * are not affected. */
 #ifndef RMK_REMESH_STALL_EARLY_GAP
 #define RMK_REMESH_STALL_EARLY_GAP 2u
 #endif
@@ -243,7 +271,8 @@ typedef struct rmk_remesh_params {
     rmk_density_size size;    /* fn == NULL: the vertex sizes mesh->h */
     size_t max_iter;          /* iteration cap, >= 1; default 200 */
     rmk_real dptol;           /* settled when max interior move < dptol h; 1e-3 */
-    unsigned density_every;   /* density pass every k iterations, >= 1; 4 */
+    unsigned density_every;   /* a density pass k iterations after the last one
+                                 (RMK_REMESH_DENSITY_SOON after a big one), >= 1; 4 */
     size_t density_until;     /* no density pass from this iteration on; 40 */
     rmk_real alpha, beta;     /* density thresholds (rmk_density_options); 1.5, 0.65 */
     unsigned flip_passes;     /* flip sweeps per iteration, cap; 8 */
@@ -307,9 +336,12 @@ typedef struct rmk_remesh {
     size_t dirty_mark;        /* the arena's level before them */
     rmk_real moved_acc;       /* moves since the last flip sweep (RMK_REMESH_FLIP_TTOL) */
     rmk_real stall_q;         /* mean q at the last stall check (< 0: none yet) */
+    size_t density_next;      /* the iteration of the next density pass */
+    bool density_soon;        /* it comes RMK_REMESH_DENSITY_SOON after a big one */
+    bool density_big;         /* a pass of this density phase was big (RMK_REMESH_DENSITY_BIG) */
     bool bfix_done;           /* the boundary count correction has run */
-    bool dens_ended;          /* a long density phase has ended: the early stall test's
-                                 reference follows (RMK_REMESH_STALL_EARLY) */
+    bool dens_ended;          /* a density phase with a big pass has ended: the early
+                                 stall test's reference follows (RMK_REMESH_STALL_EARLY_GAP) */
     rmk_real early_q;         /* mean q of that reference */
     size_t early_at;          /* the iteration of the early stall test (0: none) */
     size_t valence_next;      /* iteration of the next valence insertion (0: not yet) */

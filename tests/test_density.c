@@ -693,8 +693,25 @@ static void test_bad_size_function_ends_the_pass_with_a_valid_mesh(rmk_test *t)
     RMK_CHECK_INT(t, rmk_density_pass(&m, &a, &o, &r), RMK_E_NONFINITE);
     RMK_CHECK_INT(t, fx_mesh_hash(&m), h0);
     RMK_CHECK_INT(t, rmk_arena_used(&a), used);
+    /* The listing evaluates the size once per edge (56) and once more per
+     * split candidate, which it then places (build_list in rmk_density.c);
+     * a pass that is only begun changes nothing. */
     ramp.calls = 0u;
-    ramp.bad_after = 2u * 56u + 3u; /* begin evaluates the 56 edges twice; the third split fails */
+    ramp.bad_after = 0u;
+    {
+        rmk_density d;
+        size_t listed;
+        if (!RMK_CHECK_INT(t, rmk_density_begin(&d, &m, &a, &o), RMK_OK)) {
+            return;
+        }
+        listed = d.report.split_candidates;
+        RMK_CHECK(t, listed > 2u);
+        RMK_CHECK_INT(t, ramp.calls, 56u + listed);
+        RMK_CHECK_INT(t, rmk_density_end(&d, &a), RMK_OK);
+        RMK_CHECK_INT(t, fx_mesh_hash(&m), h0);
+        ramp.bad_after = (unsigned)(56u + listed + 3u); /* the third split fails */
+    }
+    ramp.calls = 0u;
     RMK_CHECK_INT(t, rmk_density_pass(&m, &a, &o, &r), RMK_E_NONFINITE);
     RMK_CHECK_INT(t, r.splits, 2);
     RMK_CHECK(t, !r.done);

@@ -301,12 +301,15 @@ static void test_remesh_square_with_a_size_jump_stays_valid_and_good(rmk_test *t
     if (!t->quick) { /* reached 0.776 / 0.959 with the polish */
         RMK_CHECK(t, ms.stats.min_q >= RMK_R(0.75));
         RMK_CHECK(t, ms.stats.mean_q >= RMK_R(0.955));
-        /* The 10x jump's density phase ends at iteration 20 or later (its
-         * last pass found nothing there): the early stall test
-         * (RMK_REMESH_STALL_EARLY) stops it before the regular test at
-         * RMK_REMESH_STALL_FROM; without it the run went to 40 (and 200
-         * before "Round 3"). */
-        RMK_CHECK(t, (rr.density_passes - 1u) * rp.density_every >= RMK_REMESH_STALL_EARLY);
+        /* The 10x jump's first passes split more than one edge per
+         * RMK_REMESH_DENSITY_BIG vertex slots, so the next ones came
+         * RMK_REMESH_DENSITY_SOON iterations later: more passes than
+         * density_every alone allows in the whole run. Such a density phase
+         * takes the early stall test (RMK_REMESH_STALL_EARLY_GAP), which stops
+         * it before the regular test at RMK_REMESH_STALL_FROM; without it
+         * the run went to 50 (36 with the test taken after a phase of 20
+         * iterations, "Round 6"; 200 before "Round 3"). */
+        RMK_CHECK(t, (rr.density_passes - 1u) * rp.density_every > rr.iterations);
         RMK_CHECK(t, rr.stop == RMK_REMESH_CONVERGED);
         RMK_CHECK(t, rr.iterations < (size_t)RMK_REMESH_STALL_FROM);
     }
