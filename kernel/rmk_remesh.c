@@ -37,6 +37,9 @@
  * within 0.001. */
 #ifndef RMK_REMESH_MEAN_SKIP
 #define RMK_REMESH_MEAN_SKIP RMK_R(0.99)
+#ifndef RMK_REMESH_LOW_BAND
+#define RMK_REMESH_LOW_BAND RMK_R(0.15)
+#endif
 #endif
 /* ... with this margin in the first marks of the mean sweeps (a superset:
  * q of a triangle with its corners in another order may round apart) */
@@ -63,7 +66,8 @@ enum {
     ST_PFLOOR = 10, /* mean sweeps: the min q they keep (a sweep over the triangles) */
     ST_PMEAN = 11,  /* mean sweeps: fan-sum moves above that floor */
     ST_PWORST = 12, /* compass search at the fans near the floor */
-    ST_PINIT = 13   /* polish: the first marks (a sweep over the triangles) */
+    ST_PINIT = 13,  /* polish: the first marks (a sweep over the triangles) */
+    ST_PLOW = 14    /* polish: the worst triangles' region for the later rounds (two sweeps) */
 };
 
 /* ------------------------------------------------------- the active set
@@ -517,6 +521,7 @@ static bool fan_q(const rmk_mesh2 *m, rmk_index v, rmk_real *qmin, rmk_real *qsu
 #define DIRTY_TOPO 8u  /* the degree clean-up: tried again after a change nearby */
 #define DIRTY_MEAN 16u /* the mean sweeps: tried again after a neighbour moved */
 #define DIRTY_MEANQ 32u /* the last floor sweep: a corner of a triangle below RMK_REMESH_MEAN_SKIP */
+#define DIRTY_LOW 64u  /* polish rounds after the first: near a triangle within RMK_REMESH_LOW_BAND of the min */
 #define DIRTY_FLIPS (DIRTY_FLIP_A | DIRTY_FLIP_B)
 #define DIRTY_ALL (DIRTY_OPT | DIRTY_FLIPS | DIRTY_TOPO | DIRTY_MEAN)
 
@@ -555,6 +560,13 @@ static void mark_quad(rmk_remesh *r, rmk_index e, unsigned bits)
     }
 }
 
+/* Does the polish round work at v? The first at every vertex, the later
+ * ones only near the worst triangles (DIRTY_LOW, ST_PLOW). */
+static bool round_at(const rmk_remesh *r, rmk_index v)
+{
+    return r->polish_round == 0u || r->dirty == NULL || (r->dirty[v] & DIRTY_LOW) != 0u;
+}
+
 static bool quad_dirty(const rmk_remesh *r, rmk_index e)
 {
     rmk_index q4[4];
@@ -564,7 +576,7 @@ static bool quad_dirty(const rmk_remesh *r, rmk_index e)
     }
     quad_of(r->mesh, e, q4);
     for (k = 0u; k < 4u; k++) { /* bound: 4 vertices */
-        if ((r->dirty[q4[k]] & DIRTY_FLIP_A) != 0u) {
+        if ((r->dirty[q4[k]] & DIRTY_FLIP_A) != 0u && round_at(r, q4[k])) {
             return true;
         }
     }
@@ -592,7 +604,7 @@ static void dirty_next_pass(rmk_remesh *r)
     }
     for (v = 0u; v < (size_t)r->mesh->nv; v++) { /* bound: nv vertex slots */
         unsigned d = r->dirty[v];
-        d = (d & (DIRTY_OPT | DIRTY_TOPO | DIRTY_MEAN)) |
+        d = (d & (DIRTY_OPT | DIRTY_TOPO | DIRTY_MEAN | DIRTY_LOW)) |
             ((d & DIRTY_FLIP_B) != 0u ? DIRTY_FLIP_A : 0u);
         r->dirty[v] = (uint8_t)d;
     }
@@ -1538,6 +1550,8 @@ int rmk_remesh_init(rmk_remesh *r, rmk_mesh2 *mesh, rmk_arena *arena,
     r->prm.active_tol = prm->active_tol;
     r->valence_next = 0u;
     r->floor_q = R0;
+    r->low_q = R0;
+    r->low_marking = false;
     r->worst_round = 0u;
     r->polish_round = 0u;
     r->dirty = NULL;
@@ -1956,7 +1970,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 rmk_index v = (rmk_index)r->flip_cursor;
                 r->flip_cursor++;
                 used++;
-                if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_TOPO) &&
+                if (rmk_mesh2_vertex_live(m, v) && round_at(r, v) && dirty_take(r, v, DIRTY_TOPO) &&
                     !polish_vertex(r, v) && !polish_vertex4(r, v)) {
                     if (!polish_valence(r, v)) {
                         (void)polish_boundary(r, v);
@@ -2018,7 +2032,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 bool moved = false;
                 r->flip_cursor++;
                 used++;
-                if (rmk_mesh2_vertex_live(m, v) && dirty_take(r, v, DIRTY_OPT)) {
+                if (rmk_mesh2_vertex_live(m, v) && round_at(r, v) && dirty_take(r, v, DIRTY_OPT)) {
                     st = rmk_smooth_vertex_opt_below(m, move_sdf(r, v), v, RMK_REMESH_OPT_BAND,
                                                      &moved);
                     if (moved) {
@@ -2035,9 +2049,47 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                     r->worst_round = 0u;
                     r->sum_q = R0;
                     r->nq = 0u;
+                } else if (r->polish_round == 1u && r->dirty != NULL) {
+                    r->stage = ST_PLOW;
+                    r->nq = 0u;
+                    r->low_marking = false;
                 } else {
                     r->stage = ST_PTOPO;
                 }
+            }
+            break;
+        case ST_PLOW:
+            /* two sweeps over the triangle slots: the min q, then the
+             * corners of the triangles within RMK_REMESH_LOW_BAND of it and
+             * their neighbours get DIRTY_LOW */
+            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
+                size_t t = r->flip_cursor;
+                r->flip_cursor++;
+                used++;
+                if (m->tri[3u * t] != RMK_NONE) {
+                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
+                    if (!r->low_marking) {
+                        if (r->nq == 0u || q < r->low_q) {
+                            r->low_q = q;
+                        }
+                        r->nq++;
+                    } else if (q < r->low_q + RMK_REMESH_LOW_BAND) {
+                        const rmk_index *c = &m->tri[3u * t];
+                        mark_star(r, c[0], DIRTY_LOW);
+                        mark_star(r, c[1], DIRTY_LOW);
+                        mark_star(r, c[2], DIRTY_LOW);
+                    } else {
+                        /* not near the worst */
+                    }
+                }
+            }
+            if (r->flip_cursor >= (size_t)m->nt) {
+                r->flip_cursor = 0u;
+                if (r->low_marking) {
+                    r->stage = ST_PTOPO;
+                    r->nq = 0u;
+                }
+                r->low_marking = true;
             }
             break;
         case ST_PFLOOR: {

@@ -348,6 +348,8 @@ typedef struct rmk_remesh {
     rmk_remesh_stop stop_why; /* the stop, published in report.stop after the polish */
     rmk_real sum_q;
     rmk_real floor_q;         /* the mean sweeps' floor: min q when they start */
+    rmk_real low_q;           /* min q after the first polish round (ST_PLOW) */
+    bool low_marking;         /* ST_PLOW: the marking sweep (else the min sweep) */
     unsigned worst_round;     /* compass-search rounds done */
     size_t nq;
     rmk_remesh_report report;
