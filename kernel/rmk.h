@@ -25,6 +25,7 @@
 #include "rmk_density.h"
 #include "rmk_smooth.h"
 #include "rmk_remesh.h"
+#include "rmk_bgrid.h"
 #include "rmk_move.h"
 #include "rmk_bgmesh.h"
 #include "rmk_generate.h"

@@ -6,6 +6,7 @@
 #include "rmk_math.h"
 #include "rmk_port.h"
 #include "rmk_slots.h"
+#include "rmk_predicates.h"
 
 #define R0 RMK_R(0.0)
 #define R1 RMK_R(1.0)
@@ -22,6 +23,7 @@
 #define ST_QUALITY 8
 #define ST_BOUNDARY_MARK 9 /* active set: the boundary vertices into the next iteration */
 #define ST_SWEEP_PREP 10   /* active set: which vertices changed since the last sweep */
+#define ST_GRID 11         /* crossing guard: the grid rebuilt when wanted (cycle start) */
 
 /* The mover's bits in its active-set bytes, next to rmk_smooth's ACT_*: */
 #define ACT_MARK 16u  /* changed by the mover (corner, split, collapse, flip, polish) */
@@ -99,7 +101,8 @@ size_t rmk_mover_max_units(const rmk_mover_params *prm, size_t nc, size_t nv, si
     w = sat_add(sat_mul(4u, nv), sat_mul(7u, nt));
     sub = sat_add(nc, sat_mul((size_t)prm->spring_iters, w));
     total = sat_mul((size_t)prm->max_substeps, sub);
-    total = sat_add(total, sat_add(sat_mul(2u, nt), sat_mul(4u, nv)));
+    /* + 4 nv: a rebuild of the crossing guard's grid at the cycle's start */
+    total = sat_add(total, sat_add(sat_mul(2u, nt), sat_mul(8u, nv)));
     return sat_add(total, sat_mul(3u * (size_t)RMK_MOVE_OP_UNITS, (size_t)prm->max_ops));
 }
 
@@ -132,6 +135,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->deadline = 0u;
     prm->active_tol = RMK_R(0.005);
     prm->active_full = 8u;
+    prm->crossing_guard = true;
     return RMK_OK;
 }
 
@@ -163,6 +167,7 @@ static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
     to->deadline = from->deadline;
     to->active_tol = from->active_tol;
     to->active_full = from->active_full;
+    to->crossing_guard = from->crossing_guard;
 }
 
 static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
@@ -186,6 +191,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->mean_q = from->mean_q;
     to->max_boundary = from->max_boundary;
     to->index = from->index;
+    to->crossings_refused = from->crossings_refused;
 }
 
 static bool params_ok(const rmk_mover_params *p)
@@ -203,7 +209,140 @@ static bool params_ok(const rmk_mover_params *p)
            p->active_tol >= R0 && p->active_full >= 1u;
 }
 
-static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
+/* ---- the crossing guard (docs/move.md "A mesh that lies over itself") ----
+ * Every change of a boundary edge the mover makes is tested against the
+ * boundary edges near it (rmk_bgrid) and refused when a new edge would
+ * meet a boundary edge it shares no vertex with; an accepted change is
+ * filed in the grid at once, so the grid always holds the boundary as it
+ * is. */
+
+/* Would boundary vertex v at c keep the boundary from crossing itself?
+ * When it would, the grid is updated for the move the caller then makes
+ * (rmk_bgrid_move). */
+static bool move_clear(rmk_mover *m, rmk_index v, const rmk_real c[2])
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_index a;
+    rmk_index b;
+    if (m->grid_stale || !rmk_bgrid_filed_ends(&m->grid, mesh, v, &a, &b)) {
+        return false;
+    }
+    return rmk_bgrid_move(&m->grid, mesh, v, a, b, c);
+}
+
+/* Would v at c be refused by the guard? (true: refused; counted). A
+ * vertex that is not on the boundary, or no guard: never. When it is
+ * accepted, the grid is updated for the move the caller then makes. */
+static bool move_refused(rmk_mover *m, rmk_index v, const rmk_real c[2])
+{
+    if (!m->prm.crossing_guard || (m->mesh->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        return false;
+    }
+    if (!move_clear(m, v, c)) {
+        m->refused++;
+        return true;
+    }
+    return false;
+}
+
+/* rmk_smooth's last test of a boundary move (rmk_smooth_params.boundary_ok). */
+static bool spring_boundary_ok(void *ctx, const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2])
+{
+    rmk_mover *m = (rmk_mover *)ctx;
+    (void)mesh;
+    return !move_refused(m, v, c);
+}
+
+/* May the boundary edge a -> b be split with the new vertex anywhere
+ * within l/4 of its midpoint (l = |b - a|: where rmk_mesh2_split's
+ * projection may put it)? Every such place of the new edges lies in the
+ * rhombus a, m + k n, b, m - k n (n the normal of length l, k = 0.3: its
+ * inscribed circle about m has radius 0.257 l > l/4), so the split is
+ * clear when no boundary edge without an end at a or b meets the rhombus
+ * and a's other boundary neighbour z (b's other one, y) lies outside the
+ * rhombus's angle at a (at b): the edges z -> a and b -> y then meet it
+ * only at a and b. Conservative. */
+static bool split_lens_clear(rmk_mover *m, rmk_index a, rmk_index b)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    const rmk_real *pa = &mesh->xy[2u * (size_t)a];
+    const rmk_real *pb = &mesh->xy[2u * (size_t)b];
+    rmk_real q[4][2];
+    rmk_real mx = RMK_R(0.5) * (pa[0] + pb[0]);
+    rmk_real my = RMK_R(0.5) * (pa[1] + pb[1]);
+    rmk_real nx = RMK_R(0.3) * (pb[1] - pa[1]);
+    rmk_real ny = RMK_R(0.3) * (pa[0] - pb[0]);
+    rmk_index z;
+    rmk_index y;
+    rmk_index dummy;
+    if (!rmk_bgrid_ends(mesh, a, &z, &dummy) || !rmk_bgrid_ends(mesh, b, &dummy, &y)) {
+        return false;
+    }
+    q[0][0] = pa[0];
+    q[0][1] = pa[1];
+    q[1][0] = mx + nx; /* right of a -> b */
+    q[1][1] = my + ny;
+    q[2][0] = pb[0];
+    q[2][1] = pb[1];
+    q[3][0] = mx - nx;
+    q[3][1] = my - ny;
+    if (rmk_orient2d(pa, q[1], &mesh->xy[2u * (size_t)z]) >= 0 &&
+        rmk_orient2d(pa, q[3], &mesh->xy[2u * (size_t)z]) <= 0) {
+        return false;
+    }
+    if (rmk_orient2d(pb, q[3], &mesh->xy[2u * (size_t)y]) >= 0 &&
+        rmk_orient2d(pb, q[1], &mesh->xy[2u * (size_t)y]) <= 0) {
+        return false;
+    }
+    /* z -> a and b -> y were left out of the query (they meet the rhombus
+     * at a and b only): their zones go, the new edges have none */
+    rmk_bgrid_drop_zone(&m->grid, z);
+    rmk_bgrid_drop_zone(&m->grid, b);
+    return rmk_bgrid_quad_clear(&m->grid, mesh, q, a, b);
+}
+
+/* rmk_smooth_vertex_opt with the guard: a boundary vertex's new place is
+ * tested after the move (from its old place) and undone (its old place
+ * back: the mesh as before) when refused. */
+static int polish_vertex(rmk_mover *m, rmk_index v, bool *moved)
+{
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_real *p = &mesh->xy[2u * (size_t)v];
+    rmk_real old[2];
+    rmk_real now[2];
+    int st;
+    old[0] = p[0];
+    old[1] = p[1];
+    st = rmk_smooth_vertex_opt(mesh, m->prm.sdf, v, moved);
+    if (st != RMK_OK || !*moved || !m->prm.crossing_guard ||
+        (mesh->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+        return st;
+    }
+    now[0] = p[0];
+    now[1] = p[1];
+    p[0] = old[0];
+    p[1] = old[1];
+    if (!move_clear(m, v, now)) {
+        *moved = false;
+        m->refused++;
+        return RMK_OK;
+    }
+    p[0] = now[0];
+    p[1] = now[1];
+    return RMK_OK;
+}
+
+/* The mesh's slot counts and free-list heads: a change between two calls
+ * is the caller's (the guard's grid is then stale). */
+static void mesh_sig(const rmk_mesh2 *mesh, rmk_index sig[4])
+{
+    sig[0] = mesh->nv;
+    sig[1] = mesh->nt;
+    sig[2] = mesh->free_vertex;
+    sig[3] = mesh->free_triangle;
+}
+
+static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_mover *m)
 {
     (void)rmk_smooth_defaults(sp);
     sp->fscale = p->fscale;
@@ -221,6 +360,10 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp)
     sp->max_boundary_step = p->max_step;
     sp->size = p->size;
     sp->sdf = p->sdf;
+    if (p->crossing_guard) {
+        sp->boundary_ok = spring_boundary_ok;
+        sp->boundary_ctx = m;
+    }
 }
 
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
@@ -254,7 +397,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     if (rmk_mesh2_check(mesh, NULL) != RMK_OK) {
         return RMK_E_INVALID;
     }
-    smooth_params(prm, &sp);
+    smooth_params(prm, &sp, m);
     mark = rmk_arena_mark(arena);
     m->corners = (rmk_index *)rmk_arena_alloc(arena, (nc > 0u ? nc : 1u) * sizeof(rmk_index),
                                               sizeof(rmk_index));
@@ -269,6 +412,11 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
         m->qc == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
+    }
+    st = rmk_bgrid_init(&m->grid, arena, (size_t)mesh->max_vertices);
+    if (st != RMK_OK) {
+        (void)rmk_arena_rollback(arena, mark);
+        return st;
     }
     for (v = 0u; v < 2u * (size_t)mesh->max_vertices; v++) { /* bound: 2 max_vertices */
         m->vel[v] = R0;
@@ -297,7 +445,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->sweep_n = 0u;
     m->qc_from = 0u;
     m->qc_wrap = 0u;
-    m->stage = ST_SAVE;
+    m->stage = ST_GRID;
     m->cursor = 0u;
     m->sub = 0u;
     m->iter = 0u;
@@ -313,6 +461,14 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->cycles = 0u;
     m->full = true;
     m->error = RMK_OK;
+    m->grid_stale = false;
+    m->gphase = 0u;
+    m->gcells = 0u;
+    m->refused = 0u;
+    if (prm->crossing_guard) {
+        rmk_bgrid_build(&m->grid, mesh);
+    }
+    mesh_sig(mesh, m->sig);
     return RMK_OK;
 }
 
@@ -478,7 +634,7 @@ static int move_corner(move_call *c, rmk_index v, bool *lagging)
         rmk_real q[2];
         q[0] = (full && k == 0u) ? out[0] : p[0] + dx;
         q[1] = (full && k == 0u) ? out[1] : p[1] + dy;
-        if (rmk_slots_move_ok(mesh, v, q)) {
+        if (rmk_slots_move_ok(mesh, v, q) && !move_refused(m, v, q)) {
             p[0] = q[0];
             p[1] = q[1];
             *lagging = !(full && k == 0u);
@@ -559,7 +715,7 @@ static int legalize(move_call *c, rmk_index v)
             break;
         }
     }
-    return rmk_smooth_vertex_opt(mesh, c->m->prm.sdf, v, &moved);
+    return polish_vertex(c->m, v, &moved);
 }
 
 /* Would u's fan, with u at w's place, keep its quality? The triangles of
@@ -595,9 +751,27 @@ static bool collapse_keeps_quality(const rmk_mesh2 *m, rmk_index u, rmk_index w)
 /* Collapses the short edge of e if one of its ends may go (u into w)
  * without making a long edge or a poor triangle. *done says whether it
  * did. */
+/* May boundary vertex u go into w (the boundary edge between them
+ * collapsed)? Its other boundary neighbour *x gets the edge w - x, which
+ * must meet no boundary edge it shares no vertex with (u's edges go). */
+static bool collapse_clear(rmk_mover *m, rmk_index u, rmk_index w, rmk_index *x)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_index a;
+    rmk_index b;
+    if (m->grid_stale || !rmk_bgrid_ends(mesh, u, &a, &b)) {
+        return false;
+    }
+    *x = a == w ? b : a;
+    return rmk_bgrid_path_clear(&m->grid, mesh, &mesh->xy[2u * (size_t)w],
+                                &mesh->xy[2u * (size_t)*x], NULL, w, *x, RMK_NONE, u);
+}
+
 static int try_collapse(move_call *c, rmk_index e, bool *done)
 {
     rmk_mesh2 *mesh = c->m->mesh;
+    bool guard = c->m->prm.crossing_guard;
+    rmk_index x;
     unsigned side;
     *done = false;
     for (side = 0u; side < 2u; side++) { /* bound: the two ends */
@@ -620,10 +794,20 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         if (too_long || !collapse_keeps_quality(mesh, u, w)) {
             continue;
         }
+        x = RMK_NONE;
+        if (guard && (mesh->vflag[u] & RMK_VF_BOUNDARY) != 0u && !collapse_clear(c->m, u, w, &x)) {
+            c->m->refused++;
+            continue;
+        }
         st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
         if (st == RMK_OK) {
             *done = true;
             c->r.collapses++;
+            if (guard) {
+                rmk_bgrid_unfile(&c->m->grid, u);
+                rmk_bgrid_refile(&c->m->grid, mesh, w);
+                rmk_bgrid_refile(&c->m->grid, mesh, x);
+            }
             st = legalize(c, w);
             mark_star(c->m, w);
             return st;
@@ -647,12 +831,15 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
      * `rmk move` with a small budget): then the midpoint itself, and the
      * springs take the new vertex onto phi = 0 with their guard. */
     const rmk_sdf *sdf = NULL;
+    bool boundary = m->mesh->adj[e] == RMK_NONE;
+    rmk_index a = m->mesh->tri[e];
+    rmk_index b = rmk_edge_dest(m->mesh, e);
     int st;
-    if (m->mesh->adj[e] == RMK_NONE) {
+    *done = false;
+    if (boundary) {
         rmk_real lag = RMK_MOVE_SPLIT_LAG * h;
-        rmk_real fa = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)m->mesh->tri[e]], m->prm.sdf->ctx);
-        rmk_real fb = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)rmk_edge_dest(m->mesh, e)],
-                                      m->prm.sdf->ctx);
+        rmk_real fa = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)a], m->prm.sdf->ctx);
+        rmk_real fb = m->prm.sdf->phi(&m->mesh->xy[2u * (size_t)b], m->prm.sdf->ctx);
         if (!real_ok(fa) || !real_ok(fb)) {
             return RMK_E_NONFINITE;
         }
@@ -660,9 +847,32 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
             sdf = m->prm.sdf;
         }
     }
+    if (boundary && m->prm.crossing_guard) {
+        /* the crossing guard: a projected split where the rhombus about
+         * the edge is clear, else one at the midpoint where its two
+         * halves are, else none */
+        if (sdf != NULL && (m->grid_stale || !split_lens_clear(m, a, b))) {
+            sdf = NULL;
+        }
+        if (sdf == NULL) {
+            const rmk_real *pa = &m->mesh->xy[2u * (size_t)a];
+            const rmk_real *pb = &m->mesh->xy[2u * (size_t)b];
+            rmk_real mid[2];
+            mid[0] = RMK_R(0.5) * (pa[0] + pb[0]);
+            mid[1] = RMK_R(0.5) * (pa[1] + pb[1]);
+            if (m->grid_stale ||
+                !rmk_bgrid_path_clear(&m->grid, m->mesh, pa, mid, pb, a, RMK_NONE, b, RMK_NONE)) {
+                m->refused++;
+                return RMK_OK;
+            }
+        }
+    }
     st = rmk_mesh2_split(m->mesh, e, sdf, &v, NULL);
-    *done = false;
     if (st == RMK_OK) {
+        if (boundary && m->prm.crossing_guard) {
+            rmk_bgrid_refile(&m->grid, m->mesh, a);
+            rmk_bgrid_refile(&m->grid, m->mesh, v);
+        }
         if (m->prm.size.fn != NULL) {
             m->mesh->h[v] = h;
         }
@@ -831,7 +1041,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
         }
         c->used += RMK_MOVE_OP_UNITS;
         c->polish++;
-        st = rmk_smooth_vertex_opt(mesh, m->prm.sdf, corner[i], &moved);
+        st = polish_vertex(m, corner[i], &moved);
         if (st != RMK_OK) {
             return st;
         }
@@ -964,6 +1174,7 @@ static void report_clear(rmk_mover_report *r)
     r->mean_q = R0;
     r->max_boundary = R0;
     r->index = 0u;
+    r->crossings_refused = 0u;
 }
 
 /* The positions at the start of the cycle (for the motion of the
@@ -1108,7 +1319,8 @@ static void guarded_move(rmk_mover *m, rmk_index v, rmk_real dx0, rmk_real dy0)
         rmk_real q[2];
         q[0] = p[0] + dx;
         q[1] = p[1] + dy;
-        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q)) {
+        if (coord_ok(q[0]) && coord_ok(q[1]) && rmk_slots_move_ok(mesh, v, q) &&
+            !move_refused(m, v, q)) {
             p[0] = q[0];
             p[1] = q[1];
             return;
@@ -1267,6 +1479,75 @@ static void run_sweep_prep(move_call *c, int *how)
     }
 }
 
+/* Crossing guard, at the start of a cycle: the grid rebuilt when it was
+ * made stale by the caller or its long list has grown (rmk_bgrid.h): the
+ * boundary's box (nv slots), the cells emptied (at most nv), the edges
+ * filed (nv slots), their zones (nv slots, one query per boundary edge);
+ * one unit per slot or cell. */
+static void run_grid(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    size_t v;
+    size_t end;
+    *how = RUN_DONE;
+    if (!m->prm.crossing_guard) {
+        return;
+    }
+    if (m->gphase == 0u) {
+        if (!m->grid_stale && !rmk_bgrid_wants_rebuild(&m->grid)) {
+            return;
+        }
+        rmk_bgrid_measure_begin(&m->grid);
+        m->gphase = 1u;
+        m->cursor = 0u;
+    }
+    if (m->gphase == 1u) {
+        /* bound: nv vertex slots from the cursor, at least one per pass */
+        while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+            rmk_bgrid_measure(&m->grid, mesh, v, end);
+        }
+        if (*how == RUN_CUT) {
+            return;
+        }
+        m->gcells = rmk_bgrid_layout(&m->grid, (size_t)mesh->nv);
+        m->gphase = 2u;
+        m->cursor = 0u;
+    }
+    if (m->gphase == 2u) {
+        /* bound: gcells <= nv cells from the cursor, at least one per pass */
+        while (next_slots(c, m->gcells, &v, &end, how)) {
+            rmk_bgrid_clear_cells(&m->grid, v, end);
+        }
+        if (*how == RUN_CUT) {
+            return;
+        }
+        m->gphase = 3u;
+        m->cursor = 0u;
+    }
+    if (m->gphase == 3u) {
+        /* bound: nv vertex slots from the cursor, at least one per pass */
+        while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+            rmk_bgrid_file_slots(&m->grid, mesh, v, end);
+        }
+        if (*how == RUN_CUT) {
+            return;
+        }
+        m->gphase = 4u;
+        m->cursor = 0u;
+    }
+    /* bound: nv vertex slots from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
+        rmk_bgrid_zone_slots(&m->grid, mesh, v, end);
+    }
+    if (*how == RUN_CUT) {
+        return;
+    }
+    rmk_bgrid_built(&m->grid);
+    m->gphase = 0u;
+    m->grid_stale = false;
+}
+
 /* The stage that starts a spring iteration: with an active set (and not a
  * whole cycle) the boundary marks first. */
 static int spring_stage(const rmk_mover *m)
@@ -1356,10 +1637,18 @@ static int run_cycle(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
     size_t k;
-    size_t cap = 10u + (size_t)m->prm.max_substeps * (3u + 3u * (size_t)m->prm.spring_iters);
+    size_t cap = 11u + (size_t)m->prm.max_substeps * (3u + 3u * (size_t)m->prm.spring_iters);
     for (k = 0u; k < cap; k++) { /* bound: cap stage passes, see above */
         int st = RMK_OK;
         switch (m->stage) {
+        case ST_GRID:
+            run_grid(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_SAVE;
+            m->cursor = 0u;
+            break;
         case ST_SAVE:
             run_save(c, how);
             if (*how == RUN_CUT) {
@@ -1499,7 +1788,7 @@ static int run_cycle(move_call *c, int *how)
             if (*how == RUN_CUT) {
                 return RMK_OK;
             }
-            m->stage = ST_SAVE;
+            m->stage = ST_GRID;
             m->cursor = 0u;
             *how = RUN_DONE;
             return RMK_OK;
@@ -1528,6 +1817,21 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     m->periods++;
     c.r.period = m->periods;
     c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
+    m->refused = 0u;
+    if (m->prm.crossing_guard) {
+        rmk_index sig[4];
+        mesh_sig(m->mesh, sig);
+        if (sig[0] != m->sig[0] || sig[1] != m->sig[1] || sig[2] != m->sig[2] ||
+            sig[3] != m->sig[3]) {
+            /* the caller changed the mesh: the grid is rebuilt at the next
+             * cycle's start, and until then no boundary change is made */
+            m->grid_stale = true;
+            if (m->stage == ST_GRID) {
+                m->gphase = 0u;
+                m->cursor = 0u;
+            }
+        }
+    }
     if (m->error != RMK_OK) {
         st = m->error;
     } else {
@@ -1537,6 +1841,8 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
         }
     }
     c.r.work = c.used;
+    c.r.crossings_refused = m->refused;
+    mesh_sig(m->mesh, m->sig);
     c.r.corners_lagging = m->lagging;
     c.r.caught_up = st == RMK_OK && how == RUN_DONE && m->caught_up;
     if (report != NULL) {

@@ -73,22 +73,48 @@
  *   6. motion: the motion of each boundary vertex over the cycle, for the
  *      next cycle's carry.
  *
+ * Crossing guard (crossing_guard, on by default): rmk_mesh2_check's
+ * invariants are local, and a mesh far behind its geometry can pass them
+ * while its boundary crosses itself (docs/move.md). So every change the
+ * mover makes to a boundary edge is refused, exactly as the other guards
+ * refuse (the mesh stays as it was; a move is halved and tried again), when
+ * a new boundary edge would meet a boundary edge it shares no vertex with:
+ * a boundary vertex's spring move (rmk_smooth_params.boundary_ok), a
+ * corner move, a carry slide, a polish move (rmk_smooth_vertex_opt, undone
+ * when refused), a boundary split (a projected one when the rhombus that
+ * holds every place the projection may give is clear, else one at the
+ * midpoint when its two halves are, else none) and the collapse of a
+ * boundary vertex. The test is exact (rmk_orient2d) against the edges a
+ * bucket grid over the boundary edges names (rmk_bgrid.h, kept up to date
+ * by every accepted change; most moves are let through by the grid's
+ * zones with no search at all); report.crossings_refused counts the
+ * refusals. The grid is built at init and rebuilt at the start of a cycle
+ * when its long list has grown or the caller changed the mesh between
+ * calls (the slot counts or free lists differ from the last return; until
+ * that rebuild every boundary change is refused). Without a budget the
+ * demos' meshes are the same bits as without the guard (it refuses
+ * nothing there).
+ *
  * Work units: a vertex slot in save, carry (one fan walk; a boundary
  * vertex at most halvings + 1 guarded tries) and motion; a corner (one corner function
  * call, at most halvings + 1 guarded tries); a triangle slot of the sweep
  * (three edges, at most 3 size evaluations, 3 flip tests); a vertex
  * slot of the boundary marks and of the sweep's preparation (active set:
  * one byte each); each split,
- * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; and
- * the units of rmk_smooth_step. Worst case of one call, with nc corners,
- * nv vertex slots and nt triangle slots (after the call: slot counts
- * only grow):
+ * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; a
+ * vertex slot or cell of a rebuild of the crossing guard's grid (at most
+ * 4 nv per cycle: rmk_bgrid.h); and the units of rmk_smooth_step. A
+ * crossing test is part of the unit of the operation it guards: it reads
+ * at most RMK_BGRID_VISIT cells and edges (beyond that it refuses).
+ * Worst case of one call, with nc corners, nv vertex slots and nt
+ * triangle slots (after the call: slot counts only grow):
  *   units <= budget, and
- *   units <= RMK_MOVE_MAX_UNITS = 4 nv + 2 nt + 3 RMK_MOVE_OP_UNITS max_ops
+ *   units <= RMK_MOVE_MAX_UNITS = 8 nv + 2 nt + 3 RMK_MOVE_OP_UNITS max_ops
  *                                 + S (nc + I W(nv, nt))
  * with S = max_substeps, I = spring_iters and W = 4 nv + 7 nt the units
  * of one spring iteration (rmk_smooth.h: at most 2 nv + 7 nt, or 3 nv +
- * nt with an active set) and its boundary marks (nv): a call
+ * nt with an active set) and its boundary marks (nv), and 4 nv of them
+ * the grid's rebuild: a call
  * never does more than
  * the rest of one cycle, and never starts a unit it cannot pay for
  * (rmk_mover_max_units computes the bound; tests/test_move.c checks both
@@ -110,9 +136,11 @@
  * the arena at init, kept until rmk_mover_end: the spring forces, the
  * corner list, the motion of the last cycle, the positions at the cycle's
  * start and the active-set byte (f16: 4 reals, one index and one byte per
- * vertex slot, 19 bytes; d32: 37 bytes), and one real per triangle slot
+ * vertex slot, 19 bytes; d32: 37 bytes), one real per triangle slot
  * (the sweep's q of each triangle, which the quality stage reuses where
- * the sweep changed nothing).
+ * the sweep changed nothing), and the crossing guard's grid,
+ * RMK_BGRID_BYTES(max_v): 6 indices and one real per vertex slot (f16 16
+ * bytes, d32 32), allocated with the guard off too.
  */
 #ifndef RMK_MOVE_H
 #define RMK_MOVE_H
@@ -128,6 +156,7 @@
 #include "rmk_ops.h"
 #include "rmk_density.h"
 #include "rmk_smooth.h"
+#include "rmk_bgrid.h"
 
 #define RMK_MOVE_NO_BUDGET ((size_t)-1)
 /* Units charged for each split, collapse or flip of the sweep. */
@@ -191,6 +220,9 @@ typedef struct rmk_mover_params {
                                   rests; finite */
     unsigned active_full;      /* with active_tol: every active_full-th cycle is a whole
                                   one (every vertex and triangle), >= 1; 8 */
+    bool crossing_guard;       /* true (default): a move or split of the boundary that
+                                  would make it cross itself is refused (above); false:
+                                  no such test, the results of the rounds before */
 } rmk_mover_params;
 
 typedef struct rmk_mover_report {
@@ -211,6 +243,8 @@ typedef struct rmk_mover_report {
     rmk_real min_q, mean_q;    /* of the last completed spring iteration's result */
     rmk_real max_boundary;     /* largest boundary move of the last iteration, in h */
     size_t index;              /* a bad size: where (rmk_smooth / sweep) */
+    size_t crossings_refused;  /* boundary moves (each try), splits and collapses the
+                                  crossing guard refused in this call */
 } rmk_mover_report;
 
 /* The mover's state; fields private. */
@@ -247,6 +281,13 @@ typedef struct rmk_mover {
     uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
     size_t periods;
     int error;                 /* a failed call's status; the mover refuses to go on */
+    rmk_bgrid grid;            /* crossing guard: the boundary edges (rmk_bgrid.h) */
+    bool grid_stale;           /* the caller changed the mesh: the guard refuses every
+                                  boundary change until the next rebuild */
+    unsigned gphase;           /* the rebuild's part: 0 none, 1 measure, 2 clear, 3 file, 4 zones */
+    size_t gcells;             /* cells the rebuild clears */
+    size_t refused;            /* crossing refusals of this call */
+    rmk_index sig[4];          /* nv, nt and the free-list heads at the last return */
 } rmk_mover;
 
 /* Bytes rmk_mover_init takes for a mesh of max_v vertex and max_t
@@ -254,7 +295,8 @@ typedef struct rmk_mover {
 #define RMK_MOVE_BYTES(max_v, max_t) \
     (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
      2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
-     RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)))
+     RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)) + \
+     RMK_BGRID_BYTES(max_v))
 
 /* The largest number of units one call can spend (see above), for nc
  * corners and the current slot counts; for the worst case over a run use

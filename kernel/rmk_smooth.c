@@ -22,6 +22,8 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
     prm->inside = RMK_SMOOTH_INSIDE_ALL;
     prm->grad = NULL;
     prm->max_boundary_step = R0;
+    prm->boundary_ok = NULL;
+    prm->boundary_ctx = NULL;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->sdf = NULL;
@@ -230,6 +232,8 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.inside = prm->inside;
     s->prm.grad = prm->grad;
     s->prm.max_boundary_step = prm->max_boundary_step;
+    s->prm.boundary_ok = prm->boundary_ok;
+    s->prm.boundary_ctx = prm->boundary_ctx;
     s->prm.size.fn = prm->size.fn;
     s->prm.size.ctx = prm->size.ctx;
     s->prm.sdf = prm->sdf;
@@ -456,6 +460,7 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     rmk_real dt = s->prm.dt;
     unsigned halvings = s->prm.halvings;
     rmk_real max_step = s->prm.max_boundary_step;
+    rmk_smooth_boundary_fn bok = s->prm.boundary_ok;
     bool near_only = s->prm.inside == RMK_SMOOTH_INSIDE_NEAR;
     const rmk_real *drift = s->drift;
     uint8_t *act = s->act;
@@ -558,6 +563,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
                     k = 0u;
                     continue;
                 }
+            }
+            if (ok && boundary && bok != NULL) {
+                ok = bok(s->prm.boundary_ctx, m, (rmk_index)v, c); /* last: true = made */
             }
             if (ok) {
                 rmk_real len = rmk_sqrt(dx * dx + dy * dy) / hv;

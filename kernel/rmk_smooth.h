@@ -75,6 +75,10 @@
  *      included) is shortened to at most max_boundary_step h(v)
  *      (report.boundary_limited): a mover sets it to its corner step, so a
  *      mesh that lags behind a fast geometry follows it as one piece.
+ *      With boundary_ok (NULL by default) a boundary vertex's try that
+ *      passed every test above is also given to boundary_ok(boundary_ctx,
+ *      mesh, v, c), last; false refuses the try as the guard does (the
+ *      mover's crossing guard, rmk_move.h). NULL changes nothing.
  *   5. min and mean q over the live triangles of the result.
  * Everything runs in a fixed order; the same rmk_real gives the same bits
  * on every target.
@@ -146,6 +150,16 @@
 #define RMK_SMOOTH_BYTES(max_vertices) \
     RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_vertices), sizeof(rmk_real))
 
+/* An optional last test of a boundary vertex's move (rmk_smooth_params.
+ * boundary_ok): v would go to c, and every other test has passed; true
+ * lets the move be made (at once, with no other test after it), false
+ * refuses this try as the guard does (the move is halved, up to
+ * halvings times, then v stays). Must be pure but for the caller's own
+ * records of the accepted move, and bounded. (The mover's test that the
+ * boundary does not cross itself, rmk_move.h.) */
+typedef bool (*rmk_smooth_boundary_fn)(void *ctx, const rmk_mesh2 *m, rmk_index v,
+                                       const rmk_real c[2]);
+
 typedef struct rmk_smooth_params {
     rmk_real fscale;         /* > 1 (springs slightly compressed), finite; 1.2
                                 (rmk_smooth_begin refuses <= 1) */
@@ -161,6 +175,9 @@ typedef struct rmk_smooth_params {
     rmk_real max_boundary_step; /* a boundary vertex moves at most this many h(v)
                                 per iteration (its projected candidate is
                                 shortened to that); 0 (default): no limit */
+    rmk_smooth_boundary_fn boundary_ok; /* a last test of each boundary move, or NULL
+                                (default): none */
+    void *boundary_ctx;      /* boundary_ok's context */
 } rmk_smooth_params;
 
 typedef struct rmk_smooth_report {

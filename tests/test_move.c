@@ -8,6 +8,8 @@
 #include "fixtures.h"
 #include "rmk_move.h"
 #include "rmk_demo_move.h"
+#include "rmk_slots.h"
+#include "rmk_bgrid.h"
 
 static rmk_arena tm_arena;
 static rmk_mesh2 tm_mesh;
@@ -1191,27 +1193,35 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
  * refuses, cut by the budget, with boundary crossings (tested every
  * `every`-th period, 0: never; O(nb^2) each), and the last min q. */
 typedef struct tm_budget_run {
-    size_t bad, cut, crossed;
+    size_t bad, cut, crossed, over, refused;
     rmk_real final_q;
 } tm_budget_run;
 
-static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_budget_run *out)
+/* The piston at `scale` for 1000 periods of `budget` units each, the
+ * crossing guard on or off (the defaults otherwise); also the calls past
+ * their work bound and the guard's refusals. */
+static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, size_t every,
+                                    bool guard, tm_budget_run *out)
 {
     rmk_arena arena;
-    size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_PISTON, RMK_R(2.0));
+    rmk_mover_params prm;
+    size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_PISTON, scale);
     size_t k;
     size_t pairs = 0u;
     out->bad = 0u;
     out->cut = 0u;
     out->crossed = 0u;
+    out->over = 0u;
+    out->refused = 0u;
     out->final_q = RMK_R(0.0);
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
     if (bytes == 0u || bytes > FX_ARENA_BYTES) {
         return;
     }
     RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
-    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_PISTON, RMK_R(2.0), 1000u, NULL,
-                                         &arena),
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK); /* the demo sets its own sdf */
+    prm.crossing_guard = guard;
+    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_PISTON, scale, 1000u, &prm, &arena),
                   RMK_OK);
     for (k = 0u; k < 1000u; k++) {
         rmk_mover_report r;
@@ -1233,29 +1243,45 @@ static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_bu
         if (r.q_measured) {
             out->final_q = r.min_q;
         }
+        if (r.work > rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
+                                         tm_demo.mesh.nt)) {
+            out->over++;
+        }
+        out->refused += r.crossings_refused;
     }
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_budget_run *out)
+{
+    tm_piston_budget_run_at(t, RMK_R(2.0), budget, every, true, out);
 }
 
 /* 100 units per period (a twelfth of a cycle, the mesh far behind the
  * geometry): every period ends with a mesh rmk_mesh2_check accepts.
  * Found this way: a boundary split whose projected midpoint folded the
  * fan of an end of the split edge, every triangle counter-clockwise
- * (rmk_mesh2_split now counts the windings). The mesh does lie over
- * itself in about half of these periods (boundary crossings, which
- * rmk_mesh2_check does not look for: docs/move.md); at 400 units (a third
+ * (rmk_mesh2_split now counts the windings). Without the crossing guard
+ * the mesh lies over itself in about half of these periods (boundary
+ * crossings, which rmk_mesh2_check does not look for: docs/move.md);
+ * with it (the default) in none (tested every period on the host, every
+ * 10th on the targets; the host also runs the unguarded control, which
+ * must cross, or the set-up would prove nothing). At 400 units (a third
  * of a cycle) it never does, and it recovers after the motion stops. */
 static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
 {
     tm_budget_run run;
-    /* the slow targets (quick) skip the crossings of the starved run, which
-     * only the host prints, and test those of the 400-unit run every 10th
-     * period */
-    tm_piston_budget_run(t, 100u, t->quick ? 0u : 1u, &run);
+    tm_piston_budget_run(t, 100u, t->quick ? 10u : 1u, &run);
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
+    RMK_CHECK_INT(t, (int64_t)run.over, 0);
     RMK_CHECK(t, run.cut > 500u); /* the budget did cut most calls */
+    RMK_CHECK(t, run.refused > 0u); /* the guard did act */
     if (!t->quick) {
-        rmk_test_write("    piston at 100 units per period: periods with boundary crossings ");
+        tm_piston_budget_run_at(t, RMK_R(2.0), 100u, 1u, false, &run);
+        RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+        RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
+        rmk_test_write("    piston at 100 units per period, no crossing guard: periods with boundary crossings ");
         rmk_test_putu(run.crossed);
         rmk_test_write("\n");
     }
@@ -1434,6 +1460,281 @@ static void test_geometry_left_out_ellipse_changes_no_bit(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)bad, 0);
 }
 
+/* The full-size piston (scale 1, ~500 vertices) under 900 units per call
+ * (a sixth of a cycle): without the crossing guard its boundary crosses
+ * itself from about period 320 on (docs/move.md: the springs' boundary
+ * moves, boundary splits, corner moves and collapses made the
+ * crossings); with it no period ends with a crossing, and every call
+ * stays within its work bound. Host full runs only (the targets and
+ * --quick skip it: 1000 periods of 500 vertices, a crossing count of
+ * O(nb^2) after each). */
+static void test_full_size_piston_under_900_units_never_crosses_itself(rmk_test *t)
+{
+    tm_budget_run run;
+    if (t->quick) {
+        return;
+    }
+    tm_piston_budget_run_at(t, RMK_R(1.0), 900u, 1u, true, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
+    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    RMK_CHECK(t, run.refused > 0u);
+    tm_piston_budget_run_at(t, RMK_R(1.0), 900u, 1u, false, &run);
+    RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
+    rmk_test_write("    full-size piston at 900 units, no crossing guard: periods with crossings ");
+    rmk_test_putu(run.crossed);
+    rmk_test_write("\n");
+}
+
+/* The U: [0, 5]^2 less the slot [2, 3] x [2, 5], unit squares of two
+ * triangles each (fx_grid), h = 1; the U's eight corners fixed. */
+#define TM_U_MAX_V 64u
+#define TM_U_MAX_T 128u
+#define TM_U_VERTEX(i, j) ((rmk_index)((j) * 6u + (i)))
+
+static int tm_u_setup(void)
+{
+    size_t k;
+    size_t n = 0u;
+    size_t v;
+    int st;
+    static const unsigned corner[8][2] = { { 0, 0 }, { 5, 0 }, { 5, 5 }, { 3, 5 },
+                                           { 3, 2 }, { 2, 2 }, { 2, 5 }, { 0, 5 } };
+    fx_grid(&fx_a, 5u, 5u);
+    for (k = 0u; k < fx_a.nt; k++) {
+        const rmk_index *c = &fx_a.tri[3u * k];
+        double cx = ((double)fx_a.xy[2u * c[0]] + (double)fx_a.xy[2u * c[1]] +
+                     (double)fx_a.xy[2u * c[2]]) / 3.0;
+        double cy = ((double)fx_a.xy[2u * c[0] + 1u] + (double)fx_a.xy[2u * c[1] + 1u] +
+                     (double)fx_a.xy[2u * c[2] + 1u]) / 3.0;
+        if (cx > 2.0 && cx < 3.0 && cy > 2.0) {
+            continue; /* the slot */
+        }
+        fx_a.tri[3u * n] = c[0];
+        fx_a.tri[3u * n + 1u] = c[1];
+        fx_a.tri[3u * n + 2u] = c[2];
+        n++;
+    }
+    fx_a.nt = n;
+    st = fx_mesh_from(&tm_arena, &tm_mesh, &fx_a, TM_U_MAX_V, TM_U_MAX_T);
+    if (st != RMK_OK) {
+        return st;
+    }
+    for (v = 0u; v < fx_a.nv; v++) {
+        tm_mesh.h[v] = RMK_R(1.0);
+    }
+    for (k = 0u; k < 8u; k++) {
+        tm_mesh.vflag[TM_U_VERTEX(corner[k][0], corner[k][1])] |= RMK_VF_FIXED;
+    }
+    return RMK_OK;
+}
+
+/* The grid's answer for boundary vertex v moved to c (its neighbours
+ * staying), checked against the whole boundary: v is put at c and
+ * rmk_mesh2_boundary_crossings counts the pairs (0 before, so any pair
+ * is one of v's new edges). Returns true when they agree; *clear = the
+ * grid's answer. */
+static bool tm_grid_agrees(rmk_bgrid *g, rmk_index v, const rmk_real c[2], bool *clear)
+{
+    rmk_index a;
+    rmk_index b;
+    rmk_real old[2];
+    size_t pairs = 1u;
+    if (!rmk_bgrid_ends(&tm_mesh, v, &a, &b)) {
+        return false;
+    }
+    *clear = rmk_bgrid_path_clear(g, &tm_mesh, &tm_mesh.xy[2u * (size_t)a], c,
+                                  &tm_mesh.xy[2u * (size_t)b], a, RMK_NONE, b, v);
+    old[0] = tm_mesh.xy[2u * (size_t)v];
+    old[1] = tm_mesh.xy[2u * (size_t)v + 1u];
+    tm_mesh.xy[2u * (size_t)v] = c[0];
+    tm_mesh.xy[2u * (size_t)v + 1u] = c[1];
+    (void)rmk_mesh2_boundary_crossings(&tm_mesh, &pairs);
+    tm_mesh.xy[2u * (size_t)v] = old[0];
+    tm_mesh.xy[2u * (size_t)v + 1u] = old[1];
+    return *clear == (pairs == 0u);
+}
+
+/* The boundary grid (rmk_bgrid.h) says a moved boundary vertex's new
+ * edges are clear exactly when the whole-boundary count finds no
+ * crossing: for every boundary vertex of the U and a lattice of places
+ * over the U and around it (places on the walls' lines included: the
+ * touches count), on the grid as built and again after random moves
+ * that rmk_bgrid_move let through (its zones' free test or its query),
+ * none of which may make a crossing. The crafted move of the slot's left
+ * wall across its right wall is refused, a short one is not. */
+static void test_boundary_grid_finds_every_crossing_of_a_moved_vertex(rmk_test *t)
+{
+    rmk_bgrid g;
+    rmk_rng rng;
+    size_t pairs = 1u;
+    size_t n = 0u;
+    size_t agree = 0u;
+    size_t refused = 0u;
+    unsigned steps = t->quick ? 7u : 13u;
+    unsigned round;
+    size_t moves = 0u;
+    size_t crossed = 0u;
+    rmk_real c[2];
+    bool clear = false;
+    RMK_CHECK_INT(t, tm_u_setup(), RMK_OK);
+    RMK_CHECK_INT(t, rmk_bgrid_init(&g, &tm_arena, tm_mesh.max_vertices), RMK_OK);
+    rmk_bgrid_build(&g, &tm_mesh);
+    RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&tm_mesh, &pairs), RMK_OK);
+    RMK_CHECK_INT(t, (int64_t)pairs, 0);
+    c[0] = RMK_R(3.5);
+    c[1] = RMK_R(4.0);
+    RMK_CHECK(t, tm_grid_agrees(&g, TM_U_VERTEX(2u, 4u), c, &clear));
+    RMK_CHECK(t, !clear);
+    c[0] = RMK_R(2.3);
+    RMK_CHECK(t, tm_grid_agrees(&g, TM_U_VERTEX(2u, 4u), c, &clear));
+    RMK_CHECK(t, clear);
+    c[0] = RMK_R(3.0); /* onto the right wall: a touch */
+    RMK_CHECK(t, tm_grid_agrees(&g, TM_U_VERTEX(2u, 4u), c, &clear));
+    RMK_CHECK(t, !clear);
+    rmk_rng_seed(&rng, 6u);
+    for (round = 0u; round < 2u; round++) {
+        size_t v;
+        for (v = 0u; v < (size_t)tm_mesh.nv; v++) {
+            unsigned i;
+            unsigned j;
+            if ((tm_mesh.vflag[v] & RMK_VF_BOUNDARY) == 0u) {
+                continue;
+            }
+            for (j = 0u; j < steps; j++) {
+                for (i = 0u; i < steps; i++) {
+                    c[0] = (rmk_real)(-0.5 + 6.0 * (double)i / (double)(steps - 1u));
+                    c[1] = (rmk_real)(-0.5 + 6.0 * (double)j / (double)(steps - 1u));
+                    n++;
+                    if (tm_grid_agrees(&g, (rmk_index)v, c, &clear)) {
+                        agree++;
+                    }
+                    if (!clear) {
+                        refused++;
+                    }
+                }
+            }
+        }
+        /* random guarded moves of the boundary as the mover makes them
+         * (rmk_bgrid_move: the zones' free test or the query, the grid
+         * updated), large and small ones: no move may make a crossing */
+        for (v = 0u; v < (t->quick ? 400u : 2000u); v++) {
+            rmk_index u = (rmk_index)rmk_rng_below(&rng, (uint32_t)tm_mesh.nv);
+            double size = rmk_rng_below(&rng, 2u) == 0u ? 0.8 : 0.04;
+            rmk_index a;
+            rmk_index b;
+            if ((tm_mesh.vflag[u] & (RMK_VF_BOUNDARY | RMK_VF_FIXED)) != RMK_VF_BOUNDARY ||
+                !rmk_bgrid_ends(&tm_mesh, u, &a, &b)) {
+                continue;
+            }
+            c[0] = tm_mesh.xy[2u * (size_t)u] + (rmk_real)(size * (rmk_rng_unit(&rng) - 0.5));
+            c[1] = tm_mesh.xy[2u * (size_t)u + 1u] + (rmk_real)(size * (rmk_rng_unit(&rng) - 0.5));
+            if (rmk_slots_move_ok(&tm_mesh, u, c) && rmk_bgrid_move(&g, &tm_mesh, u, a, b, c)) {
+                tm_mesh.xy[2u * (size_t)u] = c[0];
+                tm_mesh.xy[2u * (size_t)u + 1u] = c[1];
+                moves++;
+                if (rmk_mesh2_boundary_crossings(&tm_mesh, &pairs) != RMK_OK || pairs != 0u) {
+                    crossed++;
+                }
+            }
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+    }
+    RMK_CHECK_INT(t, (int64_t)agree, (int64_t)n);
+    RMK_CHECK(t, refused > 0u && refused < n);
+    RMK_CHECK(t, moves > 100u);
+    RMK_CHECK_INT(t, (int64_t)crossed, 0);
+}
+
+/* phi of the U: the square less the slot (a box's distance: exact
+ * outside, the larger side distance inside). */
+static rmk_real tm_box_phi(const rmk_real p[2], rmk_real x0, rmk_real y0, rmk_real x1, rmk_real y1)
+{
+    rmk_real dx = rmk_max(x0 - p[0], p[0] - x1);
+    rmk_real dy = rmk_max(y0 - p[1], p[1] - y1);
+    if (dx > RMK_R(0.0) || dy > RMK_R(0.0)) {
+        rmk_real ox = rmk_max(dx, RMK_R(0.0));
+        rmk_real oy = rmk_max(dy, RMK_R(0.0));
+        return rmk_sqrt(ox * ox + oy * oy);
+    }
+    return rmk_max(dx, dy);
+}
+
+static rmk_real tm_u_phi(const rmk_real p[2], void *ctx)
+{
+    (void)ctx;
+    return rmk_max(tm_box_phi(p, RMK_R(0.0), RMK_R(0.0), RMK_R(5.0), RMK_R(5.0)),
+                   -tm_box_phi(p, RMK_R(2.0), RMK_R(2.0), RMK_R(3.0), RMK_R(6.0)));
+}
+
+/* The corner at (2, 4) on the slot's left wall is sent to (3.6, 4), past
+ * the right wall. */
+static int tm_u_corner(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
+                       void *ctx)
+{
+    (void)p;
+    (void)radius;
+    (void)ctx;
+    out[0] = RMK_R(3.6);
+    out[1] = RMK_R(4.0);
+    *found = true;
+    return RMK_OK;
+}
+
+/* Six periods of the mover on the U with that corner; the periods whose
+ * mesh crosses itself, and the corner's x at the end. */
+static void tm_u_run(rmk_test *t, bool guard, size_t *crossed, size_t *refused, rmk_real *x)
+{
+    rmk_mover_params prm;
+    rmk_sdf sdf;
+    rmk_index v = TM_U_VERTEX(2u, 4u);
+    size_t k;
+    *crossed = 0u;
+    *refused = 0u;
+    *x = RMK_R(0.0);
+    RMK_CHECK_INT(t, tm_u_setup(), RMK_OK);
+    tm_mesh.vflag[v] |= RMK_VF_CORNER;
+    sdf.phi = tm_u_phi;
+    sdf.ctx = NULL;
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &sdf), RMK_OK);
+    prm.corner = tm_u_corner;
+    prm.crossing_guard = guard;
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK);
+    for (k = 0u; k < 6u; k++) {
+        rmk_mover_report r;
+        size_t pairs = 1u;
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK(t, r.work <= rmk_mover_max_units(&prm, tm_mover.ncorners, tm_mesh.nv, tm_mesh.nt));
+        RMK_CHECK_INT(t, rmk_mesh2_boundary_crossings(&tm_mesh, &pairs), RMK_OK);
+        if (pairs != 0u) {
+            (*crossed)++;
+        }
+        *refused += r.crossings_refused;
+    }
+    *x = tm_mesh.xy[2u * (size_t)v];
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+}
+
+/* A corner pulled across the slot of the U: without the crossing guard
+ * its edges cross the slot's other wall (the control); with it the move
+ * stops short of the wall, no period ends with a crossing, and the
+ * refusals are counted. */
+static void test_crossing_guard_stops_a_corner_at_the_other_wall(rmk_test *t)
+{
+    size_t crossed;
+    size_t refused;
+    rmk_real x;
+    tm_u_run(t, false, &crossed, &refused, &x);
+    RMK_CHECK(t, crossed > 0u);
+    RMK_CHECK(t, x > RMK_R(3.0));
+    RMK_CHECK_INT(t, (int64_t)refused, 0);
+    tm_u_run(t, true, &crossed, &refused, &x);
+    RMK_CHECK_INT(t, (int64_t)crossed, 0);
+    RMK_CHECK(t, x < RMK_R(3.0));
+    RMK_CHECK(t, refused > 0u);
+}
+
 void suite_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_piston_stays_valid_and_good_and_recovers);
@@ -1453,4 +1754,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
     RMK_TEST_RUN(t, test_every_budget_leaves_a_valid_mesh);
     RMK_TEST_RUN(t, test_geometry_left_out_ellipse_changes_no_bit);
+    RMK_TEST_RUN(t, test_full_size_piston_under_900_units_never_crosses_itself);
+    RMK_TEST_RUN(t, test_boundary_grid_finds_every_crossing_of_a_moved_vertex);
+    RMK_TEST_RUN(t, test_crossing_guard_stops_a_corner_at_the_other_wall);
 }
