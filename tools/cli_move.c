@@ -33,11 +33,14 @@ const char rmk_usage_move[] =
     "mesh is checked (rmk_mesh2_check) and one JSON object is printed on stdout:\n"
     "  {\"step\":K, \"status\":..., \"valid\":B, \"min_q\":Q, \"mean_q\":Q, \"work\":U,\n"
     "   \"vertices\":N, \"triangles\":N, \"caught_up\":B, \"substeps\":N, \"splits\":N,\n"
-    "   \"collapses\":N, \"flips\":N, \"corners_lagging\":N, \"budget_out\":B}\n"
-    "(step 0 is the initial mesh), then a summary object (\"summary\":true) with the\n"
-    "lowest min q, the steps after the motion stopped until min q > 0.6\n"
-    "(recovery_steps, null if never), the largest vertex count and the capacity,\n"
-    "the work per period, the number of invalid meshes and the final mesh hash.\n"
+    "   \"collapses\":N, \"flips\":N, \"corners_lagging\":N, \"budget_out\":B,\n"
+    "   \"crossings_refused\":N, \"crossings\":N}\n"
+    "(step 0 is the initial mesh; crossings: pairs of boundary edges that meet,\n"
+    "rmk_mesh2_boundary_crossings, 0 for a mesh that does not lie over itself),\n"
+    "then a summary object (\"summary\":true) with the lowest min q, the steps\n"
+    "after the motion stopped until min q > 0.6 (recovery_steps, null if never),\n"
+    "the largest vertex count and the capacity, the work per period, the number\n"
+    "of invalid meshes and of steps with crossings and the final mesh hash.\n"
     "DIR gets frame_KKKK.svg (K = the step) every K-th step and at the last one,\n"
     "triangles coloured by quality.\n"
     "\n"
@@ -132,6 +135,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     void *buf = NULL;
     size_t bytes, k, n, m_steps, max_work = 0, max_vertices = 0, invalid = 0, errors = 0, frames = 0;
     size_t min_q_step = 0, initial_vertices = 0, not_caught_up = 0, budget_outs = 0, max_substeps_used = 0, work_bound;
+    size_t crossing_steps = 0, refused_total = 0;
     long recovery = -1;
     rmk_mesh2_stats stats;
     (void)prog;
@@ -232,6 +236,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     work_bound = rmk_mover_max_units(&d->prm, RMK_DEMO_MOVE_CORNERS, d->max_vertices, d->max_triangles);
     for (k = 0; k <= n; k++) { /* step 0: the initial mesh */
         rmk_mover_report rep;
+        size_t crossings = 0;
         int valid;
         memset(&rep, 0, sizeof rep);
         st = RMK_OK;
@@ -241,6 +246,9 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
             t_periods += now_s() - t0;
         }
         valid = rmk_mesh2_check(&d->mesh, NULL) == RMK_OK;
+        if (rmk_mesh2_boundary_crossings(&d->mesh, &crossings) != RMK_OK) crossings = 0;
+        if (crossings > 0) crossing_steps++;
+        refused_total += rep.crossings_refused;
         rmk_mesh2_stats_compute(&d->mesh, &stats);
         if (!valid) invalid++;
         if (st != RMK_OK && st != RMK_E_BUDGET) errors++;
@@ -261,10 +269,12 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         fprintf(out,
                 "{\"step\":%zu,\"status\":\"%s\",\"valid\":%s,\"min_q\":%.6f,\"mean_q\":%.6f,\"work\":%zu,"
                 "\"vertices\":%zu,\"triangles\":%zu,\"caught_up\":%s,\"substeps\":%zu,\"splits\":%zu,"
-                "\"collapses\":%zu,\"flips\":%zu,\"corners_lagging\":%zu,\"budget_out\":%s}\n",
+                "\"collapses\":%zu,\"flips\":%zu,\"corners_lagging\":%zu,\"budget_out\":%s,"
+                "\"crossings_refused\":%zu,\"crossings\":%zu}\n",
                 k, status_name(st), valid ? "true" : "false", (double)stats.min_q, (double)stats.mean_q, rep.work,
                 stats.vertices, stats.triangles, (k == 0 || rep.caught_up) ? "true" : "false", rep.substeps,
-                rep.splits, rep.collapses, rep.flips, rep.corners_lagging, rep.budget_out ? "true" : "false");
+                rep.splits, rep.collapses, rep.flips, rep.corners_lagging, rep.budget_out ? "true" : "false",
+                rep.crossings_refused, crossings);
         if (k % (size_t)every == 0 || k == n) {
             if (write_frame(dir, d, err) != 0) {
                 ret = 1;
@@ -291,11 +301,13 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     if (recovery >= 0) fprintf(out, "%ld", recovery);
     else fputs("null", out);
     fprintf(out,
-            ",\"max_vertices\":%zu,\"capacity\":%zu,\"max_triangles\":%zu,\"invalid\":%zu,\"errors\":%zu,"
+            ",\"max_vertices\":%zu,\"capacity\":%zu,\"max_triangles\":%zu,\"invalid\":%zu,"
+            "\"crossing_steps\":%zu,\"crossings_refused\":%zu,\"errors\":%zu,"
             "\"max_work\":%zu,\"mean_work\":%.1f,\"work_bound\":%zu,\"not_caught_up\":%zu,\"budget_outs\":%zu,"
             "\"max_substeps_used\":%zu,\"time_s\":%.4f,\"time_per_step_us\":%.2f,\"frames\":%zu,"
             "\"hash\":\"0x%08lx\",\"real\":\"%s\",\"index_bits\":%d}\n",
-            max_vertices, d->max_vertices, d->max_triangles, invalid, errors, max_work,
+            max_vertices, d->max_vertices, d->max_triangles, invalid, crossing_steps, refused_total, errors,
+            max_work,
             n ? sum_work / (double)n : 0.0, work_bound, not_caught_up, budget_outs, max_substeps_used, t_periods,
             n ? 1e6 * t_periods / (double)n : 0.0, frames, (unsigned long)rmk_demo_move_hash(&d->mesh),
             RMK_REAL_NAME, RMK_INDEX_BITS);
