@@ -354,38 +354,6 @@ bool rmk_bgrid_filed_ends(const rmk_bgrid *g, const rmk_mesh2 *m, rmk_index v, r
     return rmk_bgrid_ends(m, v, a, b);
 }
 
-/* Do the closed intervals [a0, a1] and [b0, b1] (either order) meet? */
-static bool spans_meet(rmk_real a0, rmk_real a1, rmk_real b0, rmk_real b1)
-{
-    rmk_real alo = rmk_min(a0, a1);
-    rmk_real ahi = rmk_max(a0, a1);
-    rmk_real blo = rmk_min(b0, b1);
-    rmk_real bhi = rmk_max(b0, b1);
-    return !(ahi < blo) && !(bhi < alo);
-}
-
-/* Do the closed segments ab and cd meet (exact signs)? As
- * rmk_mesh2_boundary_crossings decides it. */
-static bool segments_meet(const rmk_real *a, const rmk_real *b, const rmk_real *c,
-                          const rmk_real *d)
-{
-    int o1;
-    int o2;
-    int o3;
-    int o4;
-    if (!spans_meet(a[0], b[0], c[0], d[0]) || !spans_meet(a[1], b[1], c[1], d[1])) {
-        return false;
-    }
-    o1 = rmk_orient2d(a, b, c);
-    o2 = rmk_orient2d(a, b, d);
-    if (o1 == 0 && o2 == 0) {
-        return true; /* on one line, and the boxes meet: they overlap */
-    }
-    o3 = rmk_orient2d(c, d, a);
-    o4 = rmk_orient2d(c, d, b);
-    return o1 * o2 <= 0 && o3 * o4 <= 0;
-}
-
 static bool has_end(rmk_index s, rmk_index t, rmk_index x)
 {
     return x != RMK_NONE && (s == x || t == x);
@@ -476,7 +444,7 @@ static bool edge_clear(rmk_bgrid *g, query_what *c, const rmk_real *ps, const rm
         for (k = 0u; k < 4u; k++) { /* bound: 4 sides */
             const rmk_real *qa = c->q[k];
             const rmk_real *qb = c->q[(k + 1u) & 3u];
-            if (segments_meet(qa, qb, ps, pt)) {
+            if (rmk_segments_meet(qa, qb, ps, pt)) {
                 return false;
             }
             if (rmk_orient2d(qa, qb, ps) < 0) {
@@ -502,7 +470,7 @@ static bool edge_clear(rmk_bgrid *g, query_what *c, const rmk_real *ps, const rm
         }
         z = zone_clear_of(g, s, d);
         c->gap[i] = rmk_min(c->gap[i], d - wide(rmk_max(z, R0)));
-        if (d <= R0 && z < R0 && segments_meet(a, b, ps, pt)) {
+        if (d <= R0 && z < R0 && rmk_segments_meet(a, b, ps, pt)) {
             return false;
         }
     }

@@ -144,3 +144,32 @@ int rmk_incircle_certain(const rmk_real *a, const rmk_real *b, const rmk_real *c
     }
     return 0;
 }
+
+/* Do the closed intervals [a0, a1] and [b0, b1] (either order) meet? */
+static bool spans_meet(rmk_real a0, rmk_real a1, rmk_real b0, rmk_real b1)
+{
+    rmk_real alo = rmk_min(a0, a1);
+    rmk_real ahi = rmk_max(a0, a1);
+    rmk_real blo = rmk_min(b0, b1);
+    rmk_real bhi = rmk_max(b0, b1);
+    return !(ahi < blo) && !(bhi < alo);
+}
+
+bool rmk_segments_meet(const rmk_real *a, const rmk_real *b, const rmk_real *c, const rmk_real *d)
+{
+    int o1;
+    int o2;
+    int o3;
+    int o4;
+    if (!spans_meet(a[0], b[0], c[0], d[0]) || !spans_meet(a[1], b[1], c[1], d[1])) {
+        return false;
+    }
+    o1 = rmk_orient2d(a, b, c);
+    o2 = rmk_orient2d(a, b, d);
+    if (o1 == 0 && o2 == 0) {
+        return true; /* on one line, and the boxes meet: they overlap */
+    }
+    o3 = rmk_orient2d(c, d, a);
+    o4 = rmk_orient2d(c, d, b);
+    return o1 * o2 <= 0 && o3 * o4 <= 0;
+}

@@ -32,6 +32,13 @@
  * slow path; no loops without a fixed bound; about 400 bytes of stack. */
 int rmk_orient2d(const rmk_real *a, const rmk_real *b, const rmk_real *c);
 
+/* Do the closed segments ab and cd meet (a common point, an end on the
+ * other segment or an overlap on one line)? Exact: a box test, then the
+ * signs of rmk_orient2d. Shared by rmk_mesh2_boundary_crossings and the
+ * mover's crossing guard (rmk_bgrid), so both decide the same way. */
+bool rmk_segments_meet(const rmk_real *a, const rmk_real *b, const rmk_real *c,
+                       const rmk_real *d);
+
 /* Half an ulp of 1 in rmk_real, and Shewchuk's first-stage error bound of
  * the orientation determinant: with left = (ax - cx)(by - cy) and
  * right = (ay - cy)(bx - cx), each difference and product rounded once,
