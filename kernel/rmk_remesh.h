@@ -210,7 +210,10 @@
  * 93k-triangle band the min q stopped rising after round 4 of 8 while
  * every round cost the same (the moves go on everywhere); 2 rounds and 3
  * mean sweeps keep the six CASES.md cases above their bars, also at the
- * scales 0.9 - 1.1 as often as 8 and 6 did (docs/remesh.md, "Round 6"). */
+ * scales 0.9 - 1.1 as often as 8 and 6 did (docs/remesh.md, "Round 6").
+ * The rounds after the first work only near the worst triangles (within
+ * RMK_REMESH_LOW_BAND of the min q after the first, rmk_remesh.c):
+ * they are there for the min q ("Round 8"). */
 #ifndef RMK_REMESH_POLISH_ROUNDS
 #define RMK_REMESH_POLISH_ROUNDS 2u
 #endif
