@@ -185,10 +185,10 @@ int rmk_mesh2_flip_wanted_quality(const rmk_mesh2 *m, rmk_index e, rmk_real marg
     if (st != RMK_OK) {
         return st;
     }
-    before = rmk_min(rmk_tri_quality(pos(m, q.a), pos(m, q.b), pos(m, q.c)),
-                     rmk_tri_quality(pos(m, q.b), pos(m, q.a), pos(m, q.d)));
-    after = rmk_min(rmk_tri_quality(pos(m, q.c), pos(m, q.a), pos(m, q.d)),
-                    rmk_tri_quality(pos(m, q.d), pos(m, q.b), pos(m, q.c)));
+    before = rmk_min(rmk_tri_quality_inline(pos(m, q.a), pos(m, q.b), pos(m, q.c)),
+                     rmk_tri_quality_inline(pos(m, q.b), pos(m, q.a), pos(m, q.d)));
+    after = rmk_min(rmk_tri_quality_inline(pos(m, q.c), pos(m, q.a), pos(m, q.d)),
+                    rmk_tri_quality_inline(pos(m, q.d), pos(m, q.b), pos(m, q.c)));
     *wanted = after > before + margin;
     return RMK_OK;
 }

@@ -29,6 +29,7 @@
 #include "rmk_config.h"
 #include "rmk_status.h"
 #include "rmk_arena.h"
+#include "rmk_math.h"
 
 /* Vertex flags. */
 #define RMK_VF_BOUNDARY 0x01u /* on a boundary edge (kept consistent with adj) */
@@ -191,12 +192,43 @@ rmk_real rmk_tri_quality(const rmk_real *p0, const rmk_real *p1, const rmk_real 
 rmk_real rmk_tri_quality_sides(rmk_real a, rmk_real b, rmk_real c);
 /* Twice the signed area, > 0 for counter-clockwise. */
 rmk_real rmk_tri_area2(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2);
+/* rmk_tri_quality_sides and rmk_tri_quality inline, for the sweeps that
+ * measure every triangle or fan (the same operations: the same bits). */
+static inline rmk_real rmk_tri_quality_sides_inline(rmk_real a, rmk_real b, rmk_real c)
+{
+    rmk_real den = a * b * c;
+    rmk_real q;
+    if (!(den > RMK_R(0.0))) {
+        return RMK_R(0.0);
+    }
+    q = (b + c - a) * (c + a - b) * (a + b - c) / den;
+    /* Rounding can push a flat triangle's q below 0 or a perfect one above 1. */
+    if (q < RMK_R(0.0)) {
+        q = RMK_R(0.0);
+    }
+    if (q > RMK_R(1.0)) {
+        q = RMK_R(1.0);
+    }
+    return q;
+}
+static inline rmk_real rmk_tri_side(const rmk_real *a, const rmk_real *b)
+{
+    rmk_real dx = b[0] - a[0];
+    rmk_real dy = b[1] - a[1];
+    return rmk_sqrt(dx * dx + dy * dy);
+}
+static inline rmk_real rmk_tri_quality_inline(const rmk_real *p0, const rmk_real *p1,
+                                              const rmk_real *p2)
+{
+    return rmk_tri_quality_sides_inline(rmk_tri_side(p1, p2), rmk_tri_side(p2, p0),
+                                        rmk_tri_side(p0, p1));
+}
 /* rmk_tri_quality of the live triangle slot t, at its corners' places. */
 static inline rmk_real rmk_mesh2_triangle_quality(const rmk_mesh2 *m, rmk_index t)
 {
     const rmk_index *c = &m->tri[3u * (size_t)t];
-    return rmk_tri_quality(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
-                           &m->xy[2u * (size_t)c[2]]);
+    return rmk_tri_quality_inline(&m->xy[2u * (size_t)c[0]], &m->xy[2u * (size_t)c[1]],
+                                  &m->xy[2u * (size_t)c[2]]);
 }
 
 #define RMK_QUALITY_BINS 10

@@ -1116,8 +1116,8 @@ static int run_sweep(move_call *c, int *how)
             if (((m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]]) & ACT_SWEEP) == 0u) {
                 /* nothing of t changed since the last sweep looked at it:
                  * only its quality is counted */
-                rmk_real q0 = rmk_tri_quality_sides(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
-                                                    rmk_sqrt(l2[0]));
+                rmk_real q0 = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
+                                                           rmk_sqrt(l2[0]));
                 m->min_q = rmk_min(m->min_q, q0);
                 m->sum_q += q0;
                 m->nq++;
@@ -1136,7 +1136,8 @@ static int run_sweep(move_call *c, int *how)
         }
         if (!changed && rmk_mesh2_triangle_live(mesh, t)) {
             /* rmk_tri_quality's sides, from the lengths at hand */
-            rmk_real q = rmk_tri_quality_sides(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+            rmk_real q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
+                                                      rmk_sqrt(l2[0]));
             if (q < m->min_q) {
                 m->min_q = q;
             }

@@ -10,34 +10,14 @@ rmk_real rmk_tri_area2(const rmk_real *p0, const rmk_real *p1, const rmk_real *p
     return (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
 }
 
-static rmk_real dist(const rmk_real *a, const rmk_real *b)
-{
-    rmk_real dx = b[0] - a[0];
-    rmk_real dy = b[1] - a[1];
-    return rmk_sqrt(dx * dx + dy * dy);
-}
-
 rmk_real rmk_tri_quality(const rmk_real *p0, const rmk_real *p1, const rmk_real *p2)
 {
-    return rmk_tri_quality_sides(dist(p1, p2), dist(p2, p0), dist(p0, p1));
+    return rmk_tri_quality_inline(p0, p1, p2);
 }
 
 rmk_real rmk_tri_quality_sides(rmk_real a, rmk_real b, rmk_real c)
 {
-    rmk_real den = a * b * c;
-    rmk_real q;
-    if (!(den > RMK_R(0.0))) {
-        return RMK_R(0.0);
-    }
-    q = (b + c - a) * (c + a - b) * (a + b - c) / den;
-    /* Rounding can push a flat triangle's q below 0 or a perfect one above 1. */
-    if (q < RMK_R(0.0)) {
-        q = RMK_R(0.0);
-    }
-    if (q > RMK_R(1.0)) {
-        q = RMK_R(1.0);
-    }
-    return q;
+    return rmk_tri_quality_sides_inline(a, b, c);
 }
 
 int rmk_mesh2_stats_compute(const rmk_mesh2 *mesh, rmk_mesh2_stats *stats)

@@ -943,7 +943,7 @@ static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_r
     unsigned k;
     /* the spoke p -> c of one triangle is the spoke p -> b of the next
      * (rmk_edge_turn_ccw): each spoke's length is formed once. The q are
-     * rmk_tri_quality(p, b, c) = rmk_tri_quality_sides(|c - b|, |p - c|,
+     * rmk_tri_quality(p, b, c) = rmk_tri_quality_sides_inline(|c - b|, |p - c|,
      * |b - p|) bit for bit (a difference's sign does not change its
      * square), as in rmk_smooth.c's fan_quality. */
     const rmk_real *b0 = &m->xy[2u * (size_t)rmk_edge_dest(m, e0)];
@@ -960,7 +960,7 @@ static void fan_q_at(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rmk_r
         rmk_real ex = cp[0] - bp[0];
         rmk_real ey = cp[1] - bp[1];
         rmk_real sc = rmk_sqrt(cx * cx + cy * cy); /* |p - c|: the next triangle's |b - p| */
-        rmk_real q = rmk_tri_quality_sides(rmk_sqrt(ex * ex + ey * ey), sc, sb);
+        rmk_real q = rmk_tri_quality_sides_inline(rmk_sqrt(ex * ex + ey * ey), sc, sb);
         *qmin = rmk_min(*qmin, q);
         *qsum += q;
         if (q < floor) {

@@ -991,8 +991,8 @@ static void sweep_quality(rmk_smooth *s, size_t from, size_t to)
         if (c[0] == RMK_NONE) {
             continue;
         }
-        q = rmk_tri_quality(&xy[2u * (size_t)c[0]], &xy[2u * (size_t)c[1]],
-                            &xy[2u * (size_t)c[2]]);
+        q = rmk_tri_quality_inline(&xy[2u * (size_t)c[0]], &xy[2u * (size_t)c[1]],
+                                   &xy[2u * (size_t)c[2]]);
         if (n == 0u || q < lo) {
             lo = q;
         }
@@ -1143,7 +1143,7 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
  * OPT_MAX_FAN. The spoke v -> c of one triangle is the spoke v -> b of the
  * next one (rmk_edge_turn_ccw), so each spoke's difference and length are
  * formed once. The q are rmk_tri_quality(p, b, c) =
- * rmk_tri_quality_sides(|c - b|, |p - c|, |b - p|) bit for bit (the sign
+ * rmk_tri_quality_sides_inline(|c - b|, |p - c|, |b - p|) bit for bit (the sign
  * of a difference does not change its square); the orientation is the
  * exact sign of rmk_orient2d(p, b, c), from rmk_orient2d_filter on the
  * spokes (b - p, c - p: orient(b, c, p), the same determinant) and
@@ -1184,7 +1184,7 @@ static bool fan_quality(const rmk_mesh2 *m, rmk_index v, const rmk_real p[2], rm
             rmk_real ex = c[0] - b[0];
             rmk_real ey = c[1] - b[1];
             sc = rmk_sqrt(cx * cx + cy * cy); /* |p - c|: the next triangle's |b - p| */
-            q = rmk_tri_quality_sides(rmk_sqrt(ex * ex + ey * ey), sc, sb);
+            q = rmk_tri_quality_sides_inline(rmk_sqrt(ex * ex + ey * ey), sc, sb);
         }
         if (q < floor) {
             return false; /* the fan's min would be below floor: the caller refuses it */
