@@ -239,25 +239,10 @@ static void bg_clamp(const rmk_bgmesh *bg, const rmk_real p[2], const rmk_bsdf_h
     }
 }
 
-static uint32_t bg_cell_coord(rmk_real v, rmk_real origin, rmk_real scale, uint32_t n)
-{
-    rmk_real f = (v - origin) * scale;
-    uint32_t c;
-    if (!(f >= R0)) {
-        c = 0u; /* also NaN */
-    } else if (f >= (rmk_real)n) {
-        c = n - 1u;
-    } else {
-        c = (uint32_t)f;
-        c = c < n ? c : n - 1u;
-    }
-    return c;
-}
-
 static size_t bg_cell(const rmk_bgmesh *bg, const rmk_real p[2])
 {
-    uint32_t i = bg_cell_coord(p[0], bg->x0, bg->sx, bg->nx);
-    uint32_t j = bg_cell_coord(p[1], bg->y0, bg->sy, bg->ny);
+    uint32_t i = (uint32_t)rmk_cell_index(p[0], bg->x0, bg->sx, bg->nx);
+    uint32_t j = (uint32_t)rmk_cell_index(p[1], bg->y0, bg->sy, bg->ny);
     return (size_t)j * bg->nx + i;
 }
 

@@ -215,29 +215,16 @@ bool rmk_bgrid_wants_rebuild(const rmk_bgrid *g)
     return g->nlong > g->nlong_built + RMK_BGRID_LONG_MAX;
 }
 
-/* The cell column of x (a monotone floor of (x - x0) / c, clamped). */
+/* The cell column of x and the cell row of y (rmk_cell_index: a monotone
+ * floor of (x - x0) / c, clamped). */
 static size_t cell_x(const rmk_bgrid *g, rmk_real x)
 {
-    rmk_real u = (x - g->x0) * g->inv;
-    if (!(u > R0)) {
-        return 0u;
-    }
-    if (u >= (rmk_real)g->nx) {
-        return g->nx - 1u;
-    }
-    return (size_t)u;
+    return rmk_cell_index(x, g->x0, g->inv, g->nx);
 }
 
 static size_t cell_y(const rmk_bgrid *g, rmk_real y)
 {
-    rmk_real u = (y - g->y0) * g->inv;
-    if (!(u > R0)) {
-        return 0u;
-    }
-    if (u >= (rmk_real)g->ny) {
-        return g->ny - 1u;
-    }
-    return (size_t)u;
+    return rmk_cell_index(y, g->y0, g->inv, g->ny);
 }
 
 /* The list head of cell id c (long_id: the long list). */

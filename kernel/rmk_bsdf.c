@@ -42,18 +42,6 @@ static rmk_index find_edge(const rmk_index *he, size_t n, rmk_index e)
     return (lo < n && he[lo] == e) ? (rmk_index)lo : RMK_NONE;
 }
 
-static uint32_t cell_coord(rmk_real v, rmk_real origin, rmk_real inv_cs, uint32_t n)
-{
-    rmk_real f = (v - origin) * inv_cs;
-    if (!(f >= R0)) {
-        return 0u; /* also NaN */
-    }
-    if (f >= (rmk_real)n) {
-        return n - 1u;
-    }
-    return (uint32_t)f;
-}
-
 /* Unit outward normal of the segment a -> b (the mesh is on its left). */
 static void outward_normal(const rmk_real *a, const rmk_real *b, rmk_real n[2])
 {
@@ -224,8 +212,8 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     for (k = 0u; k < ne; k++) { /* count; bound: ne segments */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
-        uint32_t ci = cell_coord(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
-        uint32_t cj = cell_coord(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
+        uint32_t ci = (uint32_t)rmk_cell_index(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
+        uint32_t cj = (uint32_t)rmk_cell_index(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
         b.cell_start[(size_t)cj * b.nx + ci + 1u]++;
     }
     for (k = 0u; k < ncell; k++) { /* bound: ncell; prefix sums: cell_start[c] = first entry of c */
@@ -234,8 +222,8 @@ int rmk_bsdf_build(rmk_bsdf *bsdf, const rmk_mesh2 *mesh, rmk_arena *arena, size
     for (k = 0u; k < ne; k++) { /* bound: ne; place; cell_start[c] moves to the end of c */
         const rmk_real *p = b.xy + 2u * k;
         const rmk_real *q = b.xy + 2u * (size_t)b.next[k];
-        uint32_t ci = cell_coord(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
-        uint32_t cj = cell_coord(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
+        uint32_t ci = (uint32_t)rmk_cell_index(RMK_R(0.5) * (p[0] + q[0]), b.x0, b.inv_cs, b.nx);
+        uint32_t cj = (uint32_t)rmk_cell_index(RMK_R(0.5) * (p[1] + q[1]), b.y0, b.inv_cs, b.ny);
         b.items[b.cell_start[(size_t)cj * b.nx + ci]++] = (rmk_index)k;
     }
     for (k = ncell; k > 0u; k--) { /* bound: ncell; shift back: cell_start[c] = start of c */
@@ -307,8 +295,8 @@ int rmk_bsdf_query(const rmk_bsdf *b, const rmk_real p[2], rmk_bsdf_hit *hit)
     }
     r.cells = 0u;
     r.segments = 0u;
-    ci = cell_coord(p[0], b->x0, b->inv_cs, b->nx);
-    cj = cell_coord(p[1], b->y0, b->inv_cs, b->ny);
+    ci = (uint32_t)rmk_cell_index(p[0], b->x0, b->inv_cs, b->nx);
+    cj = (uint32_t)rmk_cell_index(p[1], b->y0, b->inv_cs, b->ny);
     kmax = b->nx > b->ny ? b->nx : b->ny;
     for (k = 0u; k <= kmax; k++) { /* bound: max(nx, ny) + 1 rings, no cells beyond */
         uint32_t i;

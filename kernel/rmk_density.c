@@ -127,6 +127,14 @@ static void place(rmk_density *d, rmk_index he, unsigned bin, size_t *pos, const
     }
 }
 
+/* Is half-edge slot he the one that names its edge in a sweep: of a live
+ * triangle, and the smaller of the edge's two half-edges? */
+static inline bool names_edge(const rmk_mesh2 *m, rmk_index he)
+{
+    rmk_index o = m->adj[he];
+    return rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) && (o == RMK_NONE || o > he);
+}
+
 /* Lists the candidates of the phase (counting sort: highest bin first,
  * half-edge order inside a bin, at most d->cap kept). A first sweep over
  * the 3 nt half-edges classifies each edge once (one size and one length),
@@ -143,11 +151,10 @@ static int build_list(rmk_density *d, bool split)
     size_t count[RMK_DENSITY_BINS];
     size_t pos[RMK_DENSITY_BINS];
     size_t end[RMK_DENSITY_BINS];
-    size_t total = 0u;
+    size_t listed = 0u; /* candidates found by the first sweep */
     size_t nh = 3u * (size_t)m->nt;
     size_t keep_cap = 2u * d->cap / 3u;
     rmk_index *kept = &d->pairs[2u * d->cap - keep_cap];
-    size_t nkept = 0u;
     size_t at = 0u;
     size_t e;
     unsigned k;
@@ -156,12 +163,11 @@ static int build_list(rmk_density *d, bool split)
     }
     for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
         rmk_index he = (rmk_index)e;
-        rmk_index o = m->adj[he];
         bool cand;
         unsigned bin = 0u;
         int st;
-        if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) || (o != RMK_NONE && o < he)) {
-            continue; /* dead, or the edge is named by its smaller half-edge */
+        if (!names_edge(m, he)) {
+            continue;
         }
         st = classify(d, he, split, &cand, &bin);
         if (st != RMK_OK) {
@@ -170,14 +176,12 @@ static int build_list(rmk_density *d, bool split)
         }
         if (cand) {
             count[bin]++;
-            if (total < keep_cap) {
-                kept[total] = he;
+            if (listed < keep_cap) {
+                kept[listed] = he;
             }
-            total++;
+            listed++;
         }
     }
-    nkept = total;
-    total = 0u;
     /* cppcheck-suppress misra-c2012-14.2 ; count-down idiom over an unsigned counter:
      * exactly RMK_DENSITY_BINS iterations */
     for (k = RMK_DENSITY_BINS; k-- > 0u;) { /* bound: RMK_DENSITY_BINS steps */
@@ -185,13 +189,12 @@ static int build_list(rmk_density *d, bool split)
         pos[k] = at;
         at += count[k] < room ? count[k] : room;
         end[k] = at;
-        total += count[k];
     }
     d->count = at;
-    d->report.dropped += total - at;
-    if (nkept <= keep_cap) {
+    d->report.dropped += listed - at;
+    if (listed <= keep_cap) {
         size_t i;
-        for (i = 0u; i < nkept; i++) { /* bound: nkept <= 2 cap / 3 kept candidates */
+        for (i = 0u; i < listed; i++) { /* bound: listed <= 2 cap / 3 kept candidates */
             bool cand;
             unsigned bin = 0u;
             /* the same edge, the same mesh: the same bin, RMK_OK */
@@ -201,10 +204,9 @@ static int build_list(rmk_density *d, bool split)
     } else {
         for (e = 0u; e < nh; e++) { /* bound: 3 nt half-edges */
             rmk_index he = (rmk_index)e;
-            rmk_index o = m->adj[he];
             bool cand;
             unsigned bin = 0u;
-            if (!rmk_mesh2_triangle_live(m, rmk_edge_tri(he)) || (o != RMK_NONE && o < he)) {
+            if (!names_edge(m, he)) {
                 continue;
             }
             /* classified in the first sweep: RMK_OK */

@@ -70,6 +70,22 @@ static inline bool rmk_isfinite(rmk_real x)
     return d == d;
 }
 
+/* The cell of coordinate v in a row of n >= 1 cells from origin, inv the
+ * inverse of the cell side: floor((v - origin) inv), clamped to
+ * [0, n - 1]; NaN goes to cell 0. The bucket grids' shared index
+ * (rmk_bsdf, rmk_bgmesh, rmk_bgrid). */
+static inline size_t rmk_cell_index(rmk_real v, rmk_real origin, rmk_real inv, size_t n)
+{
+    rmk_real f = (v - origin) * inv;
+    if (!(f >= RMK_R(0.0))) {
+        return 0u; /* also NaN */
+    }
+    if (f >= (rmk_real)n) {
+        return n - 1u;
+    }
+    return (size_t)f;
+}
+
 static inline rmk_real rmk_abs(rmk_real x) { return x < RMK_R(0.0) ? -x : x; }
 static inline rmk_real rmk_min(rmk_real a, rmk_real b) { return b < a ? b : a; }
 static inline rmk_real rmk_max(rmk_real a, rmk_real b) { return b > a ? b : a; }

@@ -779,13 +779,13 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         rmk_index u = side == 0u ? rmk_edge_org(mesh, e) : rmk_edge_dest(mesh, e);
         rmk_index w = side == 0u ? rmk_edge_dest(mesh, e) : rmk_edge_org(mesh, e);
         bool too_long;
-        int st = rmk_mesh2_collapse_check(mesh, e, dir, NULL, NULL);
-        if (st == RMK_E_REFUSED) {
-            continue;
-        }
-        if (st != RMK_OK) {
-            return st;
-        }
+        int st;
+        /* The tests that only read first, then the collapse with the
+         * operator's own checks: one plan of both fans per collapse (as
+         * rmk_density's visit_collapse). A boundary vertex under the guard
+         * is checked by the operator before the guard's query, as before:
+         * a query shrinks the zones it meets, and the refusals count only
+         * directions the operator allows. */
         st = rmk_density_collapse_makes_long(mesh, &c->m->prm.size, c->m->prm.alpha, e, u, w,
                                              &too_long);
         if (st != RMK_OK) {
@@ -795,9 +795,18 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
             continue;
         }
         x = RMK_NONE;
-        if (guard && (mesh->vflag[u] & RMK_VF_BOUNDARY) != 0u && !collapse_clear(c->m, u, w, &x)) {
-            c->m->refused++;
-            continue;
+        if (guard && (mesh->vflag[u] & RMK_VF_BOUNDARY) != 0u) {
+            st = rmk_mesh2_collapse_check(mesh, e, dir, NULL, NULL);
+            if (st == RMK_E_REFUSED) {
+                continue;
+            }
+            if (st != RMK_OK) {
+                return st;
+            }
+            if (!collapse_clear(c->m, u, w, &x)) {
+                c->m->refused++;
+                continue;
+            }
         }
         st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
         if (st == RMK_OK) {

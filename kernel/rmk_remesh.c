@@ -1752,6 +1752,26 @@ static int density_finish(rmk_remesh *r, const rmk_density_report *dr)
     return st;
 }
 
+/* The polish's sweeps over the triangle slots (ST_PLOW, ST_PFLOOR, ST_PQ):
+ * the next live triangle from flip_cursor while the budget lasts, one unit
+ * per slot; *t and *q are its slot and its quality. False at the end of the
+ * slots or of the budget. */
+static bool next_quality(rmk_remesh *r, size_t budget, size_t *used, size_t *t, rmk_real *q)
+{
+    const rmk_mesh2 *m = r->mesh;
+    while (r->flip_cursor < (size_t)m->nt && *used < budget) { /* bound: nt slots */
+        size_t s = r->flip_cursor;
+        r->flip_cursor++;
+        (*used)++;
+        if (m->tri[3u * s] != RMK_NONE) {
+            *t = s;
+            *q = rmk_mesh2_triangle_quality(m, (rmk_index)s);
+            return true;
+        }
+    }
+    return false;
+}
+
 int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
 {
     size_t used = 0u;
@@ -2058,29 +2078,25 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 }
             }
             break;
-        case ST_PLOW:
+        case ST_PLOW: {
             /* two sweeps over the triangle slots: the min q, then the
              * corners of the triangles within RMK_REMESH_LOW_BAND of it and
              * their neighbours get DIRTY_LOW */
-            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
-                size_t t = r->flip_cursor;
-                r->flip_cursor++;
-                used++;
-                if (m->tri[3u * t] != RMK_NONE) {
-                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
-                    if (!r->low_marking) {
-                        if (r->nq == 0u || q < r->low_q) {
-                            r->low_q = q;
-                        }
-                        r->nq++;
-                    } else if (q < r->low_q + RMK_REMESH_LOW_BAND) {
-                        const rmk_index *c = &m->tri[3u * t];
-                        mark_star(r, c[0], DIRTY_LOW);
-                        mark_star(r, c[1], DIRTY_LOW);
-                        mark_star(r, c[2], DIRTY_LOW);
-                    } else {
-                        /* not near the worst */
+            size_t t;
+            rmk_real q;
+            while (next_quality(r, budget, &used, &t, &q)) { /* bound: nt slots (one per call) */
+                if (!r->low_marking) {
+                    if (r->nq == 0u || q < r->low_q) {
+                        r->low_q = q;
                     }
+                    r->nq++;
+                } else if (q < r->low_q + RMK_REMESH_LOW_BAND) {
+                    const rmk_index *c = &m->tri[3u * t];
+                    mark_star(r, c[0], DIRTY_LOW);
+                    mark_star(r, c[1], DIRTY_LOW);
+                    mark_star(r, c[2], DIRTY_LOW);
+                } else {
+                    /* not near the worst */
                 }
             }
             if (r->flip_cursor >= (size_t)m->nt) {
@@ -2092,27 +2108,24 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->low_marking = true;
             }
             break;
+        }
         case ST_PFLOOR: {
             /* the last floor sweep before the mean sweeps also marks their
              * first tries (mean_marks_take) */
             bool mean_marks = r->dirty != NULL && r->prm.mean_sweeps > 0u &&
                               r->worst_round + 1u > (unsigned)RMK_REMESH_WORST_ROUNDS;
-            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
-                size_t t = r->flip_cursor;
-                r->flip_cursor++;
-                used++;
-                if (m->tri[3u * t] != RMK_NONE) {
-                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
-                    if (r->nq == 0u || q < r->floor_q) {
-                        r->floor_q = q;
-                    }
-                    r->nq++;
-                    if (mean_marks && q < RMK_REMESH_MEAN_SKIP + RMK_REMESH_MEAN_MARGIN) {
-                        const rmk_index *c = &m->tri[3u * t];
-                        mark(r, c[0], DIRTY_MEANQ);
-                        mark(r, c[1], DIRTY_MEANQ);
-                        mark(r, c[2], DIRTY_MEANQ);
-                    }
+            size_t t;
+            rmk_real q;
+            while (next_quality(r, budget, &used, &t, &q)) { /* bound: nt slots (one per call) */
+                if (r->nq == 0u || q < r->floor_q) {
+                    r->floor_q = q;
+                }
+                r->nq++;
+                if (mean_marks && q < RMK_REMESH_MEAN_SKIP + RMK_REMESH_MEAN_MARGIN) {
+                    const rmk_index *c = &m->tri[3u * t];
+                    mark(r, c[0], DIRTY_MEANQ);
+                    mark(r, c[1], DIRTY_MEANQ);
+                    mark(r, c[2], DIRTY_MEANQ);
                 }
             }
             if (r->flip_cursor >= (size_t)m->nt) {
@@ -2180,19 +2193,15 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 }
             }
             break;
-        case ST_PQ:
-            while (r->flip_cursor < (size_t)m->nt && used < budget) { /* bound: nt slots */
-                size_t t = r->flip_cursor;
-                r->flip_cursor++;
-                used++;
-                if (m->tri[3u * t] != RMK_NONE) {
-                    rmk_real q = rmk_mesh2_triangle_quality(m, (rmk_index)t);
-                    if (r->nq == 0u || q < r->report.min_q) {
-                        r->report.min_q = q;
-                    }
-                    r->sum_q += q;
-                    r->nq++;
+        case ST_PQ: {
+            size_t t;
+            rmk_real q;
+            while (next_quality(r, budget, &used, &t, &q)) { /* bound: nt slots (one per call) */
+                if (r->nq == 0u || q < r->report.min_q) {
+                    r->report.min_q = q;
                 }
+                r->sum_q += q;
+                r->nq++;
             }
             if (r->flip_cursor >= (size_t)m->nt) {
                 if (r->nq > 0u) {
@@ -2203,6 +2212,7 @@ int rmk_remesh_step(rmk_remesh *r, size_t budget, rmk_remesh_report *report)
                 r->stage = ST_DONE;
             }
             break;
+        }
         default:
             r->stage = ST_DONE;
             break;
