@@ -401,6 +401,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     mark = rmk_arena_mark(arena);
     m->corners = (rmk_index *)rmk_arena_alloc(arena, (nc > 0u ? nc : 1u) * sizeof(rmk_index),
                                               sizeof(rmk_index));
+    m->corner_at = (rmk_real *)rmk_arena_alloc(arena, 2u * (nc > 0u ? nc : 1u) * sizeof(rmk_real),
+                                               sizeof(rmk_real));
     m->vel = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
                                          sizeof(rmk_real));
     m->prev = (rmk_real *)rmk_arena_alloc(arena, 2u * (size_t)mesh->max_vertices * sizeof(rmk_real),
@@ -408,7 +410,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->act = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_vertices, 1u);
     m->qc = (rmk_real *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles * sizeof(rmk_real),
                                         sizeof(rmk_real));
-    if (m->corners == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL ||
+    if (m->corners == NULL || m->corner_at == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL ||
         m->qc == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
@@ -434,6 +436,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     for (v = 0u; v < (size_t)mesh->nv; v++) { /* bound: nv vertex slots */
         if (rmk_mesh2_vertex_live(mesh, (rmk_index)v) && (mesh->vflag[v] & RMK_VF_CORNER) != 0u) {
             m->corners[m->ncorners] = (rmk_index)v;
+            m->corner_at[2u * m->ncorners] = mesh->xy[2u * v];
+            m->corner_at[2u * m->ncorners + 1u] = mesh->xy[2u * v + 1u];
             m->ncorners++;
         }
     }
@@ -458,6 +462,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->smooth_started = true;
     m->chunk_cycles = 0u;
     m->periods = 0u;
+    m->cycle_period = 0u;
+    m->span = 1u;
     m->cycles = 0u;
     m->full = true;
     m->error = RMK_OK;
@@ -585,13 +591,18 @@ static void mark_star(rmk_mover *m, rmk_index v)
     rmk_slots_mark_star(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK);
 }
 
+/* The periods a cycle spans, clamped to 1 .. RMK_MOVE_SPAN_MAX. */
+#define SPAN_OF(k) ((k) < 1u ? 1u : (k) > RMK_MOVE_SPAN_MAX ? RMK_MOVE_SPAN_MAX : (unsigned)(k))
+
 /* One corner towards its place, by at most max_step h. Sets *lagging when
  * it is not there after the move. */
-static int move_corner(move_call *c, rmk_index v, bool *lagging)
+static int move_corner(move_call *c, size_t k_corner, bool *lagging)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
+    rmk_index v = m->corners[k_corner];
     rmk_real *p = &mesh->xy[2u * (size_t)v];
+    rmk_real *at = &m->corner_at[2u * k_corner];
     rmk_real h;
     rmk_real out[2];
     rmk_real dx;
@@ -607,7 +618,9 @@ static int move_corner(move_call *c, rmk_index v, bool *lagging)
         c->r.index = (size_t)v;
         return st;
     }
-    st = m->prm.corner(p, m->prm.corner_radius * h, out, &found, m->prm.corner_ctx);
+    /* searched from where the place was last found, not from the vertex:
+     * a corner that lags by more than the radius keeps its own place */
+    st = m->prm.corner(at, m->prm.corner_radius * h, out, &found, m->prm.corner_ctx);
     if (st != RMK_OK) {
         return st;
     }
@@ -618,13 +631,15 @@ static int move_corner(move_call *c, rmk_index v, bool *lagging)
         c->r.index = (size_t)v;
         return RMK_E_NONFINITE;
     }
+    at[0] = out[0];
+    at[1] = out[1];
     dx = out[0] - p[0];
     dy = out[1] - p[1];
     if (dx == R0 && dy == R0) {
         return RMK_OK;
     }
     dist = rmk_sqrt(dx * dx + dy * dy);
-    lim = m->prm.max_step * h;
+    lim = m->prm.max_step * h * (m->sub == 0u ? (rmk_real)m->span : R1);
     if (dist > lim) {
         dx *= lim / dist;
         dy *= lim / dist;
@@ -664,7 +679,7 @@ static int run_corners(move_call *c, int *how)
             return RMK_OK;
         }
         c->used++;
-        st = move_corner(c, m->corners[m->cursor], &lagging);
+        st = move_corner(c, m->cursor, &lagging);
         if (st != RMK_OK) {
             return st;
         }
@@ -1672,6 +1687,12 @@ static int run_cycle(move_call *c, int *how)
              * each cycle takes the slot slice cycles mod active_full of the
              * vertices and triangles in whole, so all are seen every
              * active_full cycles */
+            /* a cycle spread over several periods (a budget below one
+             * cycle) follows the geometry's motion of all of them: its
+             * first sub-step moves the corners and the boundary span times
+             * max_step, so the mesh does not fall behind for good */
+            m->span = SPAN_OF(m->periods - m->cycle_period);
+            m->cycle_period = m->periods;
             m->full = m->prm.active_tol <= R0 || m->cycles == 0u;
             m->slice = m->cycles % (size_t)m->prm.active_full;
             m->cycles++;
@@ -1708,6 +1729,8 @@ static int run_cycle(move_call *c, int *how)
         case ST_SPRING_START:
             /* the scale from the last iteration's force sweep: no sums sweep */
             st = rmk_smooth_restart_lagged(&m->smooth);
+            m->smooth.prm.max_boundary_step =
+                m->prm.max_step * (m->sub == 0u ? (rmk_real)m->span : R1);
             if (st == RMK_OK) {
                 st = rmk_smooth_skip_quality(&m->smooth); /* ST_QUALITY measures */
             }
@@ -1742,7 +1765,11 @@ static int run_cycle(move_call *c, int *how)
             c->r.substeps++;
             m->sub++;
             m->cursor = 0u;
-            if (m->caught_up || m->sub >= m->prm.max_substeps) {
+            /* a cycle that began in an earlier period does no further
+             * sub-step: the geometry has moved on meanwhile, and the sweep
+             * (the collapses a squeezed layer needs) would only come later;
+             * the next cycle's span makes up the distance */
+            if (m->caught_up || m->sub >= m->prm.max_substeps || m->periods != m->cycle_period) {
                 if (m->prm.active_tol > R0) {
                     m->stage = ST_SWEEP_PREP;
                 } else {

@@ -20,7 +20,10 @@
  *   2. corners: every RMK_VF_CORNER vertex is moved towards the place the
  *      corner function gives for it, by at most max_step h per sub-step,
  *      only if its fan stays counter-clockwise and winds once (else the
- *      move is halved up to `halvings` times, else it waits);
+ *      move is halved up to `halvings` times, else it waits); the
+ *      function is asked from where that corner's place was last found
+ *      (at init: the vertex), so a corner that lags by more than
+ *      corner_radius h still follows its own place;
  *   3. (first sub-step only, carry > 0 only) carry: each interior vertex
  *      gets carry times the mean motion of its neighbours in the last
  *      cycle (the boundary vertices' motion is what the geometry did to
@@ -70,6 +73,13 @@
  *   moves fast). So a large motion is split into sub-steps of at most
  *   max_step h for the corners, each followed by spring iterations that
  *   make room; the guard halves what would still invert.
+ *   Starved cycles (a budget below one cycle): a cycle that began in an
+ *   earlier period takes no further sub-step (the geometry has moved on
+ *   meanwhile, and the sweep's collapses would only come later), and a
+ *   cycle that starts k periods after the one before moves its corners
+ *   and boundary vertices up to min(k, RMK_MOVE_SPAN_MAX) max_step h in
+ *   its first sub-step: the geometry moved k periods' worth. Without a
+ *   budget every cycle is one period and neither rule acts.
  *   6. motion: the motion of each boundary vertex over the cycle, for the
  *      next cycle's carry.
  *
@@ -134,9 +144,11 @@
  *
  * Memory: RMK_MOVE_BYTES(mesh->max_vertices, mesh->max_triangles) from
  * the arena at init, kept until rmk_mover_end: the spring forces, the
- * corner list, the motion of the last cycle, the positions at the cycle's
- * start and the active-set byte (f16: 4 reals, one index and one byte per
- * vertex slot, 19 bytes; d32: 37 bytes), one real per triangle slot
+ * corner list with each corner's last found place (counted for every
+ * vertex slot, as any vertex may be a corner; taken for the corners
+ * only), the motion of the last cycle, the positions at the cycle's
+ * start and the active-set byte (f16: 6 reals, one index and one byte per
+ * vertex slot, 27 bytes; d32: 53 bytes), one real per triangle slot
  * (the sweep's q of each triangle, which the quality stage reuses where
  * the sweep changed nothing), and the crossing guard's grid,
  * RMK_BGRID_BYTES(max_v): 6 indices and one real per vertex slot (f16 16
@@ -167,6 +179,12 @@
 /* A boundary edge is split at its midpoint projected onto phi = 0 when
  * both ends are within this many h of phi = 0, else at the midpoint. */
 #define RMK_MOVE_SPLIT_LAG RMK_R(0.05)
+/* A cycle that took k periods (a budget below one cycle) lets its first
+ * sub-step move the corners and the boundary min(k, this) times max_step
+ * h: the geometry moved k periods' worth meanwhile. */
+#ifndef RMK_MOVE_SPAN_MAX
+#define RMK_MOVE_SPAN_MAX 8u
+#endif
 /* A boundary edge longer than 2 beta h whose midpoint is farther than
  * this many edge lengths from phi = 0 is split too (a chord that cuts a
  * bend of the boundary the size field does not resolve). */
@@ -180,9 +198,9 @@
 #define RMK_MOVE_MAX_SUBSTEPS 64u
 #define RMK_MOVE_MAX_ITERS 64u
 
-/* Where the corner at p has to be now: *found = true and out = the
- * corner's place within `radius` of p, or *found = false (the corner
- * stays). Must be pure and bounded. Return RMK_OK, or an error status
+/* Where the corner whose place was last at p has to be now: *found =
+ * true and out = the corner's place within `radius` of p, or *found =
+ * false (the corner stays). Must be pure and bounded. Return RMK_OK, or an error status
  * (the call then stops with it). */
 typedef int (*rmk_corner_fn)(const rmk_real p[2], rmk_real radius, rmk_real out[2], bool *found,
                              void *ctx);
@@ -255,6 +273,7 @@ typedef struct rmk_mover {
     rmk_mover_params prm;
     rmk_smooth smooth;
     rmk_index *corners;        /* [ncorners] corner vertex slots */
+    rmk_real *corner_at;       /* [2 ncorners] where each corner's place was last found */
     rmk_real *vel;             /* [2 max_vertices] motion of the last period */
     rmk_real *prev;            /* [2 max_vertices] positions at the call's start */
     size_t ncorners;
@@ -280,6 +299,8 @@ typedef struct rmk_mover {
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
     size_t periods;
+    size_t cycle_period;       /* the period in which the current cycle started */
+    unsigned span;             /* periods since the cycle before started (1 .. RMK_MOVE_SPAN_MAX) */
     int error;                 /* a failed call's status; the mover refuses to go on */
     rmk_bgrid grid;            /* crossing guard: the boundary edges (rmk_bgrid.h) */
     bool grid_stale;           /* the caller changed the mesh: the guard refuses every
@@ -294,7 +315,7 @@ typedef struct rmk_mover {
  * triangle slots. */
 #define RMK_MOVE_BYTES(max_v, max_t) \
     (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
-     2u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
+     3u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
      RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)) + \
      RMK_BGRID_BYTES(max_v))
 

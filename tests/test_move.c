@@ -478,8 +478,10 @@ static void test_arena_too_small_at_every_size(rmk_test *t)
         }
         st = rmk_mover_init(&tm_mover, &tm_mesh, &small, &prm);
         if (st == RMK_OK) {
-            /* fits below the documented need: fine if it is the corner list's slack */
-            RMK_CHECK(t, n + RMK_ARENA_ARRAY_BYTES(TM_MAX_V, sizeof(rmk_index)) >= need);
+            /* fits below the documented need: fine if it is the corner list's slack
+             * (an index and a place counted for every vertex slot) */
+            RMK_CHECK(t, n + RMK_ARENA_ARRAY_BYTES(TM_MAX_V, sizeof(rmk_index)) +
+                                 RMK_ARENA_ARRAY_BYTES(2u * TM_MAX_V, sizeof(rmk_real)) >= need);
             RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
             break;
         }
@@ -768,10 +770,13 @@ static int tm_corner_inward(const rmk_real p[2], rmk_real radius, rmk_real out[2
 {
     (void)radius;
     (void)ctx;
-    *found = p[0] == RMK_R(0.0) && p[1] == RMK_R(0.0);
+    /* asked from the corner's start or from the place found there (the
+     * mover searches from where it last found the place) */
+    *found = (p[0] == RMK_R(0.0) && p[1] == RMK_R(0.0)) ||
+             (p[0] == RMK_R(0.5) && p[1] == RMK_R(0.5));
     if (*found) {
-        out[0] = p[0] + RMK_R(0.5);
-        out[1] = p[1] + RMK_R(0.5);
+        out[0] = RMK_R(0.5);
+        out[1] = RMK_R(0.5);
     }
     return RMK_OK;
 }
@@ -1191,10 +1196,11 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
 /* The piston at scale 2 (~130 vertices, a cycle ~1,200 units) for 1000
  * periods of `budget` units each: the periods with a mesh rmk_mesh2_check
  * refuses, cut by the budget, with boundary crossings (tested every
- * `every`-th period, 0: never; O(nb^2) each), and the last min q. */
+ * `every`-th period, 0: never; O(nb^2) each), the last min q and the
+ * lowest. */
 typedef struct tm_budget_run {
     size_t bad, cut, crossed, over, refused;
-    rmk_real final_q;
+    rmk_real final_q, min_q;
 } tm_budget_run;
 
 /* The piston at `scale` for 1000 periods of `budget` units each, the
@@ -1214,6 +1220,7 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
     out->over = 0u;
     out->refused = 0u;
     out->final_q = RMK_R(0.0);
+    out->min_q = RMK_R(1.0);
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
     if (bytes == 0u || bytes > FX_ARENA_BYTES) {
         return;
@@ -1242,6 +1249,9 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
         }
         if (r.q_measured) {
             out->final_q = r.min_q;
+            if (r.min_q < out->min_q) {
+                out->min_q = r.min_q;
+            }
         }
         if (r.work > rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
                                          tm_demo.mesh.nt)) {
@@ -1261,13 +1271,19 @@ static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_bu
  * geometry): every period ends with a mesh rmk_mesh2_check accepts.
  * Found this way: a boundary split whose projected midpoint folded the
  * fan of an end of the split edge, every triangle counter-clockwise
- * (rmk_mesh2_split now counts the windings). Without the crossing guard
- * the mesh lies over itself in about half of these periods (boundary
- * crossings, which rmk_mesh2_check does not look for: docs/move.md);
- * with it (the default) in none (tested every period on the host, every
- * 10th on the targets; the host also runs the unguarded control, which
- * must cross, or the set-up would prove nothing). At 400 units (a third
- * of a cycle) it never does, and it recovers after the motion stops. */
+ * (rmk_mesh2_split now counts the windings). And it recovers after the
+ * motion stops: a cycle spread over several periods moves its corners
+ * and boundary that many times max_step, takes no second sub-step, and
+ * each corner keeps the place it was last found at (before these the
+ * last min q was 0: a corner more than corner_radius behind lost its
+ * place for good, and the lagging face folded onto a wall). At 300 units
+ * min q stays above 0.3 (before: 0). At 50 units (a twenty-fourth of a
+ * cycle) the mesh does not recover, but without the crossing guard it
+ * lies over itself in about 40% of the periods (boundary crossings,
+ * which rmk_mesh2_check does not look for: docs/move.md); with it (the
+ * default) in none (tested every period on the host, every 10th on the
+ * targets; the host also runs the unguarded control, which must cross,
+ * or the set-up would prove nothing). */
 static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
 {
     tm_budget_run run;
@@ -1276,20 +1292,26 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK_INT(t, (int64_t)run.over, 0);
     RMK_CHECK(t, run.cut > 500u); /* the budget did cut most calls */
-    RMK_CHECK(t, run.refused > 0u); /* the guard did act */
-    if (!t->quick) {
-        tm_piston_budget_run_at(t, RMK_R(2.0), 100u, 1u, false, &run);
-        RMK_CHECK_INT(t, (int64_t)run.bad, 0);
-        RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
-        rmk_test_write("    piston at 100 units per period, no crossing guard: periods with boundary crossings ");
-        rmk_test_putu(run.crossed);
-        rmk_test_write("\n");
-    }
-    tm_piston_budget_run(t, 400u, t->quick ? 10u : 1u, &run);
+    RMK_CHECK(t, run.final_q > RMK_R(0.6)); /* recovered */
+    tm_piston_budget_run(t, 300u, t->quick ? 10u : 1u, &run);
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK(t, run.cut > 200u);
+    RMK_CHECK(t, run.min_q > RMK_R(0.3));
     RMK_CHECK(t, run.final_q > RMK_R(0.6));
+    tm_piston_budget_run(t, 50u, t->quick ? 10u : 1u, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
+    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    RMK_CHECK(t, run.refused > 0u); /* the guard did act */
+    if (!t->quick) {
+        tm_piston_budget_run_at(t, RMK_R(2.0), 50u, 1u, false, &run);
+        RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+        RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
+        rmk_test_write("    piston at 50 units per period, no crossing guard: periods with boundary crossings ");
+        rmk_test_putu(run.crossed);
+        rmk_test_write("\n");
+    }
 }
 
 /* Fault injection over the work budget (issue 7): from the same start
@@ -1460,30 +1482,35 @@ static void test_geometry_left_out_ellipse_changes_no_bit(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)bad, 0);
 }
 
-/* The full-size piston (scale 1, ~500 vertices) under 900 units per call
- * (a sixth of a cycle): without the crossing guard its boundary crosses
- * itself from about period 320 on (docs/move.md: the springs' boundary
- * moves, boundary splits, corner moves and collapses made the
+/* The full-size piston (scale 1, ~500 vertices) under 600 units per call
+ * (a ninth of a cycle): without the crossing guard its boundary crosses
+ * itself in about half of the periods (docs/move.md: the springs'
+ * boundary moves, boundary splits, corner moves and collapses made the
  * crossings); with it no period ends with a crossing, and every call
- * stays within its work bound. Host full runs only (the targets and
- * --quick skip it: 1000 periods of 500 vertices, a crossing count of
- * O(nb^2) after each). */
-static void test_full_size_piston_under_900_units_never_crosses_itself(rmk_test *t)
+ * stays within its work bound. At 900 units it recovers after the motion
+ * stops (before the span rule of rmk_move.h: min q 0 at the end). Host
+ * full runs only (the targets and --quick skip it: 1000 periods of 500
+ * vertices, a crossing count of O(nb^2) after each). */
+static void test_full_size_piston_under_a_small_budget(rmk_test *t)
 {
     tm_budget_run run;
     if (t->quick) {
         return;
     }
-    tm_piston_budget_run_at(t, RMK_R(1.0), 900u, 1u, true, &run);
+    tm_piston_budget_run_at(t, RMK_R(1.0), 600u, 1u, true, &run);
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK_INT(t, (int64_t)run.over, 0);
     RMK_CHECK(t, run.refused > 0u);
-    tm_piston_budget_run_at(t, RMK_R(1.0), 900u, 1u, false, &run);
+    tm_piston_budget_run_at(t, RMK_R(1.0), 600u, 1u, false, &run);
     RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
-    rmk_test_write("    full-size piston at 900 units, no crossing guard: periods with crossings ");
+    rmk_test_write("    full-size piston at 600 units, no crossing guard: periods with crossings ");
     rmk_test_putu(run.crossed);
     rmk_test_write("\n");
+    tm_piston_budget_run_at(t, RMK_R(1.0), 900u, 0u, true, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    RMK_CHECK(t, run.final_q > RMK_R(0.6)); /* recovered */
 }
 
 /* The U: [0, 5]^2 less the slot [2, 3] x [2, 5], unit squares of two
@@ -1754,7 +1781,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
     RMK_TEST_RUN(t, test_every_budget_leaves_a_valid_mesh);
     RMK_TEST_RUN(t, test_geometry_left_out_ellipse_changes_no_bit);
-    RMK_TEST_RUN(t, test_full_size_piston_under_900_units_never_crosses_itself);
+    RMK_TEST_RUN(t, test_full_size_piston_under_a_small_budget);
     RMK_TEST_RUN(t, test_boundary_grid_finds_every_crossing_of_a_moved_vertex);
     RMK_TEST_RUN(t, test_crossing_guard_stops_a_corner_at_the_other_wall);
 }

@@ -25,7 +25,7 @@
 const char rmk_usage_move[] =
     "usage: rmk move CASE --steps N [--budget B] [-s SCALE] [--every K]\n"
     "                [--substeps S] [--iters I] [--carry C] [--sweep N]\n"
-    "                [--active TOL] [--full K] -o DIR\n"
+    "                [--active TOL] [--full K] [--mesh FILE] -o DIR\n"
     "\n"
     "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, then\n"
     "N control periods of the mover (rmk_mover_period), the geometry moving over\n"
@@ -56,6 +56,7 @@ const char rmk_usage_move[] =
     "  --active TOL   the mover's active_tol in h, >= 0: vertices that moved by\n"
     "                 at most TOL h rest (0: every vertex; default: the demo's)\n"
     "  --full K       the mover's active_full: every K-th cycle whole (K >= 1)\n"
+    "  --mesh FILE    the last step's mesh into FILE too (.msh, .mesh, .vtk or .svg)\n"
     "\n"
     "Exit status 1 if a mesh fails its check or the mover fails.\n"
     "\n"
@@ -122,9 +123,25 @@ static int write_frame(const char *dir, const rmk_demo_move *d, FILE *err)
     return rc;
 }
 
+/* The mesh as it is into path, in the format its extension names. */
+static int write_mesh(const char *path, const rmk_demo_move *d, FILE *err)
+{
+    meshio_mesh o;
+    meshio_error e;
+    int rc;
+    if (tool_kmesh_export(&d->mesh, &o) != 0) {
+        fprintf(err, "rmk: out of memory\n");
+        return -1;
+    }
+    rc = meshio_write(path, &o, &e);
+    if (rc != 0) fprintf(err, "rmk: %s\n", e.msg);
+    meshio_free(&o);
+    return rc;
+}
+
 int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
-    const char *name = NULL, *dir = NULL;
+    const char *name = NULL, *dir = NULL, *mesh_path = NULL;
     double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0, active = -1.0, full = 0.0;
     double t_periods = 0.0, min_q = 2.0, sum_work = 0.0;
     int i, have_steps = 0, st, ret = 0;
@@ -181,6 +198,8 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         } else if (strcmp(a, "--full") == 0 && nx) {
             if (!parse_count(argv[++i], 1.0, 1000000.0, &full))
                 return move_usage(err, "--full needs a whole number K >= 1, not", argv[i]);
+        } else if (strcmp(a, "--mesh") == 0 && nx) {
+            mesh_path = argv[++i];
         } else if (strcmp(a, "-o") == 0 && nx) {
             dir = argv[++i];
         } else if (a[0] == '-') {
@@ -195,6 +214,8 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     if (rmk_demo_move_find(name, &kind) != RMK_OK) return move_usage(err, "unknown case", name);
     if (!have_steps) return move_usage(err, "move needs --steps N", NULL);
     if (dir == NULL) return move_usage(err, "move needs -o DIR", NULL);
+    if (mesh_path != NULL && !meshio_can_write(meshio_format_of(mesh_path)))
+        return move_usage(err, "--mesh needs a file ending in .msh, .mesh, .vtk or .svg, not", mesh_path);
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
         fprintf(err, "rmk: %s: cannot create the directory: %s\n", dir, strerror(errno));
         return 1;
@@ -288,6 +309,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         }
         if (!valid) fprintf(err, "rmk: %s: step %zu: the mesh fails its check\n", name, k);
     }
+    if (mesh_path != NULL && write_mesh(mesh_path, d, err) != 0) ret = 1;
     fprintf(out,
             "{\"summary\":true,\"case\":\"%s\",\"steps\":%zu,\"scale\":%g,\"h\":%.6g,\"budget\":",
             name, n, scale, (double)d->h);

@@ -6,6 +6,7 @@
  * frames on disk, the budget obeyed, the same hash on a second run, the
  * help and the usage errors.
  */
+#include "meshio.h"
 #include "rmk_cli.h"
 #include "tt_util.h"
 
@@ -273,11 +274,52 @@ static void test_move_bad_arguments_give_distinct_errors(rmk_test *t)
                 fprintf(stdout, "    same message for cases %zu and %zu: %s\n", i, j, first[i]);
 }
 
+/* --mesh writes the last step's mesh: read back, it has the vertex and
+ * triangle counts of the last JSON line; a format rmk cannot write is a
+ * usage error (exit 2) before any step runs. */
+static void test_move_writes_the_last_mesh(rmk_test *t)
+{
+    const char *dir = tt_tmp("move_mesh");
+    char path[4096], bad[4096], *last = NULL, *line, *next;
+    const char *args[] = { "move", "piston", "--steps", "5", "-s", "2", "--every", "1000", "--mesh", path,
+                           "-o", dir, NULL };
+    const char *bargs[] = { "move", "piston", "--steps", "2", "-s", "2", "--every", "1000", "--mesh", bad,
+                            "-o", dir, NULL };
+    meshio_mesh m;
+    meshio_error e;
+    mv_run r;
+    tt_run *b;
+    snprintf(path, sizeof path, "%s/last.mesh", dir);
+    snprintf(bad, sizeof bad, "%s/last.xyz", dir);
+    remove(path);
+    mv_cli(args, &r);
+    RMK_CHECK_INT(t, r.rc, 0);
+    if (!RMK_CHECK(t, r.out != NULL)) return;
+    for (line = r.out; *line != '\0'; line = next) {
+        next = strchr(line, '\n');
+        if (next != NULL) *next++ = '\0';
+        else next = line + strlen(line);
+        if (strstr(line, "\"step\":") != NULL) last = line;
+    }
+    if (RMK_CHECK(t, last != NULL) && RMK_CHECK_INT(t, meshio_read(path, &m, &e), 0)) {
+        RMK_CHECK(t, (double)m.nv == mv_num(last, "vertices"));
+        RMK_CHECK(t, (double)m.nt == mv_num(last, "triangles"));
+        RMK_CHECK(t, m.nt > 100);
+        meshio_free(&m);
+    }
+    mv_run_free(&r);
+    b = tt_cli(bargs);
+    RMK_CHECK_INT(t, b->rc, 2);
+    RMK_CHECK(t, strstr(b->err, "last.xyz") != NULL);
+    RMK_CHECK(t, strstr(b->err, "--mesh needs") != NULL);
+}
+
 void suite_tools_move(rmk_test *t)
 {
     RMK_TEST_RUN(t, test_move_help_lists_the_cases);
     RMK_TEST_RUN(t, test_move_bad_arguments_give_distinct_errors);
     RMK_TEST_RUN(t, test_move_budget_is_obeyed);
+    RMK_TEST_RUN(t, test_move_writes_the_last_mesh);
     RMK_TEST_RUN(t, test_move_rotating_ellipse_stays_valid_and_good);
     RMK_TEST_RUN(t, test_move_piston_stays_valid_and_good);
 }
