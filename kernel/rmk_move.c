@@ -180,6 +180,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->collapses = from->collapses;
     to->flips = from->flips;
     to->polished = from->polished;
+    to->notches = from->notches;
     to->corners_lagging = from->corners_lagging;
     to->held = from->held;
     to->caught_up = from->caught_up;
@@ -219,12 +220,82 @@ static bool params_ok(const rmk_mover_params *p)
 /* Would boundary vertex v at c keep the boundary from crossing itself?
  * When it would, the grid is updated for the move the caller then makes
  * (rmk_bgrid_move). */
+/* The cosine of the angle at x between its boundary edges to p and n;
+ * *sharp when it is below acos RMK_MOVE_FOLD_COS (the boundary turns back
+ * on itself there). 0 (not sharp) for an angle of 90 degrees or more or
+ * a zero-length edge: no square root in the common case. */
+static rmk_real turn_cos(const rmk_real p[2], const rmk_real x[2], const rmk_real n[2], bool *sharp)
+{
+    rmk_real ux = n[0] - x[0];
+    rmk_real uy = n[1] - x[1];
+    rmk_real wx = p[0] - x[0];
+    rmk_real wy = p[1] - x[1];
+    rmk_real dot = ux * wx + uy * wy;
+    rmk_real uu = ux * ux + uy * uy;
+    rmk_real ww = wx * wx + wy * wy;
+    rmk_real cs;
+    *sharp = false;
+    if (dot <= R0 || uu <= R0 || ww <= R0) {
+        return R0;
+    }
+    cs = dot / rmk_sqrt(uu * ww);
+    *sharp = cs > RMK_MOVE_FOLD_COS;
+    return cs;
+}
+
+/* Does the boundary fold at x (edges to p and n after a change; before
+ * it, to p0 and n0)? A fold: a sharp angle that was not as sharp before
+ * (a sharp corner the geometry has may open, not close further). */
+static bool folds_at(const rmk_real p[2], const rmk_real x[2], const rmk_real n[2],
+                     const rmk_real p0[2], const rmk_real x0[2], const rmk_real n0[2])
+{
+    bool sharp;
+    bool was;
+    rmk_real now = turn_cos(p, x, n, &sharp);
+    return sharp && now > turn_cos(p0, x0, n0, &was);
+}
+
+/* Would boundary vertex v (boundary neighbours a -> v -> b) at c fold the
+ * boundary at a, v or b? Two chains on top of each other do not cross
+ * exactly (their coordinates differ by rounding), so the crossing test
+ * alone let a lagging face fold onto a wall (docs/move.md, round 7). */
+static bool move_folds(rmk_mover *m, rmk_index v, rmk_index a, rmk_index b, const rmk_real c[2])
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    const rmk_real *xy = mesh->xy;
+    const rmk_real *pv = &xy[2u * (size_t)v];
+    const rmk_real *pa = &xy[2u * (size_t)a];
+    const rmk_real *pb = &xy[2u * (size_t)b];
+    rmk_index z;
+    rmk_index y;
+    rmk_index other;
+    if (folds_at(pa, c, pb, pa, pv, pb)) {
+        return true;
+    }
+    if (rmk_bgrid_filed_ends(&m->grid, mesh, a, &z, &other) && z != v) {
+        const rmk_real *pz = &xy[2u * (size_t)z];
+        if (folds_at(pz, pa, c, pz, pa, pv)) {
+            return true;
+        }
+    }
+    if (rmk_bgrid_filed_ends(&m->grid, mesh, b, &other, &y) && y != v) {
+        const rmk_real *py = &xy[2u * (size_t)y];
+        if (folds_at(c, pb, py, pv, pb, py)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 static bool move_clear(rmk_mover *m, rmk_index v, const rmk_real c[2])
 {
     const rmk_mesh2 *mesh = m->mesh;
     rmk_index a;
     rmk_index b;
     if (m->grid_stale || !rmk_bgrid_filed_ends(&m->grid, mesh, v, &a, &b)) {
+        return false;
+    }
+    if (m->lag_cycles > 0u && move_folds(m, v, a, b, c)) {
         return false;
     }
     return rmk_bgrid_move(&m->grid, mesh, v, a, b, c);
@@ -464,6 +535,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->periods = 0u;
     m->cycle_period = 0u;
     m->span = 1u;
+    m->lag_cycles = 0u;
     m->cycles = 0u;
     m->full = true;
     m->error = RMK_OK;
@@ -942,6 +1014,115 @@ static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real
     return f * f > RMK_MOVE_CHORD * RMK_MOVE_CHORD * l2; /* false for NaN */
 }
 
+/* Is there a notch at t, the origin of boundary half-edge e = (t -> n)
+ * (its boundary neighbours p -> t -> n): the boundary turns back outwards
+ * by less than acos RMK_MOVE_NOTCH_COS, (t, p, n) is counter-clockwise
+ * and its centroid inside the domain? Such a notch is a slit of the
+ * domain that the mesh does not cover: a lagging face whose vertices
+ * the springs projected onto a wall ahead of its corner folds the
+ * boundary into one (docs/move.md, round 7). Then the notch is filled
+ * (rmk_mesh2_fill_notch: t goes inside, p -> n is the new boundary edge;
+ * the crossing guard tests p -> n first), and the short edge p -> n is
+ * the density control's to collapse: so the slit is zipped shut from its
+ * tip. Only with the guard (its grid names p and tests the edge).
+ * Cheap when there is no notch: a dot product and two squares. */
+static int try_fill(move_call *c, rmk_index e, bool *done)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    rmk_index t = mesh->tri[e];
+    rmk_index n = rmk_edge_dest(mesh, e);
+    rmk_index p;
+    rmk_index nn;
+    const rmk_real *pt;
+    const rmk_real *pp;
+    const rmk_real *pn;
+    rmk_real ux;
+    rmk_real uy;
+    rmk_real wx;
+    rmk_real wy;
+    rmk_real dot;
+    rmk_real mid[2];
+    rmk_real f;
+    rmk_index tt = RMK_NONE;
+    int st;
+    *done = false;
+    if (!m->prm.crossing_guard || m->grid_stale ||
+        (mesh->vflag[t] & (RMK_VF_CORNER | RMK_VF_FIXED)) != 0u ||
+        !rmk_bgrid_filed_ends(&m->grid, mesh, t, &p, &nn) || nn != n) {
+        return RMK_OK;
+    }
+    pt = &mesh->xy[2u * (size_t)t];
+    pp = &mesh->xy[2u * (size_t)p];
+    pn = &mesh->xy[2u * (size_t)n];
+    ux = pn[0] - pt[0];
+    uy = pn[1] - pt[1];
+    wx = pp[0] - pt[0];
+    wy = pp[1] - pt[1];
+    dot = ux * wx + uy * wy;
+    if (dot <= R0 || dot * dot <= RMK_MOVE_NOTCH_COS * RMK_MOVE_NOTCH_COS * (ux * ux + uy * uy) *
+                                       (wx * wx + wy * wy)) {
+        return RMK_OK; /* no sharp turn at t */
+    }
+    if (rmk_orient2d(pt, pp, pn) <= 0) {
+        return RMK_OK; /* a sharp spike of the mesh, not a notch of the outside */
+    }
+    mid[0] = (pt[0] + pp[0] + pn[0]) / RMK_R(3.0);
+    mid[1] = (pt[1] + pp[1] + pn[1]) / RMK_R(3.0);
+    f = m->prm.sdf->phi(mid, m->prm.sdf->ctx);
+    if (!real_ok(f)) {
+        return RMK_E_NONFINITE;
+    }
+    if (!(f < R0)) {
+        return RMK_OK; /* the notch is outside the domain: the geometry's own */
+    }
+    if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+        return RMK_OK;
+    }
+    c->used += RMK_MOVE_OP_UNITS;
+    c->ops++;
+    if (!rmk_bgrid_path_clear(&m->grid, mesh, pp, pn, NULL, p, n, RMK_NONE, t)) {
+        m->refused++;
+        return RMK_OK;
+    }
+    st = rmk_mesh2_fill_notch(mesh, e, &tt, NULL);
+    if (st == RMK_E_REFUSED || st == RMK_E_CAPACITY) {
+        if (st == RMK_E_CAPACITY) {
+            c->r.capacity_full = true;
+        }
+        return RMK_OK;
+    }
+    if (st != RMK_OK) {
+        return st;
+    }
+    rmk_bgrid_refile(&m->grid, mesh, t);
+    rmk_bgrid_refile(&m->grid, mesh, p);
+    c->r.notches++;
+    *done = true;
+    mark_star(m, t);
+    return RMK_OK;
+}
+
+/* The notch test (try_fill) at the origin of each boundary edge of t;
+ * *changed when one was filled. Only while the mesh lags (the caller
+ * tests lag_cycles): a separate function, so that the sweep's common path
+ * stays as it was. bound: 3 edges. */
+static int sweep_notches(move_call *c, rmk_index t, bool *changed)
+{
+    const rmk_index *adj = &c->m->mesh->adj[3u * (size_t)t];
+    unsigned i;
+    *changed = false;
+    for (i = 0u; i < 3u && c->ops < c->m->prm.max_ops; i++) { /* bound: 3 edges */
+        if (adj[i] == RMK_NONE) {
+            int st = try_fill(c, (rmk_index)(3u * (size_t)t + i), changed);
+            if (st != RMK_OK || *changed) {
+                return st;
+            }
+        }
+    }
+    return RMK_OK;
+}
+
 /* Density control on the edges of triangle t, whose edge i (corner i to
  * corner i + 1) has length^2 l2[i]: at most one operation. *changed says
  * whether t changed (then its other edges wait). */
@@ -1139,9 +1320,19 @@ static int run_sweep(move_call *c, int *how)
             const rmk_index *tc = &mesh->tri[3u * (size_t)t];
             if (((m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]]) & ACT_SWEEP) == 0u) {
                 /* nothing of t changed since the last sweep looked at it:
-                 * only its quality is counted */
+                 * only its quality is counted (and while the mesh lags,
+                 * the notch test of its boundary edges) */
                 rmk_real q0 = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
                                                            rmk_sqrt(l2[0]));
+                if (m->lag_cycles > 0u) {
+                    st = sweep_notches(c, t, &changed);
+                    if (st != RMK_OK) {
+                        return st;
+                    }
+                    if (changed) {
+                        m->sweep_changed = true;
+                    }
+                }
                 m->min_q = rmk_min(m->min_q, q0);
                 m->sum_q += q0;
                 m->nq++;
@@ -1150,7 +1341,10 @@ static int run_sweep(move_call *c, int *how)
             }
         }
         if (c->ops < m->prm.max_ops) {
-            st = sweep_density(c, t, l2, &changed);
+            st = m->lag_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
+            if (st == RMK_OK && !changed && c->ops < m->prm.max_ops) {
+                st = sweep_density(c, t, l2, &changed);
+            }
             if (st != RMK_OK) {
                 return st;
             }
@@ -1188,6 +1382,7 @@ static void report_clear(rmk_mover_report *r)
     r->collapses = 0u;
     r->flips = 0u;
     r->polished = 0u;
+    r->notches = 0u;
     r->corners_lagging = 0u;
     r->held = 0u;
     r->caught_up = false;
@@ -1693,6 +1888,13 @@ static int run_cycle(move_call *c, int *how)
              * max_step, so the mesh does not fall behind for good */
             m->span = SPAN_OF(m->periods - m->cycle_period);
             m->cycle_period = m->periods;
+            if (m->span > 1u) {
+                m->lag_cycles = RMK_MOVE_LAG_CYCLES;
+            } else if (m->lag_cycles > 0u) {
+                m->lag_cycles--;
+            } else {
+                /* the mesh has followed for RMK_MOVE_LAG_CYCLES cycles */
+            }
             m->full = m->prm.active_tol <= R0 || m->cycles == 0u;
             m->slice = m->cycles % (size_t)m->prm.active_full;
             m->cycles++;

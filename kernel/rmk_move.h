@@ -104,6 +104,18 @@
  * that rebuild every boundary change is refused). Without a budget the
  * demos' meshes are the same bits as without the guard (it refuses
  * nothing there).
+ * While the mesh lags (cycles spread over several periods, and
+ * RMK_MOVE_LAG_CYCLES cycles after) two more repairs run, for a boundary
+ * that the lagging geometry folded: the guard also refuses a boundary
+ * vertex's move that makes the angle between two boundary edges at it or
+ * at a neighbour smaller than acos RMK_MOVE_FOLD_COS (5 degrees) and
+ * smaller than it was (chains lying on each other do not cross exactly,
+ * their coordinates differ by rounding), and the sweep fills a notch of
+ * the outside (the boundary turning back by less than 15 degrees around a
+ * wedge whose centroid is inside the domain: a slit the mesh does not
+ * cover) with rmk_mesh2_fill_notch, its new short boundary edge then
+ * collapsed by the density control: so a slit is zipped shut from its
+ * tip; report.notches counts them.
  *
  * Work units: a vertex slot in save, carry (one fan walk; a boundary
  * vertex at most halvings + 1 guarded tries) and motion; a corner (one corner function
@@ -182,6 +194,26 @@
 /* A cycle that took k periods (a budget below one cycle) lets its first
  * sub-step move the corners and the boundary min(k, this) times max_step
  * h: the geometry moved k periods' worth meanwhile. */
+/* The crossing guard also refuses a boundary change that folds the
+ * boundary back on itself: two boundary edges at an angle below acos of
+ * this (5 degrees) that was not as small before. */
+#ifndef RMK_MOVE_FOLD_COS
+#define RMK_MOVE_FOLD_COS RMK_R(0.9961946980917455)
+#endif
+/* A boundary vertex where the boundary turns back outwards by less than
+ * acos of this (15 degrees) around a notch whose centroid is inside the
+ * domain gets the notch filled (rmk_move.c try_fill). */
+#ifndef RMK_MOVE_NOTCH_COS
+#define RMK_MOVE_NOTCH_COS RMK_R(0.9659258262890683)
+#endif
+/* The fold test of the crossing guard and the notch fill run while the
+ * cycles are spread over several periods (a budget below one cycle) and
+ * for this many cycles after: a mesh whose cycles keep up with the
+ * periods was not seen to fold its boundary (docs/move.md, round 7), and
+ * the tests cost about 10% of a period on cortex-m4f. */
+#ifndef RMK_MOVE_LAG_CYCLES
+#define RMK_MOVE_LAG_CYCLES 8u
+#endif
 #ifndef RMK_MOVE_SPAN_MAX
 #define RMK_MOVE_SPAN_MAX 8u
 #endif
@@ -250,6 +282,7 @@ typedef struct rmk_mover_report {
     size_t spring_iterations;  /* spring iterations completed in this call */
     size_t splits, collapses, flips;
     size_t polished;           /* vertices moved by rmk_smooth_vertex_opt */
+    size_t notches;            /* boundary notches filled (rmk_mesh2_fill_notch) */
     size_t corners_lagging;    /* corners not at their place after the call */
     size_t held;               /* spring moves refused (last iteration) */
     bool caught_up;            /* the geometry is followed: no corner lagging and
@@ -301,6 +334,8 @@ typedef struct rmk_mover {
     size_t periods;
     size_t cycle_period;       /* the period in which the current cycle started */
     unsigned span;             /* periods since the cycle before started (1 .. RMK_MOVE_SPAN_MAX) */
+    unsigned lag_cycles;       /* > 0: the mesh lagged within the last RMK_MOVE_LAG_CYCLES
+                                  cycles (fold test and notch fill on) */
     int error;                 /* a failed call's status; the mover refuses to go on */
     rmk_bgrid grid;            /* crossing guard: the boundary edges (rmk_bgrid.h) */
     bool grid_stale;           /* the caller changed the mesh: the guard refuses every

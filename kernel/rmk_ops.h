@@ -152,6 +152,30 @@ int rmk_mesh2_collapse(rmk_mesh2 *mesh, rmk_index e, rmk_collapse_dir dir, rmk_i
 int rmk_mesh2_collapse_check(const rmk_mesh2 *mesh, rmk_index e, rmk_collapse_dir dir,
                              rmk_index *kept, rmk_op_why *why);
 
+/* ------------------------------------------------------------ notch fill */
+
+/* Fills the notch at t: e = (t -> n) is t's boundary half-edge (vtri[t])
+ * and p -> t the boundary edge ending at t; the new triangle (t, p, n)
+ * covers the outside wedge between them, t becomes interior (loses
+ * RMK_VF_BOUNDARY) and p -> n is the new boundary edge. For a boundary
+ * that folds back on itself (a slit of the domain the mesh does not
+ * cover): repeated at the slit's tip, with a collapse of the short edge
+ * p -> n after each, it zips the slit shut. Refused, no change:
+ *   - t a corner (RMK_WHY_CORNER) or fixed (RMK_WHY_FIXED);
+ *   - p == n, or p and n already joined by an edge (RMK_WHY_EDGE_EXISTS);
+ *   - (t, p, n) not exactly counter-clockwise, or a fan of t, p or n that
+ *     would wind around its vertex more than rmk_mesh2_check allows
+ *     (RMK_WHY_INVERTS);
+ *   - a fan of t, p or n already RMK_OPS_MAX_DEGREE long (RMK_WHY_DEGREE).
+ * Whether the new triangle overlaps other parts of the mesh is the
+ * caller's test (the mover's crossing guard tests the new edge p -> n).
+ * Slots: one triangle, free list first; *new_triangle (may be NULL)
+ * receives it. Work: three fan walks. Errors: RMK_E_ARG (NULL mesh, e not
+ * the boundary half-edge of its origin, or t not on the boundary),
+ * RMK_E_INDEX, RMK_E_REFUSED (above), RMK_E_CAPACITY
+ * (RMK_WHY_NO_TRIANGLE_SLOT). */
+int rmk_mesh2_fill_notch(rmk_mesh2 *mesh, rmk_index e, rmk_index *new_triangle, rmk_op_why *why);
+
 /* ------------------------------------------------------------------- flip */
 
 /* Flips the interior edge of e = (a -> b) between (a, b, c) and (b, a, d)

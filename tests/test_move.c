@@ -1199,7 +1199,7 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
  * `every`-th period, 0: never; O(nb^2) each), the last min q and the
  * lowest. */
 typedef struct tm_budget_run {
-    size_t bad, cut, crossed, over, refused;
+    size_t bad, cut, crossed, over, refused, notches;
     rmk_real final_q, min_q;
 } tm_budget_run;
 
@@ -1219,6 +1219,7 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
     out->crossed = 0u;
     out->over = 0u;
     out->refused = 0u;
+    out->notches = 0u;
     out->final_q = RMK_R(0.0);
     out->min_q = RMK_R(1.0);
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
@@ -1258,6 +1259,7 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
             out->over++;
         }
         out->refused += r.crossings_refused;
+        out->notches += r.notches;
     }
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
@@ -1278,8 +1280,9 @@ static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_bu
  * last min q was 0: a corner more than corner_radius behind lost its
  * place for good, and the lagging face folded onto a wall). At 300 units
  * min q stays above 0.3 (before: 0). At 50 units (a twenty-fourth of a
- * cycle) the mesh does not recover, but without the crossing guard it
- * lies over itself in about 40% of the periods (boundary crossings,
+ * cycle) the mover zips slits of the boundary (notch fills; it recovers
+ * in float, not in double: a fold is left on a wall); without the crossing
+ * guard it lies over itself in about 40% of the periods (boundary crossings,
  * which rmk_mesh2_check does not look for: docs/move.md); with it (the
  * default) in none (tested every period on the host, every 10th on the
  * targets; the host also runs the unguarded control, which must cross,
@@ -1304,6 +1307,7 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK_INT(t, (int64_t)run.over, 0);
     RMK_CHECK(t, run.refused > 0u); /* the guard did act */
+    RMK_CHECK(t, run.notches > 0u); /* slits were zipped */
     if (!t->quick) {
         tm_piston_budget_run_at(t, RMK_R(2.0), 50u, 1u, false, &run);
         RMK_CHECK_INT(t, (int64_t)run.bad, 0);
@@ -1486,9 +1490,10 @@ static void test_geometry_left_out_ellipse_changes_no_bit(rmk_test *t)
  * (a ninth of a cycle): without the crossing guard its boundary crosses
  * itself in about half of the periods (docs/move.md: the springs'
  * boundary moves, boundary splits, corner moves and collapses made the
- * crossings); with it no period ends with a crossing, and every call
- * stays within its work bound. At 900 units it recovers after the motion
- * stops (before the span rule of rmk_move.h: min q 0 at the end). Host
+ * crossings); with it no period ends with a crossing, every call stays
+ * within its work bound, and it recovers after the motion stops (before
+ * the notch fill and the guard's fold test: min q 0 at the end); at 900
+ * units too (before the span rule of rmk_move.h: min q 0 at the end). Host
  * full runs only (the targets and --quick skip it: 1000 periods of 500
  * vertices, a crossing count of O(nb^2) after each). */
 static void test_full_size_piston_under_a_small_budget(rmk_test *t)
@@ -1502,6 +1507,7 @@ static void test_full_size_piston_under_a_small_budget(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK_INT(t, (int64_t)run.over, 0);
     RMK_CHECK(t, run.refused > 0u);
+    RMK_CHECK(t, run.final_q > RMK_R(0.6)); /* recovered */
     tm_piston_budget_run_at(t, RMK_R(1.0), 600u, 1u, false, &run);
     RMK_CHECK(t, run.crossed > 0u); /* the control: the set-up does cross */
     rmk_test_write("    full-size piston at 600 units, no crossing guard: periods with crossings ");

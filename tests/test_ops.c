@@ -84,6 +84,8 @@ static int has_edge(rmk_index a, rmk_index b)
     return half_edge(a, b) != RMK_NONE || half_edge(b, a) != RMK_NONE;
 }
 
+static void expect_fill_refused(rmk_test *t, rmk_index e, int status, rmk_op_why why);
+
 /* ------------------------------------------------------------------ split */
 
 /* 2 x 2 grid: vertex (i, j) is 3j + i; 4 is the centre. */
@@ -465,6 +467,12 @@ static void test_operators_refuse_fans_above_the_degree_cap(rmk_test *t)
     /* Splits and flips need no long walk of both ends. */
     RMK_CHECK_INT(t, rmk_mesh2_split(&mesh, half_edge(0u, 5u), NULL, NULL, NULL), RMK_OK);
     valid(t);
+    /* Without the last triangle the centre is a boundary vertex with a
+     * notch between 80 = (0.9, -1) and 1 = (1, -1), and a fan of 79: the
+     * fill's walk stops at the cap. */
+    fx_a.nt = n - 1u;
+    if (!RMK_CHECK_INT(t, fx_mesh_from(&arena, &mesh, &fx_a, fx_a.nv + 2u, fx_a.nt + 4u), RMK_OK)) return;
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_REFUSED, RMK_WHY_DEGREE);
 }
 
 /* ------------------------------------------------------------------- flip */
@@ -596,6 +604,72 @@ static void test_flip_every_interior_edge_of_a_grid(rmk_test *t)
     RMK_CHECK(t, flipped > 10u);
 }
 
+/* ------------------------------------------------------------ notch fill */
+
+/* A fan around 0 = (0, 0) over 1 = (1, 0.1) ... 9 = (1, -0.1): the
+ * boundary turns back at 0 by 11.4 degrees, a notch of the outside. With
+ * `tris` < 8 only the first triangles. */
+static int load_notch(rmk_test *t, size_t tris, size_t spare_t)
+{
+    static const rmk_real xy[20] = { 0, 0,  1, RMK_R(0.1), 1, 1, 0, 1, -1, 1,
+                                     -1, 0, -1, -1, 0, -1, 1, -1, 1, RMK_R(-0.1) };
+    static const rmk_index tri[24] = { 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5,
+                                       0, 5, 6, 0, 6, 7, 0, 7, 8, 0, 8, 9 };
+    return load(t, xy, tris + 2u, tri, tris, tris + 2u, tris + spare_t);
+}
+
+static void expect_fill_refused(rmk_test *t, rmk_index e, int status, rmk_op_why why)
+{
+    uint32_t h0 = fx_mesh_hash(&mesh);
+    rmk_op_why got = RMK_WHY_NONE;
+    rmk_index tt = 12345u;
+    RMK_CHECK_INT(t, rmk_mesh2_fill_notch(&mesh, e, &tt, &got), status);
+    RMK_CHECK_INT(t, got, why);
+    RMK_CHECK(t, tt == 12345u);
+    RMK_CHECK(t, fx_mesh_hash(&mesh) == h0);
+}
+
+static void test_fill_notch_closes_the_fan(rmk_test *t)
+{
+    rmk_index tt = RMK_NONE;
+    rmk_index b;
+    if (!load_notch(t, 8u, 1u)) return;
+    RMK_CHECK(t, (mesh.vflag[0] & RMK_VF_BOUNDARY) != 0u);
+    RMK_CHECK(t, !has_edge(9u, 1u));
+    RMK_CHECK_INT(t, rmk_mesh2_fill_notch(&mesh, half_edge(0u, 1u), &tt, NULL), RMK_OK);
+    valid(t);
+    RMK_CHECK_INT(t, (int64_t)live_triangles(), 9);
+    RMK_CHECK(t, tt == 8u); /* the spare slot */
+    RMK_CHECK(t, (mesh.vflag[0] & RMK_VF_BOUNDARY) == 0u);
+    b = half_edge(9u, 1u);
+    RMK_CHECK(t, b != RMK_NONE && mesh.adj[b] == RMK_NONE); /* the new boundary edge */
+    RMK_CHECK(t, half_edge(1u, 0u) != RMK_NONE && half_edge(0u, 9u) != RMK_NONE);
+    RMK_CHECK(t, (mesh.vflag[1] & RMK_VF_BOUNDARY) != 0u && (mesh.vflag[9] & RMK_VF_BOUNDARY) != 0u);
+}
+
+static void test_fill_notch_refusals_change_nothing(rmk_test *t)
+{
+    /* no free triangle slot */
+    if (!load_notch(t, 8u, 0u)) return;
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_CAPACITY, RMK_WHY_NO_TRIANGLE_SLOT);
+    /* a corner or a fixed vertex stays on the boundary */
+    if (!load_notch(t, 8u, 1u)) return;
+    mesh.vflag[0] = (uint8_t)(mesh.vflag[0] | RMK_VF_CORNER);
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_REFUSED, RMK_WHY_CORNER);
+    mesh.vflag[0] = (uint8_t)((mesh.vflag[0] & ~RMK_VF_CORNER) | RMK_VF_FIXED);
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_REFUSED, RMK_WHY_FIXED);
+    /* an interior half-edge, one past the triangle slots */
+    if (!load_notch(t, 8u, 1u)) return;
+    expect_fill_refused(t, half_edge(0u, 2u), RMK_E_ARG, RMK_WHY_ARG);
+    expect_fill_refused(t, 3u * (size_t)mesh.nt, RMK_E_INDEX, RMK_WHY_BAD_EDGE);
+    /* the outside wedge wider than pi: (0, 5, 1) would be clockwise */
+    if (!load_notch(t, 4u, 1u)) return;
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_REFUSED, RMK_WHY_INVERTS);
+    /* one triangle: its far ends are already joined */
+    if (!load_notch(t, 1u, 1u)) return;
+    expect_fill_refused(t, half_edge(0u, 1u), RMK_E_REFUSED, RMK_WHY_EDGE_EXISTS);
+}
+
 /* -------------------------------------------------------------- free list */
 
 /* Collapses free slots; the splits after them take the freed slots (no
@@ -677,5 +751,7 @@ void suite_ops(rmk_test *t)
     RMK_TEST_RUN(t, test_flip_refuses_non_convex_quads);
     RMK_TEST_RUN(t, test_flip_refuses_to_duplicate_an_edge);
     RMK_TEST_RUN(t, test_flip_every_interior_edge_of_a_grid);
+    RMK_TEST_RUN(t, test_fill_notch_closes_the_fan);
+    RMK_TEST_RUN(t, test_fill_notch_refusals_change_nothing);
     RMK_TEST_RUN(t, test_splits_reuse_the_slots_collapses_freed);
 }

@@ -1,8 +1,0 @@
-build-f16/host/tool/obj/kernel/rmk_mesh2.o: kernel/rmk_mesh2.c \
- kernel/rmk_mesh2.h kernel/rmk_config.h kernel/rmk_status.h \
- arena/rmk_arena.h kernel/rmk_math.h
-kernel/rmk_mesh2.h:
-kernel/rmk_config.h:
-kernel/rmk_status.h:
-arena/rmk_arena.h:
-kernel/rmk_math.h:
