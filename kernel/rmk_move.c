@@ -217,14 +217,13 @@ static bool params_ok(const rmk_mover_params *p)
  * filed in the grid at once, so the grid always holds the boundary as it
  * is. */
 
-/* Would boundary vertex v at c keep the boundary from crossing itself?
- * When it would, the grid is updated for the move the caller then makes
- * (rmk_bgrid_move). */
 /* The cosine of the angle at x between its boundary edges to p and n;
- * *sharp when it is below acos RMK_MOVE_FOLD_COS (the boundary turns back
- * on itself there). 0 (not sharp) for an angle of 90 degrees or more or
- * a zero-length edge: no square root in the common case. */
-static rmk_real turn_cos(const rmk_real p[2], const rmk_real x[2], const rmk_real n[2], bool *sharp)
+ * *sharp when the cosine is above `limit` (an angle below acos limit: the
+ * boundary turns back on itself there). 0 (not sharp) for an angle of 90
+ * degrees or more or a zero-length edge: no square root in the common
+ * case. */
+static rmk_real turn_cos(const rmk_real p[2], const rmk_real x[2], const rmk_real n[2],
+                         rmk_real limit, bool *sharp)
 {
     rmk_real ux = n[0] - x[0];
     rmk_real uy = n[1] - x[1];
@@ -239,7 +238,7 @@ static rmk_real turn_cos(const rmk_real p[2], const rmk_real x[2], const rmk_rea
         return R0;
     }
     cs = dot / rmk_sqrt(uu * ww);
-    *sharp = cs > RMK_MOVE_FOLD_COS;
+    *sharp = cs > limit;
     return cs;
 }
 
@@ -251,8 +250,8 @@ static bool folds_at(const rmk_real p[2], const rmk_real x[2], const rmk_real n[
 {
     bool sharp;
     bool was;
-    rmk_real now = turn_cos(p, x, n, &sharp);
-    return sharp && now > turn_cos(p0, x0, n0, &was);
+    rmk_real now = turn_cos(p, x, n, RMK_MOVE_FOLD_COS, &sharp);
+    return sharp && now > turn_cos(p0, x0, n0, RMK_MOVE_FOLD_COS, &was);
 }
 
 /* Would boundary vertex v (boundary neighbours a -> v -> b) at c fold the
@@ -287,6 +286,9 @@ static bool move_folds(rmk_mover *m, rmk_index v, rmk_index a, rmk_index b, cons
     return false;
 }
 
+/* Would boundary vertex v at c keep the boundary from crossing itself?
+ * When it would, the grid is updated for the move the caller then makes
+ * (rmk_bgrid_move). */
 static bool move_clear(rmk_mover *m, rmk_index v, const rmk_real c[2])
 {
     const rmk_mesh2 *mesh = m->mesh;
@@ -1025,7 +1027,7 @@ static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real
  * the crossing guard tests p -> n first), and the short edge p -> n is
  * the density control's to collapse: so the slit is zipped shut from its
  * tip. Only with the guard (its grid names p and tests the edge).
- * Cheap when there is no notch: a dot product and two squares. */
+ * Cheap when there is no notch: a dot product (turn_cos). */
 static int try_fill(move_call *c, rmk_index e, bool *done)
 {
     rmk_mover *m = c->m;
@@ -1037,11 +1039,7 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
     const rmk_real *pt;
     const rmk_real *pp;
     const rmk_real *pn;
-    rmk_real ux;
-    rmk_real uy;
-    rmk_real wx;
-    rmk_real wy;
-    rmk_real dot;
+    bool sharp;
     rmk_real mid[2];
     rmk_real f;
     rmk_index tt = RMK_NONE;
@@ -1055,13 +1053,8 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
     pt = &mesh->xy[2u * (size_t)t];
     pp = &mesh->xy[2u * (size_t)p];
     pn = &mesh->xy[2u * (size_t)n];
-    ux = pn[0] - pt[0];
-    uy = pn[1] - pt[1];
-    wx = pp[0] - pt[0];
-    wy = pp[1] - pt[1];
-    dot = ux * wx + uy * wy;
-    if (dot <= R0 || dot * dot <= RMK_MOVE_NOTCH_COS * RMK_MOVE_NOTCH_COS * (ux * ux + uy * uy) *
-                                       (wx * wx + wy * wy)) {
+    (void)turn_cos(pp, pt, pn, RMK_MOVE_NOTCH_COS, &sharp);
+    if (!sharp) {
         return RMK_OK; /* no sharp turn at t */
     }
     if (rmk_orient2d(pt, pp, pn) <= 0) {

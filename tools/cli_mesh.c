@@ -211,21 +211,6 @@ static void print_summary(FILE *out, const char *command, const char *name, cons
     fputs("}\n", out);
 }
 
-static int write_kernel_mesh(const rmk_mesh2 *mesh, const char *path, FILE *err)
-{
-    meshio_mesh o;
-    meshio_error e;
-    int rc;
-    if (tool_kmesh_export(mesh, &o) != 0) {
-        fprintf(err, "rmk: out of memory\n");
-        return -1;
-    }
-    rc = meshio_write(path, &o, &e);
-    if (rc != 0) fprintf(err, "rmk: %s\n", e.msg);
-    meshio_free(&o);
-    return rc;
-}
-
 int rmk_cmd_mesh(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     const char *name = NULL, *outp = NULL;
@@ -329,7 +314,7 @@ int rmk_cmd_mesh(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         fprintf(err, "rmk: %s: internal error: the mesh fails its check\n", name);
         goto done;
     }
-    if (write_kernel_mesh(&mesh, outp, err) != 0) goto done;
+    if (tool_kmesh_write(&mesh, outp, err) != 0) goto done;
     print_summary(out, "mesh", name, &mesh, &rep, mean_l_over_h(&mesh, &rp.size), secs, rmk_arena_peak(&arena), &c);
     rmk_remesh_end(&r);
     ret = 0;
@@ -475,7 +460,7 @@ int rmk_cmd_remesh(int argc, char **argv, const char *prog, FILE *out, FILE *err
         fprintf(err, "rmk: background mesh: %zu bytes, %.2f per old vertex\n", bg_bytes,
                 (double)bg_bytes / (double)bg_nv);
     }
-    if (write_kernel_mesh(&k.mesh, outp, err) != 0) goto done_k;
+    if (tool_kmesh_write(&k.mesh, outp, err) != 0) goto done_k;
     print_summary(out, "remesh", in, &k.mesh, &rep, mean_l_over_h(&k.mesh, &rp.size), secs,
                   rmk_arena_peak(&k.arena), NULL);
     rmk_remesh_end(&r);

@@ -123,22 +123,6 @@ static int write_frame(const char *dir, const rmk_demo_move *d, FILE *err)
     return rc;
 }
 
-/* The mesh as it is into path, in the format its extension names. */
-static int write_mesh(const char *path, const rmk_demo_move *d, FILE *err)
-{
-    meshio_mesh o;
-    meshio_error e;
-    int rc;
-    if (tool_kmesh_export(&d->mesh, &o) != 0) {
-        fprintf(err, "rmk: out of memory\n");
-        return -1;
-    }
-    rc = meshio_write(path, &o, &e);
-    if (rc != 0) fprintf(err, "rmk: %s\n", e.msg);
-    meshio_free(&o);
-    return rc;
-}
-
 int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     const char *name = NULL, *dir = NULL, *mesh_path = NULL;
@@ -309,7 +293,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         }
         if (!valid) fprintf(err, "rmk: %s: step %zu: the mesh fails its check\n", name, k);
     }
-    if (mesh_path != NULL && write_mesh(mesh_path, d, err) != 0) ret = 1;
+    if (mesh_path != NULL && tool_kmesh_write(&d->mesh, mesh_path, err) != 0) ret = 1;
     fprintf(out,
             "{\"summary\":true,\"case\":\"%s\",\"steps\":%zu,\"scale\":%g,\"h\":%.6g,\"budget\":",
             name, n, scale, (double)d->h);

@@ -121,3 +121,18 @@ int tool_kmesh_export(const rmk_mesh2 *mesh, meshio_mesh *out)
     free(map);
     return 0;
 }
+
+int tool_kmesh_write(const rmk_mesh2 *mesh, const char *path, FILE *err)
+{
+    meshio_mesh o;
+    meshio_error e;
+    int rc;
+    if (tool_kmesh_export(mesh, &o) != 0) {
+        fprintf(err, "rmk: out of memory\n");
+        return -1;
+    }
+    rc = meshio_write(path, &o, &e);
+    if (rc != 0) fprintf(err, "rmk: %s\n", e.msg);
+    meshio_free(&o);
+    return rc != 0 ? -1 : 0;
+}

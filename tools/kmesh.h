@@ -36,5 +36,8 @@ void *tool_arena_alloc(size_t bytes);
  * into a fresh meshio mesh, with the sizes mesh->h as the node field "h".
  * Returns 0, or -1 when out of memory (out freed). */
 int tool_kmesh_export(const rmk_mesh2 *mesh, meshio_mesh *out);
+/* tool_kmesh_export, then meshio_write to path (the format its extension
+ * names). Returns 0, or -1 with "rmk: ..." on err. */
+int tool_kmesh_write(const rmk_mesh2 *mesh, const char *path, FILE *err);
 
 #endif

@@ -70,6 +70,16 @@ static void mv_cli(const char **args, mv_run *r)
     fclose(e);
 }
 
+/* Ends the line at `line` (its newline becomes NUL) and returns where the
+ * next one starts (the end of the text after the last). */
+static char *mv_cut_line(char *line)
+{
+    char *next = strchr(line, '\n');
+    if (next == NULL) return line + strlen(line);
+    *next = '\0';
+    return next + 1;
+}
+
 /* The number after "key": in the line (a JSON object on one line); -1 if
  * the key is missing or null. */
 static double mv_num(const char *line, const char *key)
@@ -210,9 +220,7 @@ static void test_move_budget_is_obeyed(rmk_test *t)
     RMK_CHECK_INT(t, r.rc, 0);
     if (!RMK_CHECK(t, r.out != NULL)) return;
     for (line = r.out; *line != '\0'; line = next) {
-        next = strchr(line, '\n');
-        if (next != NULL) *next++ = '\0';
-        else next = line + strlen(line);
+        next = mv_cut_line(line);
         if (strstr(line, "\"step\":") == NULL) continue;
         lines++;
         if (mv_num(line, "work") > 1500.0) over++;
@@ -296,9 +304,7 @@ static void test_move_writes_the_last_mesh(rmk_test *t)
     RMK_CHECK_INT(t, r.rc, 0);
     if (!RMK_CHECK(t, r.out != NULL)) return;
     for (line = r.out; *line != '\0'; line = next) {
-        next = strchr(line, '\n');
-        if (next != NULL) *next++ = '\0';
-        else next = line + strlen(line);
+        next = mv_cut_line(line);
         if (strstr(line, "\"step\":") != NULL) last = line;
     }
     if (RMK_CHECK(t, last != NULL) && RMK_CHECK_INT(t, meshio_read(path, &m, &e), 0)) {
