@@ -647,6 +647,80 @@ static void test_fill_notch_closes_the_fan(rmk_test *t)
     RMK_CHECK(t, (mesh.vflag[1] & RMK_VF_BOUNDARY) != 0u && (mesh.vflag[9] & RMK_VF_BOUNDARY) != 0u);
 }
 
+/* The 4 x 2 grid with a slit along y = 1 from x = 2 to the right side:
+ * the cells above it use copies of (3, 1) and (4, 1) raised to y = 1.05
+ * (15 and 16), so the tip is (2, 1) = 7. A fill at the tip and the
+ * collapse of the short new edge, twice, zip the slit shut: the grid's
+ * topology is back (15 vertices, 16 triangles, the 12 edges of the outer
+ * boundary), the tip and the first merged vertex inside. */
+static void test_fill_notch_and_collapse_zip_a_slit(rmk_test *t)
+{
+    rmk_real xy[34];
+    rmk_index tri[48];
+    size_t n = 0u;
+    size_t k;
+    unsigned i;
+    unsigned j;
+    rmk_index e;
+    rmk_index kept = RMK_NONE;
+    for (j = 0u; j <= 2u; j++) {
+        for (i = 0u; i <= 4u; i++) {
+            xy[2u * (5u * j + i)] = (rmk_real)i;
+            xy[2u * (5u * j + i) + 1u] = (rmk_real)j;
+        }
+    }
+    xy[30] = 3;
+    xy[31] = RMK_R(1.05);
+    xy[32] = 4;
+    xy[33] = RMK_R(1.05);
+    for (j = 0u; j < 2u; j++) {
+        for (i = 0u; i < 4u; i++) {
+            rmk_index a = (rmk_index)(5u * j + i);
+            rmk_index b = (rmk_index)(a + 1u);
+            rmk_index c = (rmk_index)(b + 5u);
+            rmk_index d = (rmk_index)(a + 5u);
+            if (j == 1u && i >= 2u) { /* above the slit: the raised copies */
+                a = i == 2u ? a : 15u;
+                b = i == 2u ? 15u : 16u;
+            }
+            tri[3u * n] = a;
+            tri[3u * n + 1u] = b;
+            tri[3u * n + 2u] = c;
+            tri[3u * n + 3u] = a;
+            tri[3u * n + 4u] = c;
+            tri[3u * n + 5u] = d;
+            n += 2u;
+        }
+    }
+    if (!load(t, xy, 17u, tri, n, 17u, 18u)) return;
+    RMK_CHECK(t, (mesh.vflag[7] & RMK_VF_BOUNDARY) != 0u);
+    /* the tip 7: 8 -> 7 -> 15 */
+    RMK_CHECK_INT(t, rmk_mesh2_fill_notch(&mesh, half_edge(7u, 15u), NULL, NULL), RMK_OK);
+    valid(t);
+    e = half_edge(8u, 15u);
+    RMK_CHECK(t, e != RMK_NONE && mesh.adj[e] == RMK_NONE);
+    RMK_CHECK_INT(t, rmk_mesh2_collapse(&mesh, e, RMK_COLLAPSE_ORG, &kept, NULL), RMK_OK);
+    RMK_CHECK(t, kept == 15u);
+    valid(t);
+    /* the new tip 15: 9 -> 15 -> 16 */
+    RMK_CHECK_INT(t, rmk_mesh2_fill_notch(&mesh, half_edge(15u, 16u), NULL, NULL), RMK_OK);
+    valid(t);
+    e = half_edge(9u, 16u);
+    RMK_CHECK(t, e != RMK_NONE && mesh.adj[e] == RMK_NONE);
+    RMK_CHECK_INT(t, rmk_mesh2_collapse(&mesh, e, RMK_COLLAPSE_ORG, &kept, NULL), RMK_OK);
+    valid(t);
+    RMK_CHECK_INT(t, (int64_t)live_vertices(), 15);
+    RMK_CHECK_INT(t, (int64_t)live_triangles(), 16);
+    RMK_CHECK(t, (mesh.vflag[7] & RMK_VF_BOUNDARY) == 0u && (mesh.vflag[15] & RMK_VF_BOUNDARY) == 0u);
+    n = 0u;
+    for (k = 0u; k < 3u * (size_t)mesh.nt; k++) {
+        if (rmk_mesh2_triangle_live(&mesh, rmk_edge_tri((rmk_index)k)) && mesh.adj[k] == RMK_NONE) {
+            n++;
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)n, 12);
+}
+
 static void test_fill_notch_refusals_change_nothing(rmk_test *t)
 {
     /* no free triangle slot */
@@ -753,5 +827,6 @@ void suite_ops(rmk_test *t)
     RMK_TEST_RUN(t, test_flip_every_interior_edge_of_a_grid);
     RMK_TEST_RUN(t, test_fill_notch_closes_the_fan);
     RMK_TEST_RUN(t, test_fill_notch_refusals_change_nothing);
+    RMK_TEST_RUN(t, test_fill_notch_and_collapse_zip_a_slit);
     RMK_TEST_RUN(t, test_splits_reuse_the_slots_collapses_freed);
 }
