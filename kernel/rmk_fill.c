@@ -145,7 +145,7 @@ int rmk_mesh2_fill_notch(rmk_mesh2 *m, rmk_index e, rmk_index *new_triangle, rmk
     m->adj[f + 2u] = e;
     m->adj[e] = (rmk_index)(f + 2u);
     m->vtri[p] = (rmk_index)(f + 1u);
-    m->vflag[t] = (uint8_t)(m->vflag[t] & (unsigned)~RMK_VF_BOUNDARY);
+    m->vflag[t] = (uint8_t)(m->vflag[t] & ~RMK_VF_BOUNDARY);
     if (new_triangle != NULL) {
         *new_triangle = tt;
     }
