@@ -417,6 +417,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             rmk_density_options opt;
             rmk_density_stats ds;
             rmk_mesh2_stats ms;
+            if ((op & 0x80u) != 0u) { /* the notch fill at e's origin */
+                rmk_index tt = RMK_NONE;
+                what = "fill_notch";
+                st = rmk_mesh2_fill_notch(&mesh, e, &tt, &why);
+                if (st != RMK_OK) expect_same(&mesh, what, st);
+                else FUZZ_REQUIRE(rmk_mesh2_triangle_live(&mesh, tt), "fill made a dead triangle %u", (unsigned)tt);
+                break;
+            }
             what = "measure";
             rmk_density_defaults(&opt);
             (void)rmk_density_measure(&mesh, &opt, &ds);
