@@ -1871,10 +1871,6 @@ static int run_cycle(move_call *c, int *how)
             m->cursor = 0u;
             m->sub = 0u;
             m->lagging = 0u;
-            /* with an active set only the first cycle is a whole one; then
-             * each cycle takes the slot slice cycles mod active_full of the
-             * vertices and triangles in whole, so all are seen every
-             * active_full cycles */
             /* a cycle spread over several periods (a budget below one
              * cycle) follows the geometry's motion of all of them: its
              * first sub-step moves the corners and the boundary span times
@@ -1888,6 +1884,10 @@ static int run_cycle(move_call *c, int *how)
             } else {
                 /* the mesh has followed for RMK_MOVE_LAG_CYCLES cycles */
             }
+            /* with an active set only the first cycle is a whole one; then
+             * each cycle takes the slot slice cycles mod active_full of the
+             * vertices and triangles in whole, so all are seen every
+             * active_full cycles */
             m->full = m->prm.active_tol <= R0 || m->cycles == 0u;
             m->slice = m->cycles % (size_t)m->prm.active_full;
             m->cycles++;

@@ -120,7 +120,10 @@
  * Work units: a vertex slot in save, carry (one fan walk; a boundary
  * vertex at most halvings + 1 guarded tries) and motion; a corner (one corner function
  * call, at most halvings + 1 guarded tries); a triangle slot of the sweep
- * (three edges, at most 3 size evaluations, 3 flip tests); a vertex
+ * (three edges, at most 3 size evaluations, 3 flip tests, and while the
+ * mesh lags 3 notch tests: a dot product, an orientation and one phi
+ * call each; a fill is an operation and shares max_ops with the splits
+ * and collapses); a vertex
  * slot of the boundary marks and of the sweep's preparation (active set:
  * one byte each); each split,
  * collapse, flip or vertex move of the sweep RMK_MOVE_OP_UNITS more; a
