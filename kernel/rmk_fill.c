@@ -106,11 +106,9 @@ int rmk_mesh2_fill_notch(rmk_mesh2 *m, rmk_index e, rmk_index *new_triangle, rmk
     if (has) {
         return rmk_slots_result(why, RMK_WHY_EDGE_EXISTS, RMK_E_REFUSED);
     }
-    if (!fan_count(m, n, p, &count, &wraps_n, &last, &has) || count >= RMK_OPS_MAX_DEGREE) {
+    /* (p's walk has told whether p - n exists: n's is for its winding) */
+    if (!fan_count(m, n, RMK_NONE, &count, &wraps_n, &last, &has) || count >= RMK_OPS_MAX_DEGREE) {
         return rmk_slots_result(why, RMK_WHY_DEGREE, RMK_E_REFUSED);
-    }
-    if (has) {
-        return rmk_slots_result(why, RMK_WHY_EDGE_EXISTS, RMK_E_REFUSED);
     }
 
     /* 3. T = (t, p, n) exactly counter-clockwise, and no fan winds more than

@@ -668,6 +668,14 @@ static void mark_star(rmk_mover *m, rmk_index v)
 /* The periods a cycle spans, clamped to 1 .. RMK_MOVE_SPAN_MAX. */
 #define SPAN_OF(k) ((k) < 1u ? 1u : (k) > RMK_MOVE_SPAN_MAX ? RMK_MOVE_SPAN_MAX : (unsigned)(k))
 
+/* What max_step is multiplied by for the corners and the boundary in
+ * this sub-step: the cycle's span in its first sub-step (the geometry
+ * moved span periods' worth since the cycle before), else 1. */
+static rmk_real step_span(const rmk_mover *m)
+{
+    return m->sub == 0u ? (rmk_real)m->span : R1;
+}
+
 /* One corner towards its place, by at most max_step h. Sets *lagging when
  * it is not there after the move. */
 static int move_corner(move_call *c, size_t k_corner, bool *lagging)
@@ -713,7 +721,7 @@ static int move_corner(move_call *c, size_t k_corner, bool *lagging)
         return RMK_OK;
     }
     dist = rmk_sqrt(dx * dx + dy * dy);
-    lim = m->prm.max_step * h * (m->sub == 0u ? (rmk_real)m->span : R1);
+    lim = m->prm.max_step * h * step_span(m);
     if (dist > lim) {
         dx *= lim / dist;
         dy *= lim / dist;
@@ -1060,6 +1068,9 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
     if (rmk_orient2d(pt, pp, pn) <= 0) {
         return RMK_OK; /* a sharp spike of the mesh, not a notch of the outside */
     }
+    if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+        return RMK_OK; /* (before the phi call: a fill the budget cannot pay needs none) */
+    }
     mid[0] = (pt[0] + pp[0] + pn[0]) / RMK_R(3.0);
     mid[1] = (pt[1] + pp[1] + pn[1]) / RMK_R(3.0);
     f = m->prm.sdf->phi(mid, m->prm.sdf->ctx);
@@ -1068,9 +1079,6 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
     }
     if (!(f < R0)) {
         return RMK_OK; /* the notch is outside the domain: the geometry's own */
-    }
-    if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
-        return RMK_OK;
     }
     c->used += RMK_MOVE_OP_UNITS;
     c->ops++;
@@ -1924,8 +1932,7 @@ static int run_cycle(move_call *c, int *how)
         case ST_SPRING_START:
             /* the scale from the last iteration's force sweep: no sums sweep */
             st = rmk_smooth_restart_lagged(&m->smooth);
-            m->smooth.prm.max_boundary_step =
-                m->prm.max_step * (m->sub == 0u ? (rmk_real)m->span : R1);
+            m->smooth.prm.max_boundary_step = m->prm.max_step * step_span(m);
             if (st == RMK_OK) {
                 st = rmk_smooth_skip_quality(&m->smooth); /* ST_QUALITY measures */
             }
