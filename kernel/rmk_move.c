@@ -134,7 +134,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->project_steps = 2u;
     prm->deadline = 0u;
     prm->active_tol = RMK_R(0.005);
-    prm->active_full = 8u;
+    prm->active_full = 16u;
     prm->crossing_guard = true;
     return RMK_OK;
 }
@@ -1645,9 +1645,30 @@ static void run_carry(move_call *c, int *how)
     }
 }
 
-/* Active set: every boundary vertex (not a corner or fixed: those the
- * springs leave) into the next spring iteration, since the geometry moves
- * where it likes; one unit per vertex slot. */
+/* Active set: a boundary vertex (not a corner or fixed: those the springs
+ * leave) that is off the moved phi = 0 by more than active_tol h goes into
+ * the next spring iteration, since the geometry moves where it likes; one
+ * on it rests like an interior vertex (it joins when it or a neighbour
+ * moved, or in its slice). Most of a boundary does not move in a period
+ * (a box around a turning ellipse, the walls of a channel), and its
+ * vertices were the largest part of the set (docs/move.md, round 8). A
+ * phi that is not finite, or a size that is not, lets the vertex join:
+ * the springs report it. One unit per vertex slot (a boundary vertex's:
+ * one phi call, one size call with a size function). */
+static bool boundary_rests(const rmk_mover *m, size_t v)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_real h;
+    rmk_real f;
+    rmk_real tol;
+    if (size_at(mesh, &m->prm.size, (rmk_index)v, &h) != RMK_OK) {
+        return false;
+    }
+    f = m->prm.sdf->phi(&mesh->xy[2u * v], m->prm.sdf->ctx);
+    tol = m->prm.active_tol * h;
+    return f <= tol && f >= -tol;
+}
+
 static void run_boundary_mark(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -1664,8 +1685,10 @@ static void run_boundary_mark(move_call *c, int *how)
         size_t slice = m->slice;
         size_t r = v % full;
         for (; v < end; v++) { /* bound: the run's end - v slots */
-            if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED)) == RMK_VF_BOUNDARY ||
-                r == slice) {
+            if (r == slice ||
+                ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER | RMK_VF_FIXED)) ==
+                     RMK_VF_BOUNDARY &&
+                 (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u && !boundary_rests(m, v))) {
                 act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
             }
             r++;

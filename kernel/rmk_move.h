@@ -58,7 +58,10 @@
  *   Active set (active_tol > 0, the default 0.005): after the first, whole
  *   cycle, each spring iteration moves only the vertices that moved by
  *   more than active_tol h in the last one, their neighbours, every
- *   boundary vertex, the vertices the mover changed (corners, splits,
+ *   boundary vertex off the moved phi = 0 by more than active_tol h (one
+ *   phi call per boundary vertex: where the geometry did not move, the
+ *   boundary rests like the interior and lies within active_tol h of
+ *   phi = 0), the vertices the mover changed (corners, splits,
  *   collapses, flips, polish) and a rolling slice of the vertex slots
  *   (slot mod active_full = cycle mod active_full), rmk_smooth_set_active;
  *   the sweep tests only the triangles with such a vertex and the same
@@ -271,8 +274,9 @@ typedef struct rmk_mover_params {
                                   every triangle in every sweep; > 0: an active set
                                   (below), a vertex that moved by at most this many h
                                   rests; finite */
-    unsigned active_full;      /* with active_tol: every active_full-th cycle is a whole
-                                  one (every vertex and triangle), >= 1; 8 */
+    unsigned active_full;      /* with active_tol: each cycle takes the slots of one
+                                  slice (slot mod active_full) whole, so every vertex
+                                  and triangle is seen every active_full cycles, >= 1; 16 */
     bool crossing_guard;       /* true (default): a move or split of the boundary that
                                   would make it cross itself is refused (above); false:
                                   no such test, the results of the rounds before */

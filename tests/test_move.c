@@ -761,6 +761,73 @@ static void test_active_set_moves_only_near_the_motion(rmk_test *t)
     }
 }
 
+/* The boundary in the active set: a boundary vertex joins the spring
+ * iteration only when the moved phi = 0 is more than active_tol h away
+ * from it (or it or a neighbour moved, or its slice comes). The ellipse
+ * demo (scale 2, the defaults) first rests for 40 periods with its
+ * geometry held, so the set decays to the slices; then the ellipse turns.
+ * Over the turning periods every boundary vertex but a corner stays
+ * within 2 active_tol h of phi = 0 (each step moves the ellipse's tips by
+ * ~0.02 h, so its vertices, which rested, must be the ones phi calls
+ * in), and over those periods at most 60% of the boundary vertices were
+ * in the iterations (46% measured): the box does not move (all of them
+ * were, before this rule). */
+static void test_boundary_rests_where_the_geometry_stays(rmk_test *t)
+{
+    size_t n = t->quick ? 100u : 250u;
+    static const rmk_sdf none = { NULL, NULL };
+    rmk_arena arena;
+    rmk_mover_params prm;
+    rmk_real worst = RMK_R(0.0);
+    size_t k;
+    size_t nb = 0u;
+    size_t on = 0u;
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
+    if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_ROTATING_ELLIPSE, RMK_R(2.0),
+                                              1000u, &prm, &arena),
+                       RMK_OK)) {
+        return;
+    }
+    for (k = 0u; k < 40u; k++) { /* the geometry held at step 0 */
+        rmk_mover_report r;
+        if (!RMK_CHECK_INT(t, rmk_mover_period(&tm_demo.mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK)) {
+            break;
+        }
+    }
+    for (k = 0u; k < n; k++) {
+        const rmk_mesh2 *m = &tm_demo.mesh;
+        rmk_mover_report r;
+        size_t v;
+        if (!RMK_CHECK_INT(t, rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r), RMK_OK)) {
+            break;
+        }
+        for (v = 0u; v < (size_t)m->nv; v++) {
+            uint8_t fl = m->vflag[v];
+            rmk_real f;
+            if ((fl & (RMK_VF_DELETED | RMK_VF_BOUNDARY | RMK_VF_CORNER)) != RMK_VF_BOUNDARY) {
+                continue;
+            }
+            f = tm_demo.sdf.phi(&m->xy[2u * v], tm_demo.sdf.ctx) / m->h[v];
+            f = f < RMK_R(0.0) ? -f : f;
+            worst = f > worst ? f : worst;
+            nb++;
+            on += (tm_demo.mover.act[v] & RMK_SMOOTH_ACT_ON) != 0u ? 1u : 0u;
+        }
+    }
+    RMK_CHECK(t, worst <= RMK_R(2.0) * prm.active_tol);
+    RMK_CHECK(t, nb > 0u);
+    RMK_CHECK(t, 5u * on <= 3u * nb);
+    if (!t->quick) {
+        rmk_test_write("    boundary vertices in the iterations: ");
+        rmk_test_putu(on);
+        rmk_test_write(" of ");
+        rmk_test_putu(nb);
+        rmk_test_write("\n");
+    }
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
 /* ------------------------------------------------ the caps of the mover */
 
 /* The corner at the origin wants to go (0.5, 0.5) = 2 h into the mesh,
@@ -1775,6 +1842,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_fast_motion_takes_substeps_and_recovers);
     RMK_TEST_RUN(t, test_full_size_ellipse_keeps_min_q_above_0_3);
     RMK_TEST_RUN(t, test_active_set_moves_only_near_the_motion);
+    RMK_TEST_RUN(t, test_boundary_rests_where_the_geometry_stays);
     RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);

@@ -4,7 +4,8 @@
  * scale (about 500 vertices) for BENCH_MV_STEPS periods, with the mover's
  * defaults (one spring iteration per sub-step, projection, flips, density
  * control; no work budget, no deadline), the same code as `rmk move` and
- * tests/test_move.c.
+ * tests/test_move.c; then each demo again with max_substeps 1 (one spring
+ * iteration per period: the period of the issue's goal).
  *
  * Measured: the instructions of each period, i.e. of one call of
  * rmk_demo_move_step (the geometry's update to the next step, a few
@@ -78,8 +79,15 @@ static void bench_mv_hex(uint32_t h, char out[11])
     out[10] = '\0';
 }
 
-static void bench_mv_case(rmk_demo_move_case kind)
+/* One demo for BENCH_MV_STEPS periods; substeps 0: the mover's defaults
+ * (max_substeps 4), else that max_substeps (1: each period one spring
+ * iteration with its projection, the flips and the density control, the
+ * period the issue's goal names; a motion the mesh did not catch up with
+ * goes on in the next period). */
+static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
 {
+    static const rmk_sdf none = { NULL, NULL }; /* the demo sets its own domain */
+    rmk_mover_params prm;
     rmk_demo_move *d = &bench_mv_demo;
     rmk_mesh2_stats st;
     rmk_mover_report rep;
@@ -104,7 +112,13 @@ static void bench_mv_case(rmk_demo_move_case kind)
     }
     rc = rmk_arena_init(&bench_mv_arena, bench_mv_buf, BENCH_MV_ARENA_BYTES);
     if (rc == RMK_OK) {
-        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, NULL, &bench_mv_arena);
+        rc = rmk_mover_defaults(&prm, &none);
+    }
+    if (rc == RMK_OK) {
+        if (substeps > 0u) {
+            prm.max_substeps = substeps;
+        }
+        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, &prm, &bench_mv_arena);
     }
     if (rc != RMK_OK || rmk_mesh2_stats_compute(&d->mesh, &st) != RMK_OK) {
         bench_fail("move", "demo set-up failed");
@@ -156,6 +170,7 @@ static void bench_mv_case(rmk_demo_move_case kind)
     bench_json_begin("move");
     bench_json_str("case", rmk_demo_move_name(kind));
     bench_json_u32("steps", BENCH_MV_STEPS);
+    bench_json_u32("max_substeps", prm.max_substeps);
     bench_json_u32("arena_bytes", (uint32_t)bytes);
     bench_json_u32("capacity", (uint32_t)d->max_vertices);
     bench_json_u32("vertices_start", v0);
@@ -187,6 +202,8 @@ static void bench_mv_case(rmk_demo_move_case kind)
 
 void bench_move(void)
 {
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 1u);
 }
