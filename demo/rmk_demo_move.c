@@ -332,6 +332,14 @@ int rmk_demo_move_step(rmk_demo_move *d, size_t budget, rmk_mover_report *report
     return rmk_mover_period(&d->mover, budget, report);
 }
 
+int rmk_demo_move_warm_up(rmk_demo_move *d, rmk_mover_report *report)
+{
+    if (d == NULL || !d->mover_on || d->step != 0u) {
+        return RMK_E_ARG;
+    }
+    return rmk_mover_period(&d->mover, RMK_MOVE_NO_BUDGET, report);
+}
+
 int rmk_demo_move_end(rmk_demo_move *d)
 {
     int st;

@@ -28,6 +28,7 @@
  *     bytes = rmk_demo_move_bytes(kind, scale);
  *     rmk_arena_init(&arena, buffer, bytes);  (buffer aligned to RMK_ARENA_ALIGN)
  *     rmk_demo_move_setup(&d, kind, scale, N, NULL, &arena);
+ *     rmk_demo_move_warm_up(&d, &report);     (before the control loop)
  *     for (k = 1; k <= N; k++) rmk_demo_move_step(&d, budget, &report);
  *     ... d.mesh is the mesh after each step ...
  *     rmk_demo_move_end(&d);
@@ -125,6 +126,17 @@ int rmk_demo_move_geometry(rmk_demo_move *d, size_t k);
  * with `budget` (report may be NULL). Returns what rmk_mover_period
  * returns (RMK_OK, RMK_E_BUDGET: the mesh is valid, ...). */
 int rmk_demo_move_step(rmk_demo_move *d, size_t budget, rmk_mover_report *report);
+
+/* The warm-up a firmware runs before its control loop: one period of the
+ * mover, no budget, with the geometry still at step 0. The first cycle
+ * after rmk_mover_init is the whole one (every vertex in the spring
+ * iteration, every triangle in the sweep's tests; ~1.8x a later period
+ * on the demos, docs/move.md), so no control period pays for it. `rmk
+ * move`, the bench and the demos' test run it; without it the first step
+ * does that cycle. Only before the first step (d->step 0). Returns what
+ * rmk_mover_period returns; RMK_E_ARG for a demo not set up or past
+ * step 0. */
+int rmk_demo_move_warm_up(rmk_demo_move *d, rmk_mover_report *report);
 
 /* rmk_corner_fn (ctx = the rmk_demo_move): the nearest corner of the
  * current geometry within radius of p (ties: the first in the list). */

@@ -69,7 +69,11 @@
  *   every vertex and triangle is seen at least every active_full cycles.
  *   The springs' scale stays that of the first cycle. One pass over the
  *   vertex slots before each iteration (the boundary marks) and one
- *   before the sweep (which vertices changed) are the cost.
+ *   before the sweep (which vertices changed) are the cost. The first
+ *   cycle after init, the whole one, costs about 1.8 later periods on the
+ *   demos: a firmware runs one period before its control loop starts,
+ *   with the geometry at its start (the demos' rmk_demo_move_warm_up), so
+ *   that no control period pays for it.
  *   A new sub-step follows while the motion is not caught up: a corner is
  *   still away from its place, or the last spring iteration moved a
  *   boundary vertex by more than max_step / 2 h (the geometry still

@@ -535,6 +535,7 @@ static rmk_demo_move tm_demo;
 
 static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
 {
+    rmk_mover_report warm;
     rmk_arena arena;
     size_t bytes = rmk_demo_move_bytes(kind, RMK_R(2.0));
     size_t k;
@@ -546,13 +547,22 @@ static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
         return;
     }
     RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_demo_move_warm_up(NULL, NULL), RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, kind, RMK_R(2.0), 100u, NULL, &arena), RMK_OK);
+    /* the warm-up, as `rmk move` and the bench run it: the first, whole
+     * cycle, so the first step does less work */
+    RMK_CHECK_INT(t, rmk_demo_move_warm_up(&tm_demo, &warm), RMK_OK);
     for (k = 0u; k < 100u; k++) {
         rmk_mover_report r;
         int st = rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r);
         if (st != RMK_OK) {
             RMK_CHECK_INT(t, st, RMK_OK);
             return;
+        }
+        if (k == 0u) {
+            RMK_CHECK(t, r.work < warm.work);
+            /* only before the first step */
+            RMK_CHECK_INT(t, rmk_demo_move_warm_up(&tm_demo, NULL), RMK_E_ARG);
         }
         if (rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK ||
             rmk_mesh2_boundary_crossings(&tm_demo.mesh, &pairs) != RMK_OK || pairs != 0u) {

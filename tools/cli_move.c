@@ -27,7 +27,9 @@ const char rmk_usage_move[] =
     "                [--substeps S] [--iters I] [--carry C] [--sweep N]\n"
     "                [--active TOL] [--full K] [--mesh FILE] -o DIR\n"
     "\n"
-    "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, then\n"
+    "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, the\n"
+    "mover's warm-up (one period, no budget, the geometry at its start: the first,\n"
+    "whole cycle, which a firmware runs before its control loop), then\n"
     "N control periods of the mover (rmk_mover_period), the geometry moving over\n"
     "the first 80% of the steps and at rest for the rest. After each period the\n"
     "mesh is checked (rmk_mesh2_check) and one JSON object is printed on stdout:\n"
@@ -35,12 +37,14 @@ const char rmk_usage_move[] =
     "   \"vertices\":N, \"triangles\":N, \"caught_up\":B, \"substeps\":N, \"splits\":N,\n"
     "   \"collapses\":N, \"flips\":N, \"corners_lagging\":N, \"budget_out\":B,\n"
     "   \"crossings_refused\":N, \"crossings\":N}\n"
-    "(step 0 is the initial mesh; crossings: pairs of boundary edges that meet,\n"
+    "(step 0 is the mesh after the warm-up, work 0: the summary has the\n"
+    "warm-up's; crossings: pairs of boundary edges that meet,\n"
     "rmk_mesh2_boundary_crossings, 0 for a mesh that does not lie over itself),\n"
     "then a summary object (\"summary\":true) with the lowest min q, the steps\n"
     "after the motion stopped until min q > 0.6 (recovery_steps, null if never),\n"
-    "the largest vertex count and the capacity, the work per period, the number\n"
-    "of invalid meshes and of steps with crossings and the final mesh hash.\n"
+    "the largest vertex count and the capacity, the work of the warm-up and per\n"
+    "period, the number of invalid meshes and of steps with crossings and the\n"
+    "final mesh hash.\n"
     "DIR gets frame_KKKK.svg (K = the step) every K-th step and at the last one,\n"
     "triangles coloured by quality.\n"
     "\n"
@@ -132,6 +136,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     rmk_demo_move_case kind;
     rmk_demo_move *d = NULL;
     rmk_mover_params prm;
+    rmk_mover_report warm;
     rmk_arena arena;
     void *buf = NULL;
     size_t bytes, k, n, m_steps, max_work = 0, max_vertices = 0, invalid = 0, errors = 0, frames = 0;
@@ -232,6 +237,8 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     if (active >= 0.0) prm.active_tol = (rmk_real)active;
     if (full > 0.0) prm.active_full = (unsigned)full;
     if (st == RMK_OK) st = rmk_demo_move_setup(d, kind, (rmk_real)scale, n, &prm, &arena);
+    memset(&warm, 0, sizeof warm);
+    if (st == RMK_OK) st = rmk_demo_move_warm_up(d, &warm);
     if (st != RMK_OK) {
         fprintf(err, "rmk: %s: setting the demo up failed: %s\n", name, rmk_status_str(st));
         ret = 1;
@@ -309,11 +316,11 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     fprintf(out,
             ",\"max_vertices\":%zu,\"capacity\":%zu,\"max_triangles\":%zu,\"invalid\":%zu,"
             "\"crossing_steps\":%zu,\"crossings_refused\":%zu,\"errors\":%zu,"
-            "\"max_work\":%zu,\"mean_work\":%.1f,\"work_bound\":%zu,\"not_caught_up\":%zu,\"budget_outs\":%zu,"
+            "\"warm_up_work\":%zu,\"max_work\":%zu,\"mean_work\":%.1f,\"work_bound\":%zu,\"not_caught_up\":%zu,\"budget_outs\":%zu,"
             "\"max_substeps_used\":%zu,\"time_s\":%.4f,\"time_per_step_us\":%.2f,\"frames\":%zu,"
             "\"hash\":\"0x%08lx\",\"real\":\"%s\",\"index_bits\":%d}\n",
             max_vertices, d->max_vertices, d->max_triangles, invalid, crossing_steps, refused_total, errors,
-            max_work,
+            warm.work, max_work,
             n ? sum_work / (double)n : 0.0, work_bound, not_caught_up, budget_outs, max_substeps_used, t_periods,
             n ? 1e6 * t_periods / (double)n : 0.0, frames, (unsigned long)rmk_demo_move_hash(&d->mesh),
             RMK_REAL_NAME, RMK_INDEX_BITS);

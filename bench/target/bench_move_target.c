@@ -10,7 +10,9 @@
  * Measured: the instructions of each period, i.e. of one call of
  * rmk_demo_move_step (the geometry's update to the next step, a few
  * hundred instructions, and rmk_mover_period). The initial mesh
- * (rmk_generate) is not measured. After each period, outside the
+ * (rmk_generate) is not measured; the mover's warm-up (its first, whole
+ * cycle, rmk_demo_move_warm_up, run before the control loop) is measured
+ * apart (instr_warm_up, work_warm_up). After each period, outside the
  * measurement: rmk_mesh2_check and the quality statistics.
  * One JSON line per demo ("move"): instr_max, instr_p99, instr_p50,
  * instr_mean (x100 rounded, as a ratio) over the periods, the step of the
@@ -103,6 +105,8 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     uint32_t errors = 0u;
     uint32_t v0;
     uint32_t vmax;
+    uint32_t warm = 0u;
+    size_t rep_warm_work = 0u;
     rmk_real min_q;
     char hex[11];
     int rc;
@@ -119,6 +123,14 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
             prm.max_substeps = substeps;
         }
         rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, &prm, &bench_mv_arena);
+    }
+    if (rc == RMK_OK) {
+        /* the mover's first, whole cycle, before the control loop as a
+         * firmware runs it: measured apart (instr_warm_up) */
+        bench_start();
+        rc = rmk_demo_move_warm_up(d, &rep);
+        warm = bench_stop();
+        rep_warm_work = rep.work;
     }
     if (rc != RMK_OK || rmk_mesh2_stats_compute(&d->mesh, &st) != RMK_OK) {
         bench_fail("move", "demo set-up failed");
@@ -177,10 +189,12 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     bench_json_u32("vertices_max", vmax);
     bench_json_u32("instr_max", max);
     bench_json_u32("instr_max_step", max_step);
-    /* the first period does the mover's first, whole cycle (with an active
-     * set every later one works on part of the mesh): its max apart */
+    /* the first period after the warm-up apart too (the first in which
+     * the geometry moves) */
     bench_json_u32("instr_max_after_first", max_later);
     bench_json_u32("instr_first", bench_mv_instr[0]);
+    bench_json_u32("instr_warm_up", warm);
+    bench_json_u32("work_warm_up", (uint32_t)rep_warm_work);
     bench_json_u32("instr_p99", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 99u));
     bench_json_u32("instr_p50", bench_mv_rank(bench_mv_sorted, BENCH_MV_STEPS, 50u));
     bench_json_ratio("instr_mean", sum, BENCH_MV_STEPS);
