@@ -43,6 +43,7 @@ typedef struct {
     size_t ops;          /* splits + collapses of this call */
     size_t flips;        /* flips of this call */
     size_t polish;       /* rmk_smooth_vertex_opt calls of this call */
+    bool op_short;       /* the sweep wanted an operation the call could not pay */
 } move_call;
 
 static bool real_ok(rmk_real x)
@@ -1069,6 +1070,7 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
         return RMK_OK; /* a sharp spike of the mesh, not a notch of the outside */
     }
     if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+        c->op_short = true; /* t waits for the next call (run_sweep) */
         return RMK_OK; /* (before the phi call: a fill the budget cannot pay needs none) */
     }
     mid[0] = (pt[0] + pp[0] + pn[0]) / RMK_R(3.0);
@@ -1170,6 +1172,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
         s = alpha * h;
         if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
             if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+                c->op_short = true;
                 return RMK_OK;
             }
             c->used += RMK_MOVE_OP_UNITS;
@@ -1181,6 +1184,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
                 continue;
             }
             if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+                c->op_short = true;
                 return RMK_OK;
             }
             c->used += RMK_MOVE_OP_UNITS;
@@ -1342,9 +1346,25 @@ static int run_sweep(move_call *c, int *how)
             }
         }
         if (c->ops < m->prm.max_ops) {
+            c->op_short = false;
             st = m->lag_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
             if (st == RMK_OK && !changed && c->ops < m->prm.max_ops) {
                 st = sweep_density(c, t, l2, &changed);
+            }
+            if (st == RMK_OK && c->op_short && c->used > 1u &&
+                c->budget >= 1u + RMK_MOVE_OP_UNITS) {
+                /* t wants a fill, a split or a collapse that this call
+                 * cannot pay: t waits for the next call, which starts here
+                 * with its whole budget (one that began at t could pay
+                 * it). At rest every cycle's work before the sweep is the
+                 * same, so the calls end at the same places cycle after
+                 * cycle: passed over, such an edge stayed for good. */
+                m->sweep_cursor = (size_t)t;
+                m->cursor--;
+                c->used--;
+                c->r.budget_out = true;
+                *how = RUN_CUT;
+                return RMK_OK;
             }
             if (st != RMK_OK) {
                 return st;
@@ -2075,6 +2095,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.ops = 0u;
     c.flips = 0u;
     c.polish = 0u;
+    c.op_short = false;
     report_clear(&c.r);
     m->periods++;
     c.r.period = m->periods;

@@ -838,6 +838,94 @@ static void test_boundary_rests_where_the_geometry_stays(rmk_test *t)
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
+/* Edges longer than alpha h (the mean of the end sizes) in tm_mesh. */
+static size_t tm_long_edges(rmk_real alpha)
+{
+    size_t t;
+    size_t n = 0u;
+    for (t = 0u; t < (size_t)tm_mesh.nt; t++) {
+        unsigned i;
+        if (!rmk_mesh2_triangle_live(&tm_mesh, (rmk_index)t)) {
+            continue;
+        }
+        for (i = 0u; i < 3u; i++) {
+            rmk_index a = tm_mesh.tri[3u * t + i];
+            rmk_index b = tm_mesh.tri[3u * t + (i + 1u) % 3u];
+            rmk_real dx = tm_mesh.xy[2u * (size_t)b] - tm_mesh.xy[2u * (size_t)a];
+            rmk_real dy = tm_mesh.xy[2u * (size_t)b + 1u] - tm_mesh.xy[2u * (size_t)a + 1u];
+            rmk_real s = alpha * RMK_R(0.5) * (tm_mesh.h[a] + tm_mesh.h[b]);
+            if (dx * dx + dy * dy > s * s) {
+                n++;
+            }
+        }
+    }
+    return n;
+}
+
+/* A split the call cannot pay waits for the next call. The grid at rest
+ * with two neighbouring vertices wanting 0.6 h, so that some of their
+ * edges are longer than alpha h; 30 cycles under each budget of 12 .. 80
+ * units per call. At rest every cycle's work before the sweep is the same,
+ * so the calls end at the same places cycle after cycle: a triangle the
+ * sweep reaches with fewer units left than an operation costs was passed
+ * over for good (budgets 12, 13 and 26 ended 14, 11 and 13 cycles in a
+ * row with a long edge, to the end). Now it waits: no budget ends more
+ * than 3 cycles in a row with an edge longer than alpha h (a split's
+ * polish can stretch an edge the sweep has passed; measured: at most 1),
+ * as without a budget (the control, budget 11 here). */
+static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
+{
+    size_t budget;
+    size_t worst = 0u;
+    size_t worst_budget = 0u;
+    for (budget = 11u; budget <= 80u; budget++) {
+        rmk_mover_params prm;
+        size_t k;
+        size_t cycles = 0u;
+        size_t run = 0u;
+        size_t b = budget == 11u ? RMK_MOVE_NO_BUDGET : budget;
+        rmk_index v0 = (rmk_index)(2u * (TM_NX + 1u) + 5u); /* interior, row 2 */
+        if (!RMK_CHECK_INT(t, tm_setup(), RMK_OK)) {
+            return;
+        }
+        tm_mesh.h[v0] = (rmk_real)(0.6 * TM_H);
+        tm_mesh.h[v0 + 1u] = (rmk_real)(0.6 * TM_H);
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.corner = tm_corner;
+        prm.corner_ctx = &tm_geom;
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK(t, tm_long_edges(prm.alpha) > 0u);
+        for (k = 0u; k < 4000u && cycles < 30u; k++) { /* 30 cycles */
+            rmk_mover_report r;
+            int st = rmk_mover_period(&tm_mover, b, &r);
+            if (st == RMK_OK) {
+                cycles++;
+                run = tm_long_edges(prm.alpha) > 0u ? run + 1u : 0u;
+                if (run > worst) {
+                    worst = run;
+                    worst_budget = budget;
+                }
+            } else if (st != RMK_E_BUDGET) {
+                RMK_CHECK_INT(t, st, RMK_OK);
+                break;
+            }
+        }
+        RMK_CHECK_INT(t, (int64_t)cycles, 30);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+    RMK_CHECK(t, worst <= 3u);
+    if (worst > 3u) {
+        rmk_test_write("    long edges for cycles in a row: ");
+        rmk_test_putu(worst);
+        rmk_test_write(" at budget ");
+        rmk_test_putu(worst_budget);
+        rmk_test_write("\n");
+    }
+}
+
 /* ------------------------------------------------ the caps of the mover */
 
 /* The corner at the origin wants to go (0.5, 0.5) = 2 h into the mesh,
@@ -1853,6 +1941,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_full_size_ellipse_keeps_min_q_above_0_3);
     RMK_TEST_RUN(t, test_active_set_moves_only_near_the_motion);
     RMK_TEST_RUN(t, test_boundary_rests_where_the_geometry_stays);
+    RMK_TEST_RUN(t, test_split_the_call_cannot_pay_waits_for_the_next);
     RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
