@@ -1297,6 +1297,7 @@ static int run_sweep(move_call *c, int *how)
     /* bound: sweep_n slots (nt at the start of the sweep) */
     while (m->cursor < m->sweep_n) {
         rmk_index t;
+        bool began_here;
         bool changed = false;
         int st;
         if (!may_start(c)) {
@@ -1314,6 +1315,7 @@ static int run_sweep(move_call *c, int *how)
             m->qc_wrap = 0u;
         }
         t = (rmk_index)m->sweep_cursor;
+        began_here = c->used == 0u; /* this call began at t */
         m->sweep_cursor++;
         m->cursor++;
         c->used++;
@@ -1351,14 +1353,14 @@ static int run_sweep(move_call *c, int *how)
             if (st == RMK_OK && !changed && c->ops < m->prm.max_ops) {
                 st = sweep_density(c, t, l2, &changed);
             }
-            if (st == RMK_OK && c->op_short && c->used > 1u &&
-                c->budget >= 1u + RMK_MOVE_OP_UNITS) {
+            if (st == RMK_OK && c->op_short && !began_here) {
                 /* t wants a fill, a split or a collapse that this call
                  * cannot pay: t waits for the next call, which starts here
-                 * with its whole budget (one that began at t could pay
-                 * it). At rest every cycle's work before the sweep is the
-                 * same, so the calls end at the same places cycle after
-                 * cycle: passed over, such an edge stayed for good. */
+                 * with its whole budget; a call that began at t goes on
+                 * without it, so t waits at most once per visit. At rest
+                 * every cycle's work before the sweep is the same, so the
+                 * calls end at the same places cycle after cycle: passed
+                 * over, such an edge stayed for good. */
                 m->sweep_cursor = (size_t)t;
                 m->cursor--;
                 c->used--;
@@ -1377,6 +1379,17 @@ static int run_sweep(move_call *c, int *how)
             /* rmk_tri_quality's sides, from the lengths at hand */
             rmk_real q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
                                                       rmk_sqrt(l2[0]));
+            if (q < m->prm.flip_q && c->flips < m->prm.max_ops &&
+                c->used + RMK_MOVE_OP_UNITS > c->budget && !began_here) {
+                /* a poor triangle whose flip or polish the call cannot
+                 * pay waits for the next call too (as above) */
+                m->sweep_cursor = (size_t)t;
+                m->cursor--;
+                c->used--;
+                c->r.budget_out = true;
+                *how = RUN_CUT;
+                return RMK_OK;
+            }
             if (q < m->min_q) {
                 m->min_q = q;
             }

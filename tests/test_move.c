@@ -864,26 +864,28 @@ static size_t tm_long_edges(rmk_real alpha)
 
 /* A split the call cannot pay waits for the next call. The grid at rest
  * with two neighbouring vertices wanting 0.6 h, so that some of their
- * edges are longer than alpha h; 30 cycles under each budget of 12 .. 80
- * units per call. At rest every cycle's work before the sweep is the same,
+ * edges are longer than alpha h; 30 cycles under each budget of 3 .. 80
+ * units per call (below 1 + RMK_MOVE_OP_UNITS = 9 no operation fits in
+ * a call: each waits once, then goes on without it; those budgets only
+ * have to complete their 30 cycles, a valid mesh). At rest every cycle's work before the sweep is the same,
  * so the calls end at the same places cycle after cycle: a triangle the
  * sweep reaches with fewer units left than an operation costs was passed
  * over for good (budgets 12, 13 and 26 ended 14, 11 and 13 cycles in a
  * row with a long edge, to the end). Now it waits: no budget ends more
  * than 3 cycles in a row with an edge longer than alpha h (a split's
  * polish can stretch an edge the sweep has passed; measured: at most 1),
- * as without a budget (the control, budget 11 here). */
+ * as without a budget (the control, budget 2 here). */
 static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
 {
     size_t budget;
     size_t worst = 0u;
     size_t worst_budget = 0u;
-    for (budget = 11u; budget <= 80u; budget++) {
+    for (budget = 2u; budget <= 80u; budget++) {
         rmk_mover_params prm;
         size_t k;
         size_t cycles = 0u;
         size_t run = 0u;
-        size_t b = budget == 11u ? RMK_MOVE_NO_BUDGET : budget;
+        size_t b = budget == 2u ? RMK_MOVE_NO_BUDGET : budget;
         rmk_index v0 = (rmk_index)(2u * (TM_NX + 1u) + 5u); /* interior, row 2 */
         if (!RMK_CHECK_INT(t, tm_setup(), RMK_OK)) {
             return;
@@ -897,13 +899,13 @@ static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
             return;
         }
         RMK_CHECK(t, tm_long_edges(prm.alpha) > 0u);
-        for (k = 0u; k < 4000u && cycles < 30u; k++) { /* 30 cycles */
+        for (k = 0u; k < 40000u && cycles < 30u; k++) { /* 30 cycles */
             rmk_mover_report r;
             int st = rmk_mover_period(&tm_mover, b, &r);
             if (st == RMK_OK) {
                 cycles++;
                 run = tm_long_edges(prm.alpha) > 0u ? run + 1u : 0u;
-                if (run > worst) {
+                if (budget >= 1u + RMK_MOVE_OP_UNITS && run > worst) {
                     worst = run;
                     worst_budget = budget;
                 }
@@ -922,6 +924,89 @@ static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
         rmk_test_putu(worst);
         rmk_test_write(" at budget ");
         rmk_test_putu(worst_budget);
+        rmk_test_write("\n");
+    }
+}
+
+/* min q over the live triangles of tm_mesh. */
+static rmk_real tm_min_q(void)
+{
+    size_t t;
+    rmk_real lo = RMK_R(1.0);
+    for (t = 0u; t < (size_t)tm_mesh.nt; t++) {
+        if (rmk_mesh2_triangle_live(&tm_mesh, (rmk_index)t)) {
+            rmk_real q = rmk_mesh2_triangle_quality(&tm_mesh, (rmk_index)t);
+            lo = q < lo ? q : lo;
+        }
+    }
+    return lo;
+}
+
+/* A flip or polish the call cannot pay waits for the next call too. The
+ * grid at rest with one interior vertex held (RMK_VF_FIXED) 0.42 h right
+ * and 0.4 h up of its place, so its triangles are poor (min q 0.06) and
+ * only flips and the polish of the others can mend them; 30 cycles under
+ * each budget of 3 .. 80 units (the mends from 9 on, as above). Without
+ * a budget min q ends at 0.71.
+ * Before, the calls ended at the same places cycle after cycle and the
+ * budgets ended anywhere from 0.57 to 0.71; now every budget ends within
+ * 0.01 of the run without a budget (measured: the same 0.710). */
+static void test_flip_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
+{
+    size_t budget;
+    size_t off = 0u;
+    rmk_real control = RMK_R(0.0);
+    rmk_real worst = RMK_R(1.0);
+    for (budget = 2u; budget <= 80u; budget++) {
+        rmk_mover_params prm;
+        size_t k;
+        size_t cycles = 0u;
+        size_t b = budget == 2u ? RMK_MOVE_NO_BUDGET : budget;
+        rmk_index v0 = (rmk_index)(2u * (TM_NX + 1u) + 5u); /* interior, row 2 */
+        rmk_real q;
+        if (!RMK_CHECK_INT(t, tm_setup(), RMK_OK)) {
+            return;
+        }
+        tm_mesh.xy[2u * v0] += (rmk_real)(0.42 * TM_H);
+        tm_mesh.xy[2u * v0 + 1u] += (rmk_real)(0.40 * TM_H);
+        tm_mesh.vflag[v0] |= RMK_VF_FIXED;
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.corner = tm_corner;
+        prm.corner_ctx = &tm_geom;
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK(t, tm_min_q() < RMK_R(0.1));
+        for (k = 0u; k < 40000u && cycles < 30u; k++) { /* 30 cycles */
+            rmk_mover_report r;
+            int st = rmk_mover_period(&tm_mover, b, &r);
+            if (st == RMK_OK) {
+                cycles++;
+            } else if (st != RMK_E_BUDGET) {
+                RMK_CHECK_INT(t, st, RMK_OK);
+                break;
+            }
+        }
+        RMK_CHECK_INT(t, (int64_t)cycles, 30);
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        q = tm_min_q();
+        if (budget == 2u) {
+            control = q;
+        } else if (budget >= 1u + RMK_MOVE_OP_UNITS && q < control - RMK_R(0.01)) {
+            off++;
+            worst = q < worst ? q : worst;
+        } else {
+            /* below one operation per call: only the 30 cycles count */
+        }
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+    RMK_CHECK(t, control > RMK_R(0.6));
+    RMK_CHECK_INT(t, (int64_t)off, 0);
+    if (off > 0u) {
+        rmk_test_write("    budgets ending below the control's min q: ");
+        rmk_test_putu(off);
+        rmk_test_write(", lowest x1000 ");
+        rmk_test_putu((size_t)(worst * RMK_R(1000.0)));
         rmk_test_write("\n");
     }
 }
@@ -1942,6 +2027,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_active_set_moves_only_near_the_motion);
     RMK_TEST_RUN(t, test_boundary_rests_where_the_geometry_stays);
     RMK_TEST_RUN(t, test_split_the_call_cannot_pay_waits_for_the_next);
+    RMK_TEST_RUN(t, test_flip_the_call_cannot_pay_waits_for_the_next);
     RMK_TEST_RUN(t, test_work_bound_holds_at_the_caps);
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
