@@ -46,7 +46,13 @@
  *      better places (rmk_smooth_vertex_opt); at most max_ops splits and
  *      collapses, at most max_ops flips and at most max_ops moves per
  *      cycle; with sweep_slots the sweep visits only that many slots per
- *      cycle (the rolling cursor goes on from there next time);
+ *      cycle (the rolling cursor goes on from there next time); a
+ *      triangle that wants an operation (a split, collapse, fill, or the
+ *      flip or polish of a poor one) that the call's units left cannot pay
+ *      ends the call there, and the next call begins with it (a call that
+ *      began at it goes on without the operation): under a budget the calls
+ *      end at the same places cycle after cycle at rest, so a triangle
+ *      passed over once was passed over for good;
  *   5. spring_iters spring iterations (rmk_smooth): push-only springs,
  *      forward Euler, boundary vertices projected onto the moved phi = 0
  *      (Newton with forward differences, or one call of prm.grad per
