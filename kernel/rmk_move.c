@@ -1284,6 +1284,23 @@ static void sweep_lengths(const rmk_mesh2 *mesh, rmk_index t, rmk_real l2[3])
     l2[2] = dx * dx + dy * dy;
 }
 
+/* Triangle t, just visited, wants an operation the call cannot pay: the
+ * visit is taken back (t is the sweep's next slot again, its unit given
+ * back) and the call ends, so the next call starts at t with its whole
+ * budget. The caller does this only when the call did not begin at t (a
+ * call that began there goes on without the operation), so t waits at
+ * most once per visit. At rest every cycle's work before the sweep is the
+ * same, so the calls end at the same places cycle after cycle: passed
+ * over, such a triangle was passed over for good. */
+static void sweep_wait(move_call *c, rmk_index t, int *how)
+{
+    c->m->sweep_cursor = (size_t)t;
+    c->m->cursor--;
+    c->used--;
+    c->r.budget_out = true;
+    *how = RUN_CUT;
+}
+
 /* The rolling sweep: the nt slots there were at its start, from the
  * rolling cursor on (m->cursor counts the slots visited). It also sums
  * the quality of each triangle it leaves unchanged: when the sweep saw
@@ -1355,17 +1372,8 @@ static int run_sweep(move_call *c, int *how)
             }
             if (st == RMK_OK && c->op_short && !began_here) {
                 /* t wants a fill, a split or a collapse that this call
-                 * cannot pay: t waits for the next call, which starts here
-                 * with its whole budget; a call that began at t goes on
-                 * without it, so t waits at most once per visit. At rest
-                 * every cycle's work before the sweep is the same, so the
-                 * calls end at the same places cycle after cycle: passed
-                 * over, such an edge stayed for good. */
-                m->sweep_cursor = (size_t)t;
-                m->cursor--;
-                c->used--;
-                c->r.budget_out = true;
-                *how = RUN_CUT;
+                 * cannot pay */
+                sweep_wait(c, t, how);
                 return RMK_OK;
             }
             if (st != RMK_OK) {
@@ -1382,12 +1390,8 @@ static int run_sweep(move_call *c, int *how)
             if (q < m->prm.flip_q && c->flips < m->prm.max_ops &&
                 c->used + RMK_MOVE_OP_UNITS > c->budget && !began_here) {
                 /* a poor triangle whose flip or polish the call cannot
-                 * pay waits for the next call too (as above) */
-                m->sweep_cursor = (size_t)t;
-                m->cursor--;
-                c->used--;
-                c->r.budget_out = true;
-                *how = RUN_CUT;
+                 * pay */
+                sweep_wait(c, t, how);
                 return RMK_OK;
             }
             if (q < m->min_q) {

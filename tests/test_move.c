@@ -88,19 +88,26 @@ static int tm_setup(void)
     return st;
 }
 
-static int tm_init(rmk_mover_params *prm)
+/* The mover over tm_mesh (as tm_setup left it, or changed since), with
+ * the defaults and the channel's corners. */
+static int tm_start(rmk_mover_params *prm)
 {
-    int st = tm_setup();
-    if (st != RMK_OK) {
-        return st;
-    }
-    st = rmk_mover_defaults(prm, &tm_sdf);
+    int st = rmk_mover_defaults(prm, &tm_sdf);
     prm->corner = tm_corner;
     prm->corner_ctx = &tm_geom;
     if (st != RMK_OK) {
         return st;
     }
     return rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, prm);
+}
+
+static int tm_init(rmk_mover_params *prm)
+{
+    int st = tm_setup();
+    if (st != RMK_OK) {
+        return st;
+    }
+    return tm_start(prm);
 }
 
 /* Length of the channel at step k of n: 3 -> 1 -> 3 over the first 80%
@@ -838,28 +845,47 @@ static void test_boundary_rests_where_the_geometry_stays(rmk_test *t)
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
-/* Edges longer than alpha h (the mean of the end sizes) in tm_mesh. */
-static size_t tm_long_edges(rmk_real alpha)
+/* Edges of tm_mesh longer than alpha h (rmk_density_measure with the
+ * mover's thresholds and the vertex sizes). */
+static size_t tm_long_edges(const rmk_mover_params *prm)
 {
-    size_t t;
-    size_t n = 0u;
-    for (t = 0u; t < (size_t)tm_mesh.nt; t++) {
-        unsigned i;
-        if (!rmk_mesh2_triangle_live(&tm_mesh, (rmk_index)t)) {
-            continue;
+    rmk_density_options o;
+    rmk_density_stats ds;
+    (void)rmk_density_defaults(&o);
+    o.alpha = prm->alpha;
+    o.beta = prm->beta;
+    if (rmk_density_measure(&tm_mesh, &o, &ds) != RMK_OK) {
+        return (size_t)-1;
+    }
+    return ds.long_edges;
+}
+
+/* min q of tm_mesh (rmk_mesh2_stats_compute; 0 if it fails). */
+static rmk_real tm_min_q(void)
+{
+    rmk_mesh2_stats st;
+    return rmk_mesh2_stats_compute(&tm_mesh, &st) == RMK_OK ? st.min_q : RMK_R(0.0);
+}
+
+/* The grid of tm_setup at rest, changed by the caller, under `budget`
+ * units per call (RMK_MOVE_NO_BUDGET for the control): one cycle, i.e.
+ * calls until one returns RMK_OK (at most 40000 calls). False when a
+ * call fails (a failed check) or the cycle does not end. */
+static bool tm_rest_cycle(rmk_test *t, size_t budget)
+{
+    size_t k;
+    for (k = 0u; k < 40000u; k++) { /* bound: 40000 calls */
+        rmk_mover_report r;
+        int st = rmk_mover_period(&tm_mover, budget, &r);
+        if (st == RMK_OK) {
+            return true;
         }
-        for (i = 0u; i < 3u; i++) {
-            rmk_index a = tm_mesh.tri[3u * t + i];
-            rmk_index b = tm_mesh.tri[3u * t + (i + 1u) % 3u];
-            rmk_real dx = tm_mesh.xy[2u * (size_t)b] - tm_mesh.xy[2u * (size_t)a];
-            rmk_real dy = tm_mesh.xy[2u * (size_t)b + 1u] - tm_mesh.xy[2u * (size_t)a + 1u];
-            rmk_real s = alpha * RMK_R(0.5) * (tm_mesh.h[a] + tm_mesh.h[b]);
-            if (dx * dx + dy * dy > s * s) {
-                n++;
-            }
+        if (st != RMK_E_BUDGET) {
+            RMK_CHECK_INT(t, st, RMK_OK);
+            return false;
         }
     }
-    return n;
+    return false; /* the caller counts the cycles that ended */
 }
 
 /* A split the call cannot pay waits for the next call. The grid at rest
@@ -867,14 +893,16 @@ static size_t tm_long_edges(rmk_real alpha)
  * edges are longer than alpha h; 30 cycles under each budget of 3 .. 80
  * units per call (below 1 + RMK_MOVE_OP_UNITS = 9 no operation fits in
  * a call: each waits once, then goes on without it; those budgets only
- * have to complete their 30 cycles, a valid mesh). At rest every cycle's work before the sweep is the same,
- * so the calls end at the same places cycle after cycle: a triangle the
- * sweep reaches with fewer units left than an operation costs was passed
- * over for good (budgets 12, 13 and 26 ended 14, 11 and 13 cycles in a
- * row with a long edge, to the end). Now it waits: no budget ends more
- * than 3 cycles in a row with an edge longer than alpha h (a split's
- * polish can stretch an edge the sweep has passed; measured: at most 1),
- * as without a budget (the control, budget 2 here). */
+ * have to complete their 30 cycles, a valid mesh). At rest every cycle's
+ * work before the sweep is the same, so the calls end at the same places
+ * cycle after cycle: a triangle the sweep reaches with fewer units left
+ * than an operation costs was passed over for good (budgets 12, 13 and 26
+ * ended 14, 11 and 13 cycles in a row with a long edge, to the end, and
+ * budget 9 all 30). Now
+ * it waits: no budget ends more than 3 cycles in a row with an edge
+ * longer than alpha h (a split's polish can stretch an edge the sweep has
+ * passed; measured: at most 1), as without a budget (the control, budget
+ * 2 here). */
 static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
 {
     size_t budget;
@@ -882,8 +910,7 @@ static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
     size_t worst_budget = 0u;
     for (budget = 2u; budget <= 80u; budget++) {
         rmk_mover_params prm;
-        size_t k;
-        size_t cycles = 0u;
+        size_t cycles;
         size_t run = 0u;
         size_t b = budget == 2u ? RMK_MOVE_NO_BUDGET : budget;
         rmk_index v0 = (rmk_index)(2u * (TM_NX + 1u) + 5u); /* interior, row 2 */
@@ -892,26 +919,15 @@ static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
         }
         tm_mesh.h[v0] = (rmk_real)(0.6 * TM_H);
         tm_mesh.h[v0 + 1u] = (rmk_real)(0.6 * TM_H);
-        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
-        prm.corner = tm_corner;
-        prm.corner_ctx = &tm_geom;
-        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+        if (!RMK_CHECK_INT(t, tm_start(&prm), RMK_OK)) {
             return;
         }
-        RMK_CHECK(t, tm_long_edges(prm.alpha) > 0u);
-        for (k = 0u; k < 40000u && cycles < 30u; k++) { /* 30 cycles */
-            rmk_mover_report r;
-            int st = rmk_mover_period(&tm_mover, b, &r);
-            if (st == RMK_OK) {
-                cycles++;
-                run = tm_long_edges(prm.alpha) > 0u ? run + 1u : 0u;
-                if (budget >= 1u + RMK_MOVE_OP_UNITS && run > worst) {
-                    worst = run;
-                    worst_budget = budget;
-                }
-            } else if (st != RMK_E_BUDGET) {
-                RMK_CHECK_INT(t, st, RMK_OK);
-                break;
+        RMK_CHECK(t, tm_long_edges(&prm) > 0u);
+        for (cycles = 0u; cycles < 30u && tm_rest_cycle(t, b); cycles++) {
+            run = tm_long_edges(&prm) > 0u ? run + 1u : 0u;
+            if (budget >= 1u + RMK_MOVE_OP_UNITS && run > worst) {
+                worst = run;
+                worst_budget = budget;
             }
         }
         RMK_CHECK_INT(t, (int64_t)cycles, 30);
@@ -928,29 +944,16 @@ static void test_split_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
     }
 }
 
-/* min q over the live triangles of tm_mesh. */
-static rmk_real tm_min_q(void)
-{
-    size_t t;
-    rmk_real lo = RMK_R(1.0);
-    for (t = 0u; t < (size_t)tm_mesh.nt; t++) {
-        if (rmk_mesh2_triangle_live(&tm_mesh, (rmk_index)t)) {
-            rmk_real q = rmk_mesh2_triangle_quality(&tm_mesh, (rmk_index)t);
-            lo = q < lo ? q : lo;
-        }
-    }
-    return lo;
-}
-
 /* A flip or polish the call cannot pay waits for the next call too. The
  * grid at rest with one interior vertex held (RMK_VF_FIXED) 0.42 h right
  * and 0.4 h up of its place, so its triangles are poor (min q 0.06) and
  * only flips and the polish of the others can mend them; 30 cycles under
  * each budget of 3 .. 80 units (the mends from 9 on, as above). Without
  * a budget min q ends at 0.71.
- * Before, the calls ended at the same places cycle after cycle and the
- * budgets ended anywhere from 0.57 to 0.71; now every budget ends within
- * 0.01 of the run without a budget (measured: the same 0.710). */
+ * Before, the calls ended at the same places cycle after cycle and 19 of
+ * the budgets 9 .. 80 ended more than 0.01 lower, the lowest at 0.000;
+ * now every budget ends within 0.01 of the run without a budget
+ * (measured: the same 0.710). */
 static void test_flip_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
 {
     size_t budget;
@@ -959,8 +962,7 @@ static void test_flip_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
     rmk_real worst = RMK_R(1.0);
     for (budget = 2u; budget <= 80u; budget++) {
         rmk_mover_params prm;
-        size_t k;
-        size_t cycles = 0u;
+        size_t cycles;
         size_t b = budget == 2u ? RMK_MOVE_NO_BUDGET : budget;
         rmk_index v0 = (rmk_index)(2u * (TM_NX + 1u) + 5u); /* interior, row 2 */
         rmk_real q;
@@ -970,22 +972,13 @@ static void test_flip_the_call_cannot_pay_waits_for_the_next(rmk_test *t)
         tm_mesh.xy[2u * v0] += (rmk_real)(0.42 * TM_H);
         tm_mesh.xy[2u * v0 + 1u] += (rmk_real)(0.40 * TM_H);
         tm_mesh.vflag[v0] |= RMK_VF_FIXED;
-        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
-        prm.corner = tm_corner;
-        prm.corner_ctx = &tm_geom;
-        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+        if (!RMK_CHECK_INT(t, tm_start(&prm), RMK_OK)) {
             return;
         }
         RMK_CHECK(t, tm_min_q() < RMK_R(0.1));
-        for (k = 0u; k < 40000u && cycles < 30u; k++) { /* 30 cycles */
-            rmk_mover_report r;
-            int st = rmk_mover_period(&tm_mover, b, &r);
-            if (st == RMK_OK) {
-                cycles++;
-            } else if (st != RMK_E_BUDGET) {
-                RMK_CHECK_INT(t, st, RMK_OK);
-                break;
-            }
+        cycles = 0u;
+        while (cycles < 30u && tm_rest_cycle(t, b)) {
+            cycles++;
         }
         RMK_CHECK_INT(t, (int64_t)cycles, 30);
         RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
