@@ -38,12 +38,18 @@ typedef struct {
     rmk_mover *m;
     size_t budget;
     size_t used;
-    uint32_t t0;
+    size_t until;        /* units the call may reach before it reads the clock again
+                            (budget without a deadline) */
+    uint32_t t0;         /* deadline: the clock at the call's start */
+    uint32_t last;       /* deadline: the clock at the last read */
+    size_t last_used;    /* deadline: used at the last read */
     rmk_mover_report r;
     size_t ops;          /* splits + collapses of this call */
     size_t flips;        /* flips of this call */
     size_t polish;       /* rmk_smooth_vertex_opt calls of this call */
     bool op_short;       /* the sweep wanted an operation the call could not pay */
+    bool out_of_time;    /* the last operation can_pay refused was the deadline's */
+    bool op_open;        /* deadline: can_pay let an operation start since the last read */
 } move_call;
 
 static bool real_ok(rmk_real x)
@@ -534,7 +540,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->sum_q = R0;
     m->nq = 0u;
     m->smooth_started = true;
-    m->chunk_cycles = 0u;
+    m->unit_cycles = 0u;
+    m->op_cycles = 0u;
     m->periods = 0u;
     m->cycle_period = 0u;
     m->span = 1u;
@@ -565,50 +572,119 @@ int rmk_mover_end(rmk_mover *m)
     return st;
 }
 
-/* May the call start a chunk of work? Reads the cycle counter when there
- * is a deadline: not when the cycles spent plus the longest chunk so far
- * would pass it. */
+int rmk_mover_set_deadline(rmk_mover *m, uint32_t cycles)
+{
+    if (m == NULL || m->mesh == NULL || !m->smooth_started) {
+        return RMK_E_ARG;
+    }
+    m->prm.deadline = cycles;
+    return RMK_OK;
+}
+
+/* Deadline: reads the clock and measures what was done since the last
+ * read: the cycles of an operation (c->op_open: can_pay let one start) go
+ * to m->op_cycles, those of a stretch of units to m->unit_cycles (cycles
+ * per unit, rounded up); each keeps its largest. Returns the cycles spent
+ * in the call. */
+static uint32_t deadline_read(move_call *c)
+{
+    rmk_mover *m = c->m;
+    uint32_t now = rmk_port_cycles();
+    uint32_t took = now - c->last;
+    if (c->op_open) {
+        if (took > m->op_cycles) {
+            m->op_cycles = took;
+        }
+        c->op_open = false;
+    } else if (c->used > c->last_used) {
+        size_t units = c->used - c->last_used;
+        size_t per = (size_t)took / units + ((size_t)took % units != 0u ? 1u : 0u);
+        if (per > (size_t)m->unit_cycles) {
+            m->unit_cycles = (uint32_t)per; /* per <= took */
+        }
+    } else {
+        /* nothing done since the last read */
+    }
+    c->last = now;
+    c->last_used = c->used;
+    return now - c->t0;
+}
+
+/* Deadline: the units that fit the cycles left, planned at
+ * RMK_MOVE_RATE_MARGIN times the most cycles per unit measured (at least
+ * 1), so that their cycles end strictly before the deadline. */
+static size_t deadline_fit(const move_call *c, uint32_t spent)
+{
+    const rmk_mover *m = c->m;
+    uint32_t rate = m->unit_cycles > 0u ? m->unit_cycles : 1u;
+    rate = rate <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? rate * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
+    if (spent >= m->prm.deadline) {
+        return 0u;
+    }
+    return (size_t)((m->prm.deadline - spent - 1u) / rate);
+}
+
+/* May the call start the next unit? Past `until`: at the budget, no; with
+ * a deadline the clock decides, and the call goes on to `until` = the
+ * units that fit (deadline_fit), at most RMK_MOVE_CHUNK on and never past
+ * the budget. */
 static bool may_start_slow(move_call *c)
 {
-    uint32_t spent;
+    size_t fit;
     if (c->used >= c->budget) {
         c->r.budget_out = true;
         return false;
     }
     if (c->m->prm.deadline == 0u) {
+        c->until = c->budget; /* not reached: without a deadline until is the budget */
         return true;
     }
-    spent = rmk_port_cycles() - c->t0;
-    if (spent >= c->m->prm.deadline || c->m->prm.deadline - spent <= c->m->chunk_cycles) {
+    fit = deadline_fit(c, deadline_read(c));
+    if (fit == 0u) {
         c->r.deadline_out = true;
         return false;
     }
+    if (fit > RMK_MOVE_CHUNK) {
+        fit = RMK_MOVE_CHUNK;
+    }
+    c->until = fit < c->budget - c->used ? c->used + fit : c->budget;
     return true;
 }
 
-/* The common case inline: budget left and no deadline. */
+/* The common case inline: within the stretch the call may go on to. */
 static inline bool may_start(move_call *c)
 {
-    if (c->used < c->budget && c->m->prm.deadline == 0u) {
+    if (c->used < c->until) {
         return true;
     }
     return may_start_slow(c);
 }
 
-/* Records how long a chunk took (deadline only). */
-static void chunk_took(move_call *c, uint32_t start)
+/* Can the call pay an operation of n units now? The budget, and with a
+ * deadline the clock: the cycles left must exceed the most an operation
+ * has taken (m->op_cycles; before the first, n units at the planned
+ * rate). The operation is then timed alone: the stretch ends after its
+ * units, and the next read measures it (deadline_read). */
+static bool can_pay(move_call *c, size_t n)
 {
-    if (c->m->prm.deadline != 0u) {
-        uint32_t took = rmk_port_cycles() - start;
-        if (took > c->m->chunk_cycles) {
-            c->m->chunk_cycles = took;
-        }
+    uint32_t spent;
+    if (c->used + n > c->budget) {
+        c->out_of_time = false;
+        return false;
     }
-}
-
-static uint32_t chunk_start(const move_call *c)
-{
-    return c->m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
+    if (c->m->prm.deadline == 0u) {
+        return true;
+    }
+    spent = deadline_read(c);
+    if (c->m->op_cycles > 0u ? spent >= c->m->prm.deadline ||
+                                   c->m->prm.deadline - spent <= c->m->op_cycles
+                             : deadline_fit(c, spent) < n) {
+        c->out_of_time = true;
+        return false;
+    }
+    c->op_open = true;
+    c->until = c->used + n; /* the next unit reads the clock first */
+    return true;
 }
 
 /* Goes on with the current spring iteration until it is complete or the
@@ -624,20 +700,14 @@ static int run_springs(move_call *c, int *how)
      * only changes phase. */
     for (k = 0u; k <= 5u * (size_t)m->mesh->nv + 8u * (size_t)m->mesh->nt + 1u; k++) {
         size_t before = m->smooth.report.units;
-        size_t chunk;
-        uint32_t t;
         int st;
         if (!may_start(c)) {
             *how = RUN_CUT;
             return RMK_OK;
         }
-        chunk = c->budget - c->used;
-        if (m->prm.deadline != 0u && chunk > RMK_MOVE_CHUNK) {
-            chunk = RMK_MOVE_CHUNK;
-        }
-        t = chunk_start(c);
-        st = rmk_smooth_step(&m->smooth, chunk, &sr);
-        chunk_took(c, t);
+        /* the stretch may_start allows: the rest of the budget, or with a
+         * deadline what fits the cycles left (may_start_slow) */
+        st = rmk_smooth_step(&m->smooth, c->until - c->used, &sr);
         c->used += m->smooth.report.units - before;
         if (st == RMK_OK) {
             c->r.spring_iterations++;
@@ -1069,7 +1139,7 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
     if (rmk_orient2d(pt, pp, pn) <= 0) {
         return RMK_OK; /* a sharp spike of the mesh, not a notch of the outside */
     }
-    if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+    if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
         c->op_short = true; /* t waits for the next call (run_sweep) */
         return RMK_OK; /* (before the phi call: a fill the budget cannot pay needs none) */
     }
@@ -1171,7 +1241,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
         }
         s = alpha * h;
         if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
-            if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+            if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
                 c->op_short = true;
                 return RMK_OK;
             }
@@ -1183,7 +1253,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
             if (l2 >= s * s) {
                 continue;
             }
-            if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+            if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
                 c->op_short = true;
                 return RMK_OK;
             }
@@ -1218,7 +1288,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
         if (mesh->adj[e] == RMK_NONE) {
             continue;
         }
-        if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+        if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
             return RMK_OK;
         }
         st = rmk_mesh2_flip_if(mesh, e, RMK_FLIP_DELAUNAY, R0, &flipped, NULL);
@@ -1246,7 +1316,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
     for (i = 0u; i < 3u && c->polish < m->prm.max_ops; i++) { /* bound: 3 corners */
         bool moved = false;
         int st;
-        if (c->used + RMK_MOVE_OP_UNITS > c->budget) {
+        if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
             return RMK_OK;
         }
         c->used += RMK_MOVE_OP_UNITS;
@@ -1297,7 +1367,11 @@ static void sweep_wait(move_call *c, rmk_index t, int *how)
     c->m->sweep_cursor = (size_t)t;
     c->m->cursor--;
     c->used--;
-    c->r.budget_out = true;
+    if (c->out_of_time) {
+        c->r.deadline_out = true; /* the deadline could not pay it */
+    } else {
+        c->r.budget_out = true;
+    }
     *how = RUN_CUT;
 }
 
@@ -1388,7 +1462,7 @@ static int run_sweep(move_call *c, int *how)
             rmk_real q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
                                                       rmk_sqrt(l2[0]));
             if (q < m->prm.flip_q && c->flips < m->prm.max_ops &&
-                c->used + RMK_MOVE_OP_UNITS > c->budget && !began_here) {
+                !can_pay(c, RMK_MOVE_OP_UNITS) && !began_here) {
                 /* a poor triangle whose flip or polish the call cannot
                  * pay */
                 sweep_wait(c, t, how);
@@ -1458,12 +1532,8 @@ static inline bool next_slots(move_call *c, size_t n, size_t *from, size_t *to, 
         return false;
     }
     span = n - k;
-    if (m->prm.deadline != 0u) {
-        span = 1u;
-    } else if (span > c->budget - c->used) {
-        span = c->budget - c->used; /* at least 1: may_start saw used < budget */
-    } else {
-        /* the rest of the stage fits the budget */
+    if (span > c->until - c->used) {
+        span = c->until - c->used; /* at least 1: may_start saw used < until */
     }
     c->used += span;
     m->cursor = k + span;
@@ -2109,14 +2179,19 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.m = m;
     c.budget = budget;
     c.used = 0u;
+    c.until = m->prm.deadline != 0u ? 0u : budget; /* a deadline: the clock before the first unit */
+    c.last_used = 0u;
     c.ops = 0u;
     c.flips = 0u;
     c.polish = 0u;
     c.op_short = false;
+    c.out_of_time = false;
+    c.op_open = false;
     report_clear(&c.r);
     m->periods++;
     c.r.period = m->periods;
     c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
+    c.last = c.t0;
     m->refused = 0u;
     if (m->prm.crossing_guard) {
         rmk_index sig[4];
@@ -2139,6 +2214,9 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
         if (st != RMK_OK) {
             m->error = st;
         }
+    }
+    if (c.op_open) {
+        (void)deadline_read(&c); /* the call's last operation measured too */
     }
     c.r.work = c.used;
     c.r.crossings_refused = m->refused;

@@ -159,11 +159,20 @@
  * on every call).
  *
  * Deadline: with prm.deadline != 0 the call reads rmk_port_cycles() at its
- * start and before every chunk of RMK_MOVE_CHUNK units, and does not start
- * a chunk when the cycles spent plus the most one chunk has taken so far
- * in this mover would pass the deadline. The result then depends on the
- * machine's speed: for results that are the same on every target use the
- * work budget alone (deadline 0).
+ * start and then after each stretch of units it allowed itself: as many
+ * units as fit the cycles left at the most cycles per unit this mover has
+ * measured between two reads (m->unit_cycles, at least 1), at most
+ * RMK_MOVE_CHUNK. It does not start a unit, or an operation of
+ * RMK_MOVE_OP_UNITS units, that does not fit (report.deadline_out; an
+ * operation that does not fit waits for the next call as under a budget).
+ * So a call passes the deadline only when a stretch costs more per unit
+ * than any this mover measured before; the first stretch of its first
+ * call, before any measurement, is RMK_MOVE_CHUNK units. The clock is read
+ * about once per RMK_MOVE_CHUNK units, more often near the deadline.
+ * The result depends on the machine's speed: for results that are the
+ * same on every target use the work budget alone (deadline 0). A firmware
+ * runs the warm-up without one and sets it after
+ * (rmk_mover_set_deadline).
  *
  * Validity: after every return the mesh passes rmk_mesh2_check (every
  * change is an atomic operator or a guarded single-vertex move). The
@@ -240,8 +249,12 @@
 /* The sweep's collapse is refused when it leaves a triangle below this
  * q that is also below the worst of the removed vertex's fan now. */
 #define RMK_MOVE_COLLAPSE_Q RMK_R(0.5)
-/* Units between two reads of the cycle counter (deadline). */
+/* Deadline: the most units between two reads of the cycle counter. */
 #define RMK_MOVE_CHUNK 64u
+/* Deadline: a stretch is planned at this many times the most cycles per
+ * unit measured so far (a stretch's rate is its mean: one costlier unit
+ * in it is not seen alone). */
+#define RMK_MOVE_RATE_MARGIN 2u
 /* Largest max_substeps and spring_iters. */
 #define RMK_MOVE_MAX_SUBSTEPS 64u
 #define RMK_MOVE_MAX_ITERS 64u
@@ -347,7 +360,9 @@ typedef struct rmk_mover {
     size_t slice;              /* active set: the slot slice this cycle refreshes */
     bool full;                 /* this cycle is a whole one (no active set) */
     bool smooth_started;       /* rmk_smooth_begin has run */
-    uint32_t chunk_cycles;     /* the most cycles one chunk has taken */
+    uint32_t unit_cycles;      /* deadline: the most cycles per unit measured between two
+                                  clock reads (rounded up) */
+    uint32_t op_cycles;        /* deadline: the most cycles one operation has taken */
     size_t periods;
     size_t cycle_period;       /* the period in which the current cycle started */
     unsigned span;             /* periods since the cycle before started (1 .. RMK_MOVE_SPAN_MAX) */
@@ -399,6 +414,11 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
  * (RMK_E_NONFINITE) or of the corner function; after an error the mover
  * returns that error on every later call. report may be NULL. */
 int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report);
+
+/* Sets prm.deadline (cycles of rmk_port_cycles() per call, 0 = none) for
+ * the next calls: e.g. none for the warm-up, then the control period's.
+ * Errors: RMK_E_ARG (m not initialised). */
+int rmk_mover_set_deadline(rmk_mover *m, uint32_t cycles);
 
 /* Gives the bytes back (rolls the arena back to its level before init).
  * Errors: RMK_E_ARG. */

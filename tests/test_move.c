@@ -1436,6 +1436,102 @@ static void test_spring_chunks_give_the_same_mesh(rmk_test *t)
     RMK_CHECK(t, h[0] == h[1]);
 }
 
+/* rmk_mover_set_deadline: refused without a mover; a deadline of one
+ * cycle cuts the calls (deadline_out), none lets them complete again. */
+static void test_set_deadline(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    size_t k;
+    size_t out = 0u;
+    RMK_CHECK_INT(t, rmk_mover_set_deadline(NULL, 1u), RMK_E_ARG);
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1u), RMK_OK);
+    for (k = 0u; k < 10u; k++) {
+        int st = rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r);
+        RMK_CHECK(t, st == RMK_OK || st == RMK_E_BUDGET);
+        if (st == RMK_E_BUDGET && r.deadline_out && !r.budget_out) {
+            out++;
+        }
+    }
+    RMK_CHECK(t, out > 0u);
+    RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 0u), RMK_OK);
+    RMK_CHECK(t, tm_rest_cycle(t, RMK_MOVE_NO_BUDGET));
+    RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1u), RMK_E_ARG);
+}
+
+/* A deadline plans with the costs the mover measured (unit_cycles per
+ * unit, op_cycles per operation), which a caller may preset. With a
+ * deadline of 10^9 cycles (1 s of the host's clock, never reached here):
+ * - a unit cost above half the deadline: no unit fits, the call does
+ *   nothing (work 0, deadline_out, the same mesh);
+ * - an operation cost above the deadline: the channel squeezed to 0.7 of
+ *   its length over 40 periods does its springs but no split, collapse,
+ *   flip or polish, and the calls that wanted one say deadline_out; the
+ *   same run without the preset does operations (so the test can fail);
+ *   the calls that waited for an operation make cycles span periods, so
+ *   there are fewer spring iterations than periods, but some;
+ * - the costs measured are kept and only grow. */
+static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
+{
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    uint32_t h0;
+    unsigned pass;
+    RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1000000000u), RMK_OK);
+    tm_mover.unit_cycles = 600000000u;
+    h0 = tm_live_hash(&tm_mesh);
+    RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_E_BUDGET);
+    RMK_CHECK_INT(t, (int64_t)r.work, 0);
+    RMK_CHECK(t, r.deadline_out && !r.budget_out);
+    RMK_CHECK(t, tm_live_hash(&tm_mesh) == h0);
+    RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    for (pass = 0u; pass < 2u; pass++) {
+        size_t k;
+        size_t ops = 0u;
+        size_t out = 0u;
+        size_t springs = 0u;
+        uint32_t unit0;
+        RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1000000000u), RMK_OK);
+        if (pass == 1u) {
+            tm_mover.op_cycles = 2000000000u;
+        }
+        unit0 = tm_mover.unit_cycles;
+        for (k = 0u; k < 40u; k++) { /* bound: 40 periods */
+            int st;
+            tm_set_length(RMK_R(3.0) - RMK_R(0.0225) * (rmk_real)(k + 1u));
+            st = rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r);
+            RMK_CHECK(t, st == RMK_OK || st == RMK_E_BUDGET);
+            RMK_CHECK(t, !r.budget_out);
+            ops += r.splits + r.collapses + r.flips + r.polished;
+            springs += r.spring_iterations;
+            if (r.deadline_out) {
+                out++;
+            }
+            RMK_CHECK(t, tm_mover.unit_cycles >= unit0);
+            unit0 = tm_mover.unit_cycles;
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK(t, springs > 0u);
+        RMK_CHECK(t, tm_mover.unit_cycles > 0u); /* measured */
+        if (pass == 0u) {
+            RMK_CHECK(t, ops > 0u);
+            RMK_CHECK_INT(t, (int64_t)out, 0);
+            RMK_CHECK(t, tm_mover.op_cycles > 0u); /* measured */
+        } else {
+            RMK_CHECK_INT(t, (int64_t)ops, 0);
+            RMK_CHECK(t, out > 0u);
+            RMK_CHECK(t, tm_mover.op_cycles == 2000000000u);
+        }
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+}
+
 /* The piston at scale 2 (~130 vertices, a cycle ~1,200 units) for 1000
  * periods of `budget` units each: the periods with a mesh rmk_mesh2_check
  * refuses, cut by the budget, with boundary crossings (tested every
@@ -2025,6 +2121,8 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_bad_input_gets_its_status);
     RMK_TEST_RUN(t, test_arena_too_small_at_every_size);
     RMK_TEST_RUN(t, test_deadline_stops_the_call);
+    RMK_TEST_RUN(t, test_set_deadline);
+    RMK_TEST_RUN(t, test_deadline_plans_with_the_measured_costs);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
     RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);

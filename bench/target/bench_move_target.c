@@ -22,16 +22,36 @@
  * min q over the run (x10000), the invalid meshes, and the final mesh
  * hash (rmk_demo_move_hash, FNV-1a 32): the same real type gives the same
  * hash on every target and on the host.
+ *
+ * Then each demo under the issue's deadline: after the warm-up (under a
+ * deadline that never cuts, UINT32_MAX, so the mover has measured its
+ * cycles per unit) rmk_mover_set_deadline gives every period BENCH_MV_GOAL
+ * instructions, in the port's cycles (rmk_port_cycles: under QEMU the
+ * cortex-m port falls back to SysTick, one count per 40 instructions; the
+ * bench measures the ratio, instr_per_port_cycle), no work budget. The
+ * same keys, and: the deadline in port cycles, the calls the deadline cut
+ * (calls_cut), the mover's measured cycles per unit at the end
+ * (unit_cycles), the last min q and the periods after the motion stopped
+ * until min q > 0.6 (recovery_steps; 4294967295: never), and the periods
+ * past the deadline with the most one passed it by. Each demo twice: a
+ * mover that learns its costs as it goes (the warm-up's measurement only),
+ * then one preset with the costs the first run ended with
+ * (unit_cycles, op_cycles: a calibration, as a firmware would keep one from
+ * an earlier run; preset 1). The result depends on the speed of the
+ * machine, so these hashes are not compared across targets.
  */
 #include "bench_target.h"
 #include "rmk.h"
 #include "rmk_demo_move.h"
+#include "rmk_port.h"
 
 #ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 1000u
 #endif
 #define BENCH_MV_ARENA_BYTES (512u * 1024u)
 #define BENCH_MV_GOAL 168000u
+#define BENCH_MV_NEVER 0xFFFFFFFFu
+#define BENCH_MV_RECOVER_Q RMK_R(0.6)
 
 static uint64_t bench_mv_buf[BENCH_MV_ARENA_BYTES / 8u];
 static uint32_t bench_mv_instr[BENCH_MV_STEPS];
@@ -81,12 +101,38 @@ static void bench_mv_hex(uint32_t h, char out[11])
     out[10] = '\0';
 }
 
+/* Instructions per count of rmk_port_cycles(), rounded (at least 1): a
+ * spin of known length timed by both counters. */
+static uint32_t bench_mv_port_ratio(void)
+{
+    uint32_t p0;
+    uint32_t p1;
+    uint32_t n;
+    bench_start();
+    p0 = rmk_port_cycles();
+    bench_spin(100000u);
+    p1 = rmk_port_cycles();
+    n = bench_stop();
+    p1 -= p0;
+    if (p1 == 0u) {
+        return 1u;
+    }
+    n = (n + p1 / 2u) / p1;
+    return n > 0u ? n : 1u;
+}
+
 /* One demo for BENCH_MV_STEPS periods; substeps 0: the mover's defaults
  * (max_substeps 4), else that max_substeps (1: each period one spring
  * iteration with its projection, the flips and the density control, the
  * period the issue's goal names; a motion the mesh did not catch up with
- * goes on in the next period). */
-static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
+ * goes on in the next period). deadline: 0 none, else the instructions
+ * each period may take (after the warm-up, see above); preset 1: the
+ * mover starts with the costs the last deadline run learned. */
+static uint32_t bench_mv_unit_cycles; /* the last deadline run's learned costs */
+static uint32_t bench_mv_op_cycles;
+
+static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t deadline,
+                          unsigned preset)
 {
     static const rmk_sdf none = { NULL, NULL }; /* the demo sets its own domain */
     rmk_mover_params prm;
@@ -107,6 +153,13 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     uint32_t vmax;
     uint32_t warm = 0u;
     size_t rep_warm_work = 0u;
+    uint32_t ratio = 0u;
+    uint32_t port_deadline = 0u;
+    uint32_t cut = 0u;
+    uint32_t recovery = BENCH_MV_NEVER;
+    uint32_t over = 0u;
+    uint32_t over_max = 0u;
+    rmk_real final_q;
     rmk_real min_q;
     char hex[11];
     int rc;
@@ -124,6 +177,16 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
         }
         rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, &prm, &bench_mv_arena);
     }
+    if (rc == RMK_OK && deadline != 0u) {
+        /* the warm-up under a deadline that never cuts: the same mesh as
+         * without one (the same units in stretches), and the mover
+         * measures its cycles per unit before the first control period */
+        rc = rmk_mover_set_deadline(&d->mover, UINT32_MAX);
+        if (preset != 0u) {
+            d->mover.unit_cycles = bench_mv_unit_cycles;
+            d->mover.op_cycles = bench_mv_op_cycles;
+        }
+    }
     if (rc == RMK_OK) {
         /* the mover's first, whole cycle, before the control loop as a
          * firmware runs it: measured apart (instr_warm_up) */
@@ -132,6 +195,11 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
         warm = bench_stop();
         rep_warm_work = rep.work;
     }
+    if (rc == RMK_OK && deadline != 0u) {
+        ratio = bench_mv_port_ratio();
+        port_deadline = deadline / ratio;
+        rc = rmk_mover_set_deadline(&d->mover, port_deadline);
+    }
     if (rc != RMK_OK || rmk_mesh2_stats_compute(&d->mesh, &st) != RMK_OK) {
         bench_fail("move", "demo set-up failed");
         return;
@@ -139,6 +207,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     v0 = (uint32_t)st.vertices;
     vmax = v0;
     min_q = st.min_q;
+    final_q = st.min_q;
     for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS periods */
         uint32_t n;
         rep.work = 0u;
@@ -147,6 +216,12 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
         n = bench_stop();
         bench_mv_instr[k] = n;
         sum += n;
+        if (deadline != 0u && n > deadline) {
+            over++;
+            if (n - deadline > over_max) {
+                over_max = n - deadline;
+            }
+        }
         if (n > max) {
             max = n;
             max_step = (uint32_t)(k + 1u);
@@ -154,7 +229,9 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
         if (k > 0u && n > max_later) {
             max_later = n;
         }
-        if (rc != RMK_OK) {
+        if (rc == RMK_E_BUDGET && deadline != 0u) {
+            cut++; /* the deadline cut the call (no work budget) */
+        } else if (rc != RMK_OK) {
             errors++;
         }
         work_sum += rep.work;
@@ -167,6 +244,11 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
         if (rmk_mesh2_stats_compute(&d->mesh, &st) == RMK_OK) {
             if (st.min_q < min_q) {
                 min_q = st.min_q;
+            }
+            final_q = st.min_q;
+            if (k + 1u >= d->motion_steps && recovery == BENCH_MV_NEVER &&
+                st.min_q > BENCH_MV_RECOVER_Q) {
+                recovery = (uint32_t)(k + 1u - d->motion_steps);
             }
             if ((uint32_t)st.vertices > vmax) {
                 vmax = (uint32_t)st.vertices;
@@ -183,6 +265,19 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     bench_json_str("case", rmk_demo_move_name(kind));
     bench_json_u32("steps", BENCH_MV_STEPS);
     bench_json_u32("max_substeps", prm.max_substeps);
+    bench_json_u32("deadline_instr", deadline);
+    if (deadline != 0u) {
+        bench_json_u32("deadline_port_cycles", port_deadline);
+        bench_json_u32("instr_per_port_cycle", ratio);
+        bench_json_u32("calls_cut", cut);
+        bench_json_u32("preset", preset);
+        bench_json_u32("unit_cycles", d->mover.unit_cycles);
+        bench_json_u32("op_cycles", d->mover.op_cycles);
+        bench_json_u32("periods_over_deadline", over);
+        bench_json_u32("instr_over_max", over_max);
+        bench_mv_unit_cycles = d->mover.unit_cycles;
+        bench_mv_op_cycles = d->mover.op_cycles;
+    }
     bench_json_u32("arena_bytes", (uint32_t)bytes);
     bench_json_u32("capacity", (uint32_t)d->max_vertices);
     bench_json_u32("vertices_start", v0);
@@ -204,6 +299,8 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
     bench_json_ratio("work_mean", work_sum, BENCH_MV_STEPS);
     bench_json_ratio("instr_per_unit", sum, work_sum);
     bench_json_u32("min_q_x10000", bench_mv_q(min_q));
+    bench_json_u32("final_min_q_x10000", bench_mv_q(final_q));
+    bench_json_u32("recovery_steps", recovery);
     bench_json_u32("invalid", invalid);
     bench_json_u32("errors", errors);
     bench_json_str("hash", hex);
@@ -216,8 +313,12 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps)
 
 void bench_move(void)
 {
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 1u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, 0u, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, 0u, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u, 0u, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 1u, 0u, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 1u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 0u);
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 1u);
 }
