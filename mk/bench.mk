@@ -27,8 +27,10 @@ BENCH_JSONL := $(BUILD)/bench/targets.jsonl
 BENCH_MKFILE := $(lastword $(MAKEFILE_LIST))
 BENCH_RUN := $(TGT_ROOT)scripts/run-bench-target.sh
 
+# BENCH_EXTRA: more flags for the bench sources (scripts/profile-move.sh)
+BENCH_EXTRA ?=
 BENCH_CFLAGS = $(TGT_ELF_CFLAGS) $(KERNEL_WARN) $(TGT_SUPPORT_INC) \
-               -I$(BENCH_TGT_DIR) -I$(BENCH_GEN_DIR)
+               -I$(BENCH_TGT_DIR) -I$(BENCH_GEN_DIR) $(BENCH_EXTRA)
 
 # The list of benchmarks; rewritten only when it changes, so the bench
 # main is recompiled only then.

@@ -45,6 +45,20 @@
 #include "rmk_demo_move.h"
 #include "rmk_port.h"
 
+/* BENCH_MV_PROFILE (scripts/profile-move.sh): one demo only
+ * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), 120 periods, and
+ * bench_mv_prof_on / bench_mv_prof_off around each period from the 21st
+ * on: the script counts the instructions QEMU executes between them. */
+#ifdef BENCH_MV_PROFILE
+#define BENCH_MV_STEPS 120u
+#define BENCH_MV_PROF_FROM 20u
+#ifndef BENCH_MV_PROFILE_CASE
+#define BENCH_MV_PROFILE_CASE RMK_DEMO_MOVE_ROTATING_ELLIPSE
+#endif
+#ifndef BENCH_MV_PROFILE_SUBSTEPS
+#define BENCH_MV_PROFILE_SUBSTEPS 1u
+#endif
+#endif
 #ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 1000u
 #endif
@@ -52,6 +66,26 @@
 #define BENCH_MV_GOAL 168000u
 #define BENCH_MV_NEVER 0xFFFFFFFFu
 #define BENCH_MV_RECOVER_Q RMK_R(0.6)
+
+#ifdef BENCH_MV_PROFILE
+/* The profile's markers: the script finds them by name in the ELF. */
+__attribute__((noinline)) void bench_mv_prof_on(void)
+{
+    __asm__ volatile("nop");
+}
+__attribute__((noinline)) void bench_mv_prof_off(void)
+{
+    __asm__ volatile("nop");
+}
+#define BENCH_MV_PROF(k, f) \
+    do { \
+        if ((k) >= BENCH_MV_PROF_FROM) { \
+            f(); \
+        } \
+    } while (0)
+#else
+#define BENCH_MV_PROF(k, f) ((void)0)
+#endif
 
 static uint64_t bench_mv_buf[BENCH_MV_ARENA_BYTES / 8u];
 static uint32_t bench_mv_instr[BENCH_MV_STEPS];
@@ -211,9 +245,11 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS periods */
         uint32_t n;
         rep.work = 0u;
+        BENCH_MV_PROF(k, bench_mv_prof_on);
         bench_start();
         rc = rmk_demo_move_step(d, RMK_MOVE_NO_BUDGET, &rep);
         n = bench_stop();
+        BENCH_MV_PROF(k, bench_mv_prof_off);
         bench_mv_instr[k] = n;
         sum += n;
         if (deadline != 0u && n > deadline) {
@@ -313,6 +349,9 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
 
 void bench_move(void)
 {
+#ifdef BENCH_MV_PROFILE
+    bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, 0u, 0u);
+#else
     bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, 0u, 0u);
     bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, 0u, 0u);
     bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u, 0u, 0u);
@@ -321,4 +360,5 @@ void bench_move(void)
     bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 1u);
     bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 0u);
     bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 1u);
+#endif
 }

@@ -1,0 +1,29 @@
+#!/bin/bash
+# profile-move.sh [ellipse|piston] [SUBSTEPS]: where the instructions of a
+# mover period go on cortex-m4f, exactly. Builds the bench with
+# BENCH_MV_PROFILE (one demo, 120 periods; bench/target/bench_move_target.c),
+# runs it under QEMU (-icount shift=0) with the translation and execution
+# logs on, counts every executed instruction between the bench's markers
+# (periods 21 .. 120) and prints the instructions per period by function
+# (the stage-level function an instruction was inlined into) and by inline
+# chain. The log goes through a pipe (a few hundred MB, never on disk).
+# Needs qemu-system-arm, arm-none-eabi-gcc / -addr2line, python3.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+case "${1:-ellipse}" in
+    ellipse) kind=RMK_DEMO_MOVE_ROTATING_ELLIPSE ;;
+    piston)  kind=RMK_DEMO_MOVE_PISTON ;;
+    *) echo "usage: profile-move.sh [ellipse|piston] [SUBSTEPS]" >&2; exit 2 ;;
+esac
+sub="${2:-1}"
+build=build-profile
+make -s BUILD="$build" BENCH_TGT_NAMES=move \
+    BENCH_EXTRA="-DBENCH_MV_PROFILE -DBENCH_MV_PROFILE_CASE=$kind -DBENCH_MV_PROFILE_SUBSTEPS=${sub}u" \
+    "$build/cortex-m4f/bench.elf" >/dev/null
+elf="$build/cortex-m4f/bench.elf"
+on=$(arm-none-eabi-nm "$elf" | awk '$3 == "bench_mv_prof_on" {print $1}')
+off=$(arm-none-eabi-nm "$elf" | awk '$3 == "bench_mv_prof_off" {print $1}')
+timeout 1800 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none \
+    -serial none -semihosting-config enable=on,target=native -icount shift=0 \
+    -d in_asm,exec,nochain -D /dev/stderr -kernel "$elf" </dev/null 2>&1 >/dev/null |
+    python3 scripts/profile-trace.py "$elf" "$on" "$off" 100
