@@ -7,7 +7,8 @@
 # (periods 21 .. 120) and prints the instructions per period by function
 # (the stage-level function an instruction was inlined into) and by inline
 # chain. The log goes through a pipe (a few hundred MB, never on disk).
-# Needs qemu-system-arm, arm-none-eabi-gcc / -addr2line, python3.
+# Needs qemu-system-arm, arm-none-eabi-gcc / -addr2line, python3. One run
+# at a time (one build directory, build-profile).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-ellipse}" in
@@ -17,6 +18,8 @@ case "${1:-ellipse}" in
 esac
 sub="${2:-1}"
 build=build-profile
+# the flags are not a make dependency: the bench object is built again
+rm -f "$build/cortex-m4f/obj/bench/target/bench_move_target.o"
 make -s BUILD="$build" BENCH_TGT_NAMES=move \
     BENCH_EXTRA="-DBENCH_MV_PROFILE -DBENCH_MV_PROFILE_CASE=$kind -DBENCH_MV_PROFILE_SUBSTEPS=${sub}u" \
     "$build/cortex-m4f/bench.elf" >/dev/null

@@ -46,11 +46,13 @@
 #include "rmk_port.h"
 
 /* BENCH_MV_PROFILE (scripts/profile-move.sh): one demo only
- * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), 120 periods, and
- * bench_mv_prof_on / bench_mv_prof_off around each period from the 21st
- * on: the script counts the instructions QEMU executes between them. */
+ * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), the first 120
+ * periods of its 1000-step motion, and bench_mv_prof_on /
+ * bench_mv_prof_off around each period from the 21st on: the script
+ * counts the instructions QEMU executes between them. */
 #ifdef BENCH_MV_PROFILE
 #define BENCH_MV_STEPS 120u
+#define BENCH_MV_MOTION_STEPS 1000u
 #define BENCH_MV_PROF_FROM 20u
 #ifndef BENCH_MV_PROFILE_CASE
 #define BENCH_MV_PROFILE_CASE RMK_DEMO_MOVE_ROTATING_ELLIPSE
@@ -61,6 +63,9 @@
 #endif
 #ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 1000u
+#endif
+#ifndef BENCH_MV_MOTION_STEPS
+#define BENCH_MV_MOTION_STEPS BENCH_MV_STEPS /* the steps the demo's motion spans */
 #endif
 #define BENCH_MV_ARENA_BYTES (512u * 1024u)
 #define BENCH_MV_GOAL 168000u
@@ -209,7 +214,8 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         if (substeps > 0u) {
             prm.max_substeps = substeps;
         }
-        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_STEPS, &prm, &bench_mv_arena);
+        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_MOTION_STEPS, &prm,
+                                 &bench_mv_arena);
     }
     if (rc == RMK_OK && deadline != 0u) {
         /* the warm-up under a deadline that never cuts: the same mesh as
