@@ -160,18 +160,23 @@
  *
  * Deadline: with prm.deadline != 0 the call reads rmk_port_cycles() at its
  * start and then after each stretch of units it allowed itself: as many
- * units as fit the cycles left at the most cycles per unit this mover has
- * measured between two reads (m->unit_cycles, at least 1), at most
- * RMK_MOVE_CHUNK. It does not start a unit, or an operation of
- * RMK_MOVE_OP_UNITS units, that does not fit (report.deadline_out; an
- * operation that does not fit waits for the next call as under a budget).
- * So a call passes the deadline only when a stretch costs more per unit
- * than any this mover measured before; the first stretch of its first
- * call, before any measurement, is RMK_MOVE_CHUNK units. The clock is read
- * about once per RMK_MOVE_CHUNK units, more often near the deadline.
- * The result depends on the machine's speed: for results that are the
- * same on every target use the work budget alone (deadline 0). A firmware
- * runs the warm-up without one and sets it after
+ * units as fit the cycles left at RMK_MOVE_RATE_MARGIN times the most
+ * cycles per unit this mover has measured between two reads
+ * (m->unit_cycles, at least 1), at most RMK_MOVE_CHUNK. An operation of
+ * the sweep (RMK_MOVE_OP_UNITS units) reads the clock before it and is
+ * timed alone: it starts only if the cycles left exceed the most one has
+ * taken (m->op_cycles; before the first, its units at the planned rate).
+ * A unit or an operation that does not fit is not started
+ * (report.deadline_out; an operation waits for the next call, as under a
+ * budget). So a call passes the deadline only when it meets a stretch or
+ * an operation costlier than any this mover measured before; the first
+ * stretch of its first call, before any measurement, is RMK_MOVE_CHUNK
+ * units. The two costs only grow; a caller may preset them (from an
+ * earlier run, or from a warm-up under a deadline of UINT32_MAX, which
+ * never cuts and gives the mesh of no deadline). The result depends on
+ * the machine's speed: for results that are the same on every target use
+ * the work budget alone (deadline 0). A firmware runs the warm-up without
+ * a deadline, or under UINT32_MAX, and sets its own after
  * (rmk_mover_set_deadline).
  *
  * Validity: after every return the mesh passes rmk_mesh2_check (every
