@@ -438,6 +438,10 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     /* the boundary is followed as fast as the corners (max_step h per
      * iteration), so a mesh that lags behind the geometry stays one piece */
     sp->max_boundary_step = p->max_step;
+    /* an interior move away from the boundary wakes the neighbours only
+     * when it can move one by more than active_tol (docs/move.md, round
+     * 9): the geometry's motion spreads from the boundary layer as before */
+    sp->wake_by_reach = true;
     sp->size = p->size;
     sp->sdf = p->sdf;
     if (p->crossing_guard) {

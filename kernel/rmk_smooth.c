@@ -24,6 +24,7 @@ int rmk_smooth_defaults(rmk_smooth_params *prm)
     prm->max_boundary_step = R0;
     prm->boundary_ok = NULL;
     prm->boundary_ctx = NULL;
+    prm->wake_by_reach = false;
     prm->size.fn = NULL;
     prm->size.ctx = NULL;
     prm->sdf = NULL;
@@ -234,6 +235,7 @@ int rmk_smooth_begin(rmk_smooth *s, rmk_mesh2 *mesh, rmk_arena *arena,
     s->prm.max_boundary_step = prm->max_boundary_step;
     s->prm.boundary_ok = prm->boundary_ok;
     s->prm.boundary_ctx = prm->boundary_ctx;
+    s->prm.wake_by_reach = prm->wake_by_reach;
     s->prm.size.fn = prm->size.fn;
     s->prm.size.ctx = prm->size.ctx;
     s->prm.sdf = prm->sdf;
@@ -461,6 +463,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     unsigned halvings = s->prm.halvings;
     rmk_real max_step = s->prm.max_boundary_step;
     rmk_smooth_boundary_fn bok = s->prm.boundary_ok;
+    /* the move (in h(v)) above which an interior vertex without a boundary
+     * neighbour wakes its neighbours: tol, or tol / dt (wake_by_reach) */
+    rmk_real wake = s->prm.wake_by_reach ? s->act_tol / dt : s->act_tol;
     bool near_only = s->prm.inside == RMK_SMOOTH_INSIDE_NEAR;
     const rmk_real *drift = s->drift;
     uint8_t *act = s->act;
@@ -582,7 +587,13 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
                     r->max_boundary = len;
                 }
                 if (act != NULL && len > s->act_tol) {
-                    act_mark_star(m, act, v);
+                    if (boundary || (nf & RMK_VF_BOUNDARY) != 0u || len > wake) {
+                        act_mark_star(m, act, v);
+                    } else {
+                        /* moved, but too little for a neighbour's answer to
+                         * pass tol: only v goes on */
+                        act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED);
+                    }
                 }
                 break;
             }

@@ -178,6 +178,12 @@ typedef struct rmk_smooth_params {
     rmk_smooth_boundary_fn boundary_ok; /* a last test of each boundary move, or NULL
                                 (default): none */
     void *boundary_ctx;      /* boundary_ok's context */
+    bool wake_by_reach;      /* active set: an interior vertex without a boundary
+                                neighbour that moved by d h(v) > tol marks its
+                                neighbours NEXT only when dt d > tol (their pushes
+                                change by about d, so their moves by about dt d), else
+                                only itself; false (default): every move above tol
+                                marks the neighbours */
 } rmk_smooth_params;
 
 typedef struct rmk_smooth_report {

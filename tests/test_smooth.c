@@ -988,6 +988,134 @@ static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
     RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
 }
 
+/* Does every neighbour of v (its fan's other ends) have NEXT? none? */
+static void ts_fan_next(const uint8_t *act, rmk_index v, bool *all, bool *none)
+{
+    rmk_index e0 = ts_mesh.vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    *all = true;
+    *none = true;
+    for (k = 0u; k < 64u; k++) { /* the fan */
+        bool next = (act[rmk_edge_dest(&ts_mesh, e)] & RMK_SMOOTH_ACT_NEXT) != 0u;
+        *all = *all && next;
+        *none = *none && !next;
+        e = rmk_edge_turn_ccw(&ts_mesh, e);
+        if (e == RMK_NONE || e == e0) {
+            break;
+        }
+    }
+}
+
+/* wake_by_reach: one interior vertex moves alone (the only ON vertex) by
+ * L h. For v0, without a boundary neighbour: with tol = L / 2 its
+ * neighbours' answer (about dt L = L / 5) stays below tol, so only v0 is
+ * marked NEXT; without wake_by_reach its neighbours are too; with
+ * tol = L / 10 (dt L above it) they are in both. For v1, next to the
+ * boundary, the neighbours are marked at tol = L / 2 with the flag too.
+ * The vertex is MOVED each time, and its move is the same in all runs
+ * (the flag changes marks only). */
+static void test_wake_by_reach_spares_the_neighbours_of_a_short_move(rmk_test *t)
+{
+    unsigned n = 6u;
+    rmk_real side = (rmk_real)n;
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth s;
+    rmk_smooth_report rep;
+    size_t pick[2] = {RMK_NONE, RMK_NONE}; /* v0: no boundary neighbour; v1: one */
+    size_t v;
+    size_t nv;
+    unsigned which;
+    sdf.phi = ts_square;
+    sdf.ctx = &side;
+    rmk_smooth_defaults(&prm);
+    RMK_CHECK(t, !prm.wake_by_reach);
+    prm.sdf = &sdf;
+    if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.14), RMK_OK) ||
+        !RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
+        return;
+    }
+    nv = (size_t)ts_mesh.nv;
+    /* a whole iteration first: the scale the others take */
+    for (v = 0u; v < nv; v++) {
+        ts_act[v] = 0u;
+    }
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, RMK_R(1e-3), true), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep), RMK_OK);
+    for (v = 0u; v < nv; v++) {
+        bool near = false;
+        rmk_index e0 = ts_mesh.vtri[v];
+        rmk_index e = e0;
+        unsigned k;
+        if ((ts_mesh.vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_CORNER)) != 0u) {
+            continue;
+        }
+        for (k = 0u; k < 64u; k++) {
+            near = near || (ts_mesh.vflag[rmk_edge_dest(&ts_mesh, e)] & RMK_VF_BOUNDARY) != 0u;
+            e = rmk_edge_turn_ccw(&ts_mesh, e);
+            if (e == RMK_NONE || e == e0) {
+                break;
+            }
+        }
+        if (pick[near ? 1u : 0u] == RMK_NONE) {
+            pick[near ? 1u : 0u] = v;
+        }
+    }
+    if (!RMK_CHECK(t, pick[0] != RMK_NONE && pick[1] != RMK_NONE)) {
+        (void)rmk_smooth_end(&s, &ts_arena);
+        return;
+    }
+    ts_save();
+    for (which = 0u; which < 2u; which++) {
+        size_t v0 = pick[which];
+        rmk_real len = RMK_R(0.0);
+        rmk_real xy1[2] = {RMK_R(0.0), RMK_R(0.0)};
+        unsigned run;
+        /* run 0 measures the move; 1: tol L / 2 with the flag; 2: the
+         * same without; 3: tol L / 10 with the flag */
+        for (run = 0u; run < 4u; run++) {
+            rmk_real tol = run == 0u ? RMK_R(1e-9)
+                                     : (run == 3u ? len / RMK_R(10.0) : len / RMK_R(2.0));
+            bool all;
+            bool none;
+            for (v = 0u; v < 2u * nv; v++) {
+                ts_mesh.xy[v] = ts_xy0[v];
+            }
+            for (v = 0u; v < nv; v++) {
+                ts_act[v] = (uint8_t)(v == v0 ? RMK_SMOOTH_ACT_NEXT : 0u);
+            }
+            s.prm.wake_by_reach = run != 2u;
+            RMK_CHECK_INT(t, rmk_smooth_restart(&s), RMK_OK);
+            RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, tol, false), RMK_OK);
+            RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep), RMK_OK);
+            if (run == 0u) {
+                rmk_real dx = ts_mesh.xy[2u * v0] - ts_xy0[2u * v0];
+                rmk_real dy = ts_mesh.xy[2u * v0 + 1u] - ts_xy0[2u * v0 + 1u];
+                len = rmk_sqrt(dx * dx + dy * dy) / ts_mesh.h[v0];
+                xy1[0] = ts_mesh.xy[2u * v0];
+                xy1[1] = ts_mesh.xy[2u * v0 + 1u];
+                RMK_CHECK(t, len > RMK_R(1e-6));
+                continue;
+            }
+            RMK_CHECK(t, ts_mesh.xy[2u * v0] == xy1[0] && ts_mesh.xy[2u * v0 + 1u] == xy1[1]);
+            RMK_CHECK(t, (ts_act[v0] & (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED)) ==
+                             (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED));
+            ts_fan_next(ts_act, (rmk_index)v0, &all, &none);
+            if (run == 1u && which == 0u) {
+                RMK_CHECK(t, none);
+            } else {
+                RMK_CHECK(t, all);
+            }
+        }
+    }
+    for (v = 0u; v < 2u * nv; v++) {
+        ts_mesh.xy[v] = ts_xy0[v];
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
+}
+
 static void test_bad_input_is_refused_and_changes_nothing(rmk_test *t)
 {
     rmk_smooth_params prm;
@@ -1112,6 +1240,7 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);
     RMK_TEST_RUN(t, test_active_set_moves_only_the_on_vertices);
+    RMK_TEST_RUN(t, test_wake_by_reach_spares_the_neighbours_of_a_short_move);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_changes_nothing);
     RMK_TEST_RUN(t, test_forces_take_the_documented_bytes);
 }
