@@ -26,6 +26,17 @@ static rmk_real ts_square(const rmk_real p[2], void *ctx)
     return dx > dy ? dx : dy;
 }
 
+/* The defaults with the square [0, n]^2 (ts_square, its side in *side) as
+ * the domain. */
+static void ts_square_params(unsigned n, rmk_real *side, rmk_sdf *sdf, rmk_smooth_params *prm)
+{
+    *side = (rmk_real)n;
+    sdf->phi = ts_square;
+    sdf->ctx = side;
+    rmk_smooth_defaults(prm);
+    prm->sdf = sdf;
+}
+
 /* The square [0, c]^2 of a ts_disc's c (ts_square's phi), counting calls. */
 typedef struct ts_disc ts_disc;
 static rmk_real ts_count_square(const rmk_real p[2], void *ctx);
@@ -781,7 +792,7 @@ static void test_boundary_moves_are_limited_to_max_boundary_step(rmk_test *t)
 static void test_budget_slices_give_the_same_bits_as_one_call(rmk_test *t)
 {
     unsigned n = 6u;
-    rmk_real side = (rmk_real)n;
+    rmk_real side;
     rmk_sdf sdf;
     rmk_smooth_params prm;
     rmk_smooth s;
@@ -789,10 +800,7 @@ static void test_budget_slices_give_the_same_bits_as_one_call(rmk_test *t)
     uint32_t h_one;
     size_t calls = 0u;
     int st;
-    sdf.phi = ts_square;
-    sdf.ctx = &side;
-    rmk_smooth_defaults(&prm);
-    prm.sdf = &sdf;
+    ts_square_params(n, &side, &sdf, &prm);
     if (!RMK_CHECK_INT(t, ts_setup(n, 9u, 0.14), RMK_OK)) {
         return;
     }
@@ -825,7 +833,7 @@ static void test_budget_slices_give_the_same_bits_as_one_call(rmk_test *t)
 static void test_lagged_restart_skips_the_sums_sweep(rmk_test *t)
 {
     unsigned n = 6u;
-    rmk_real side = (rmk_real)n;
+    rmk_real side;
     rmk_sdf sdf;
     rmk_smooth_params prm;
     rmk_smooth s;
@@ -834,10 +842,7 @@ static void test_lagged_restart_skips_the_sums_sweep(rmk_test *t)
     size_t e;
     rmk_real sl = RMK_R(0.0);
     rmk_real sh = RMK_R(0.0);
-    sdf.phi = ts_square;
-    sdf.ctx = &side;
-    rmk_smooth_defaults(&prm);
-    prm.sdf = &sdf;
+    ts_square_params(n, &side, &sdf, &prm);
     if (!RMK_CHECK_INT(t, ts_setup(n, 9u, 0.14), RMK_OK)) {
         return;
     }
@@ -884,7 +889,7 @@ static rmk_real ts_xy1[2u * FX_MAX_V];
 static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
 {
     unsigned n = 6u;
-    rmk_real side = (rmk_real)n;
+    rmk_real side;
     rmk_real tol = RMK_R(1e-3);
     rmk_sdf sdf;
     rmk_smooth_params prm;
@@ -897,10 +902,7 @@ static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
     size_t v0 = RMK_NONE;
     bool same = true;
     bool marks = true;
-    sdf.phi = ts_square;
-    sdf.ctx = &side;
-    rmk_smooth_defaults(&prm);
-    prm.sdf = &sdf;
+    ts_square_params(n, &side, &sdf, &prm);
     /* the plain iteration */
     if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.14), RMK_OK) ||
         !RMK_CHECK_INT(t, rmk_smooth_iteration(&ts_mesh, &ts_arena, &prm, NULL), RMK_OK)) {
@@ -988,8 +990,9 @@ static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
     RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
 }
 
-/* Does every neighbour of v (its fan's other ends) have NEXT? none? */
-static void ts_fan_next(const uint8_t *act, rmk_index v, bool *all, bool *none)
+/* Do all neighbours of v (its fan's other ends) have a bit of mask in
+ * their byte (act or vflag)? none? */
+static void ts_fan_bits(const uint8_t *bytes, unsigned mask, rmk_index v, bool *all, bool *none)
 {
     rmk_index e0 = ts_mesh.vtri[v];
     rmk_index e = e0;
@@ -997,9 +1000,9 @@ static void ts_fan_next(const uint8_t *act, rmk_index v, bool *all, bool *none)
     *all = true;
     *none = true;
     for (k = 0u; k < 64u; k++) { /* the fan */
-        bool next = (act[rmk_edge_dest(&ts_mesh, e)] & RMK_SMOOTH_ACT_NEXT) != 0u;
-        *all = *all && next;
-        *none = *none && !next;
+        bool set = (bytes[rmk_edge_dest(&ts_mesh, e)] & mask) != 0u;
+        *all = *all && set;
+        *none = *none && !set;
         e = rmk_edge_turn_ccw(&ts_mesh, e);
         if (e == RMK_NONE || e == e0) {
             break;
@@ -1018,7 +1021,7 @@ static void ts_fan_next(const uint8_t *act, rmk_index v, bool *all, bool *none)
 static void test_wake_by_reach_spares_the_neighbours_of_a_short_move(rmk_test *t)
 {
     unsigned n = 6u;
-    rmk_real side = (rmk_real)n;
+    rmk_real side;
     rmk_sdf sdf;
     rmk_smooth_params prm;
     rmk_smooth s;
@@ -1027,11 +1030,8 @@ static void test_wake_by_reach_spares_the_neighbours_of_a_short_move(rmk_test *t
     size_t v;
     size_t nv;
     unsigned which;
-    sdf.phi = ts_square;
-    sdf.ctx = &side;
-    rmk_smooth_defaults(&prm);
+    ts_square_params(n, &side, &sdf, &prm);
     RMK_CHECK(t, !prm.wake_by_reach);
-    prm.sdf = &sdf;
     if (!RMK_CHECK_INT(t, ts_setup(n, 21u, 0.14), RMK_OK) ||
         !RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
         return;
@@ -1044,20 +1044,14 @@ static void test_wake_by_reach_spares_the_neighbours_of_a_short_move(rmk_test *t
     RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, RMK_R(1e-3), true), RMK_OK);
     RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, &rep), RMK_OK);
     for (v = 0u; v < nv; v++) {
-        bool near = false;
-        rmk_index e0 = ts_mesh.vtri[v];
-        rmk_index e = e0;
-        unsigned k;
+        bool all;
+        bool far;
+        bool near;
         if ((ts_mesh.vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_CORNER)) != 0u) {
             continue;
         }
-        for (k = 0u; k < 64u; k++) {
-            near = near || (ts_mesh.vflag[rmk_edge_dest(&ts_mesh, e)] & RMK_VF_BOUNDARY) != 0u;
-            e = rmk_edge_turn_ccw(&ts_mesh, e);
-            if (e == RMK_NONE || e == e0) {
-                break;
-            }
-        }
+        ts_fan_bits(ts_mesh.vflag, RMK_VF_BOUNDARY, (rmk_index)v, &all, &far);
+        near = !far;
         if (pick[near ? 1u : 0u] == RMK_NONE) {
             pick[near ? 1u : 0u] = v;
         }
@@ -1101,7 +1095,7 @@ static void test_wake_by_reach_spares_the_neighbours_of_a_short_move(rmk_test *t
             RMK_CHECK(t, ts_mesh.xy[2u * v0] == xy1[0] && ts_mesh.xy[2u * v0 + 1u] == xy1[1]);
             RMK_CHECK(t, (ts_act[v0] & (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED)) ==
                              (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED));
-            ts_fan_next(ts_act, (rmk_index)v0, &all, &none);
+            ts_fan_bits(ts_act, RMK_SMOOTH_ACT_NEXT, (rmk_index)v0, &all, &none);
             if (run == 1u && which == 0u) {
                 RMK_CHECK(t, none);
             } else {

@@ -28,7 +28,7 @@
  * cycles per unit) rmk_mover_set_deadline gives every period BENCH_MV_GOAL
  * instructions, in the port's cycles (rmk_port_cycles: under QEMU the
  * cortex-m port falls back to SysTick, one count per 40 instructions; the
- * bench measures the ratio, instr_per_port_cycle), no work budget. The
+ * bench's documented factor, instr_per_port_cycle), no work budget. The
  * same keys, and: the deadline in port cycles, the calls the deadline cut
  * (calls_cut), the mover's measured cycles per unit at the end
  * (unit_cycles), the last min q and the periods after the motion stopped
@@ -43,7 +43,6 @@
 #include "bench_target.h"
 #include "rmk.h"
 #include "rmk_demo_move.h"
-#include "rmk_port.h"
 
 /* BENCH_MV_PROFILE (scripts/profile-move.sh): one demo only
  * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), the first 120
@@ -140,26 +139,6 @@ static void bench_mv_hex(uint32_t h, char out[11])
     out[10] = '\0';
 }
 
-/* Instructions per count of rmk_port_cycles(), rounded (at least 1): a
- * spin of known length timed by both counters. */
-static uint32_t bench_mv_port_ratio(void)
-{
-    uint32_t p0;
-    uint32_t p1;
-    uint32_t n;
-    bench_start();
-    p0 = rmk_port_cycles();
-    bench_spin(100000u);
-    p1 = rmk_port_cycles();
-    n = bench_stop();
-    p1 -= p0;
-    if (p1 == 0u) {
-        return 1u;
-    }
-    n = (n + p1 / 2u) / p1;
-    return n > 0u ? n : 1u;
-}
-
 /* One demo for BENCH_MV_STEPS periods; substeps 0: the mover's defaults
  * (max_substeps 4), else that max_substeps (1: each period one spring
  * iteration with its projection, the flips and the density control, the
@@ -236,7 +215,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         rep_warm_work = rep.work;
     }
     if (rc == RMK_OK && deadline != 0u) {
-        ratio = bench_mv_port_ratio();
+        ratio = bench_port_factor();
         port_deadline = deadline / ratio;
         rc = rmk_mover_set_deadline(&d->mover, port_deadline);
     }

@@ -232,6 +232,11 @@ __attribute__((noinline)) uint32_t bench_stop(void)
     return n - bench_overhead;
 }
 
+uint32_t bench_port_factor(void)
+{
+    return BENCH_PORT_FACTOR;
+}
+
 const char *bench_counter_name(void)
 {
     return bench_src == BENCH_SRC_EXACT ? BENCH_EXACT_NAME : "port-cycles";

@@ -41,6 +41,10 @@
  * Returns -1 if the exact counter failed that check (no benchmark runs),
  * else 0 (also with the port-cycles fallback, which is not exact). */
 int bench_counter_init(void);
+/* Instructions per count of rmk_port_cycles() (BENCH_PORT_FACTOR: 1 where
+ * the port reads an instruction counter, 40 for the cortex-m port's
+ * SysTick under QEMU -icount shift=0). */
+uint32_t bench_port_factor(void);
 /* "minstret", "cmsdk-timer0-edge" or "port-cycles" (fallback, not exact). */
 const char *bench_counter_name(void);
 /* 1 if counts are exact instruction counts. */
