@@ -28,6 +28,8 @@
 /* The mover's bits in its active-set bytes, next to rmk_smooth's ACT_*: */
 #define ACT_MARK 16u  /* changed by the mover (corner, split, collapse, flip, polish) */
 #define ACT_SWEEP 32u /* changed since the last sweep: its triangles are visited */
+#define ACT_STALE 64u /* moved at all, or changed, since the last sweep
+                         (RMK_SMOOTH_ACT_PLACED, ACT_SWEEP): its triangles' qc is stale */
 
 /* How a stage ended. */
 #define RUN_DONE 0
@@ -531,6 +533,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     params_copy(&m->prm, prm);
     m->sweep_cursor = 0u;
     m->sweep_n = 0u;
+    m->qc_use = false;
+    m->qc_whole = false;
     m->qc_from = 0u;
     m->qc_wrap = 0u;
     m->stage = ST_GRID;
@@ -1379,6 +1383,124 @@ static void sweep_wait(move_call *c, rmk_index t, int *how)
     *how = RUN_CUT;
 }
 
+/* Would sweep_density find nothing to do on triangle t (corners tc,
+ * neighbours ta, edge lengths^2 l2; vertex sizes)? The same tests in the
+ * same arithmetic: no edge longer than alpha h, none shorter than beta h,
+ * and no boundary edge long enough for the chord test (that one, with
+ * its phi call, and a bad size are left to sweep_density). */
+static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, const rmk_index *ta,
+                          const rmk_real l2[3])
+{
+    const rmk_real *hv = m->mesh->h;
+    unsigned i;
+    for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
+        size_t e = 3u * t + i;
+        rmk_index tw = ta[i];
+        rmk_real h;
+        rmk_real s;
+        if (tw != RMK_NONE && (size_t)tw < e) {
+            continue; /* the twin's triangle names this edge */
+        }
+        h = RMK_R(0.5) * (hv[tc[i]] + hv[tc[i == 2u ? 0u : i + 1u]]);
+        if (size_status(h) != RMK_OK) {
+            return false;
+        }
+        s = m->prm.alpha * h;
+        if (l2[i] > s * s) {
+            return false;
+        }
+        if (tw == RMK_NONE) {
+            s = RMK_R(2.0) * m->prm.beta * h;
+            if (l2[i] > s * s) {
+                return false;
+            }
+        }
+        s = m->prm.beta * h;
+        if (l2[i] < s * s) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* A run of the sweep's slots from sweep_cursor on at which run_sweep
+ * would do nothing but count the triangle's q: dead slots, triangles no
+ * corner of which changed since the last sweep (run_sweep's clean ones),
+ * and the others (changed, or of the cycle's slice, or all in a whole
+ * cycle) when the density tests find nothing (density_quiet, or the
+ * call's operations are spent) and q >= flip_q. At most `most` slots and
+ * none past the last slot. A triangle no corner of which moved at all (no
+ * ACT_STALE, no ACT_MARK) takes the q the last sweep measured (qc), the
+ * others are measured (and qc kept up); the q are summed with the same
+ * operations in the same order as run_sweep's, and the cursors, the units
+ * and the sums go on: the same bits as run_sweep's own visits, in a loop
+ * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
+ * visit). Only with vertex sizes and while the mesh does not lag (then
+ * every slot has the notch test); with qc_use false every q is measured. */
+static size_t sweep_quiet_run(move_call *c, size_t most)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    const rmk_index *tri = mesh->tri;
+    const rmk_index *adj = mesh->adj;
+    const uint8_t *act = m->act;
+    rmk_real *qc = m->qc;
+    bool cached = m->qc_use;
+    bool whole = m->full;
+    bool ops = c->ops < m->prm.max_ops;
+    rmk_real flip_q = m->prm.flip_q;
+    size_t full = (size_t)m->prm.active_full;
+    size_t slice = m->slice;
+    size_t t0 = m->sweep_cursor;
+    size_t end = (size_t)mesh->nt - t0 < most ? (size_t)mesh->nt : t0 + most;
+    size_t r = t0 % full; /* t mod full, kept up along the run */
+    rmk_real lo = m->min_q;
+    rmk_real sum = m->sum_q;
+    size_t nq = m->nq;
+    size_t t;
+    for (t = t0; t < end; t++) { /* bound: most slots */
+        const rmk_index *tc = &tri[3u * t];
+        if (tc[0] != RMK_NONE) {
+            unsigned a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]];
+            rmk_real q;
+            if (whole || r == slice || (a & ACT_SWEEP) != 0u) {
+                /* run_sweep's full visit, when it would find nothing */
+                rmk_real l2[3];
+                sweep_lengths(mesh, (rmk_index)t, l2);
+                if (ops && !density_quiet(m, t, tc, &adj[3u * t], l2)) {
+                    break;
+                }
+                q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+                if (q < flip_q) {
+                    break;
+                }
+                qc[t] = q;
+            } else if (cached && (a & (ACT_STALE | ACT_MARK)) == 0u) {
+                q = qc[t];
+            } else {
+                rmk_real l2[3];
+                sweep_lengths(mesh, (rmk_index)t, l2);
+                q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+                qc[t] = q;
+            }
+            lo = rmk_min(lo, q);
+            sum += q;
+            nq++;
+        }
+        r++;
+        if (r == full) {
+            r = 0u;
+        }
+    }
+    m->min_q = lo;
+    m->sum_q = sum;
+    m->nq = nq;
+    m->sweep_cursor = t;
+    m->cursor += t - t0;
+    c->used += t - t0;
+    return t - t0;
+}
+
 /* The rolling sweep: the nt slots there were at its start, from the
  * rolling cursor on (m->cursor counts the slots visited). It also sums
  * the quality of each triangle it leaves unchanged: when the sweep saw
@@ -1389,7 +1511,9 @@ static int run_sweep(move_call *c, int *how)
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
     rmk_real l2[3];
-    /* bound: sweep_n slots (nt at the start of the sweep) */
+    bool fast = m->lag_cycles == 0u && m->prm.size.fn == NULL;
+    /* bound: sweep_n slots (nt at the start of the sweep); a pass takes at
+     * least one */
     while (m->cursor < m->sweep_n) {
         rmk_index t;
         bool began_here;
@@ -1409,6 +1533,17 @@ static int run_sweep(move_call *c, int *how)
             m->qc_from = m->sweep_cursor;
             m->qc_wrap = 0u;
         }
+        if (fast && c->until > c->used) {
+            /* the slots with nothing to do but their cached q, in a run
+             * of locals (most slots of a period's sweep) */
+            size_t most = m->sweep_n - m->cursor;
+            if (c->until - c->used < most) {
+                most = c->until - c->used;
+            }
+            if (sweep_quiet_run(c, most) > 0u) {
+                continue;
+            }
+        }
         t = (rmk_index)m->sweep_cursor;
         began_here = c->used == 0u; /* this call began at t */
         m->sweep_cursor++;
@@ -1417,15 +1552,25 @@ static int run_sweep(move_call *c, int *how)
         if (!rmk_mesh2_triangle_live(mesh, t)) {
             continue;
         }
-        sweep_lengths(mesh, t, l2);
         if (!m->full && (size_t)t % (size_t)m->prm.active_full != m->slice) {
             const rmk_index *tc = &mesh->tri[3u * (size_t)t];
-            if (((m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]]) & ACT_SWEEP) == 0u) {
+            unsigned a = (unsigned)m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]];
+            if ((a & ACT_SWEEP) == 0u) {
                 /* nothing of t changed since the last sweep looked at it:
                  * only its quality is counted (and while the mesh lags,
-                 * the notch test of its boundary edges) */
-                rmk_real q0 = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
-                                                           rmk_sqrt(l2[0]));
+                 * the notch test of its boundary edges). When no corner
+                 * moved at all that is the q the last sweep measured
+                 * (qc; every change of a place or of a triangle marks the
+                 * vertices, ACT_STALE and ACT_MARK): the same bits. */
+                rmk_real q0;
+                if (m->qc_use && (a & (ACT_STALE | ACT_MARK)) == 0u) {
+                    q0 = m->qc[t];
+                } else {
+                    sweep_lengths(mesh, t, l2);
+                    q0 = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
+                                                      rmk_sqrt(l2[0]));
+                    m->qc[t] = q0;
+                }
                 if (m->lag_cycles > 0u) {
                     st = sweep_notches(c, t, &changed);
                     if (st != RMK_OK) {
@@ -1438,10 +1583,10 @@ static int run_sweep(move_call *c, int *how)
                 m->min_q = rmk_min(m->min_q, q0);
                 m->sum_q += q0;
                 m->nq++;
-                m->qc[t] = q0;
                 continue;
             }
         }
+        sweep_lengths(mesh, t, l2);
         if (c->ops < m->prm.max_ops) {
             c->op_short = false;
             st = m->lag_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
@@ -1655,6 +1800,7 @@ static void guarded_move(rmk_mover *m, rmk_index v, rmk_real dx0, rmk_real dy0)
             !move_refused(m, v, q)) {
             p[0] = q[0];
             p[1] = q[1];
+            m->act[v] = (uint8_t)(m->act[v] | RMK_SMOOTH_ACT_PLACED); /* its q cache is stale */
             return;
         }
         dx *= RMK_R(0.5);
@@ -1812,7 +1958,8 @@ static void run_boundary_mark(move_call *c, int *how)
 
 /* Active set, before the sweep: ACT_SWEEP = the vertex moved by more than
  * active_tol h in a spring iteration (RMK_SMOOTH_ACT_MOVED) or was changed
- * by the mover (ACT_MARK) since the last sweep; both cleared. One unit per
+ * by the mover (ACT_MARK) since the last sweep; ACT_STALE = that, or it
+ * moved at all (RMK_SMOOTH_ACT_PLACED); all three cleared. One unit per
  * vertex slot. */
 static void run_sweep_prep(move_call *c, int *how)
 {
@@ -1825,9 +1972,14 @@ static void run_sweep_prep(move_call *c, int *how)
         uint8_t *act = m->act; /* out of the loop: a byte store may alias it */
         for (; v < end; v++) { /* bound: the run's end - v slots */
             unsigned a = act[v];
-            unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | ACT_MARK | ACT_SWEEP);
+            unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | RMK_SMOOTH_ACT_PLACED | ACT_MARK |
+                                  ACT_SWEEP | ACT_STALE);
             if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
-                keep |= ACT_SWEEP;
+                keep |= ACT_SWEEP | ACT_STALE;
+            } else if ((a & RMK_SMOOTH_ACT_PLACED) != 0u) {
+                keep |= ACT_STALE;
+            } else {
+                /* unchanged since the last sweep */
             }
             act[v] = (uint8_t)keep;
         }
@@ -2116,6 +2268,8 @@ static int run_cycle(move_call *c, int *how)
                     m->sweep_n = m->prm.sweep_slots;
                 }
                 m->sweep_changed = false;
+                m->qc_use = m->qc_whole; /* the last sweep measured every slot */
+                m->qc_whole = m->sweep_n == (size_t)m->mesh->nt;
                 m->min_q = R1;
                 m->sum_q = R0;
                 m->nq = 0u;
@@ -2197,17 +2351,23 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
     c.last = c.t0;
     m->refused = 0u;
-    if (m->prm.crossing_guard) {
+    {
         rmk_index sig[4];
         mesh_sig(m->mesh, sig);
         if (sig[0] != m->sig[0] || sig[1] != m->sig[1] || sig[2] != m->sig[2] ||
             sig[3] != m->sig[3]) {
-            /* the caller changed the mesh: the grid is rebuilt at the next
-             * cycle's start, and until then no boundary change is made */
-            m->grid_stale = true;
-            if (m->stage == ST_GRID) {
-                m->gphase = 0u;
-                m->cursor = 0u;
+            /* the caller changed the mesh: no q of the sweep under way or
+             * of the last one is taken as it was; with the crossing guard
+             * the grid is rebuilt at the next cycle's start, and until
+             * then no boundary change is made */
+            m->qc_use = false;
+            m->qc_whole = false;
+            if (m->prm.crossing_guard) {
+                m->grid_stale = true;
+                if (m->stage == ST_GRID) {
+                    m->gphase = 0u;
+                    m->cursor = 0u;
+                }
             }
         }
     }

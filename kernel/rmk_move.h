@@ -357,6 +357,11 @@ typedef struct rmk_mover {
     rmk_real min_q, sum_q;     /* the sweep's or the quality stage's sums so far */
     size_t nq;
     bool sweep_changed;        /* the current sweep changed the mesh */
+    bool qc_use;               /* the current sweep may take qc of a triangle no corner of
+                                  which moved (ACT_STALE, ACT_MARK): the last one measured
+                                  every slot and the caller changed nothing meanwhile */
+    bool qc_whole;             /* the sweep under way visits every slot (no sweep_slots cut)
+                                  and the caller changed nothing during it */
     uint8_t *act;              /* [max_vertices] active-set bytes (rmk_smooth_set_active) */
     rmk_real *qc;              /* [max_triangles] active set: each slot's q as the sweep measured it */
     size_t qc_from;            /* the sweep's first slot */

@@ -77,7 +77,7 @@ enum {
  * vertex whose spokes and link edges the flip sweep tests again (part of
  * a flip in this sweep). A topology change marks the fans it touched:
  * NEXT (their springs change) and MOVED (their edges are tested). */
-#define ACT_FLIP 8u
+#define ACT_FLIP 16u /* above rmk_smooth's bits (RMK_SMOOTH_ACT_*, the low four) */
 #define ACT_TOPO (RMK_SMOOTH_ACT_NEXT | RMK_SMOOTH_ACT_MOVED)
 
 static bool act_on(const rmk_remesh *r)

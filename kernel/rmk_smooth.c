@@ -586,8 +586,11 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
                 if (boundary && len > r->max_boundary) {
                     r->max_boundary = len;
                 }
-                if (act != NULL && len > s->act_tol) {
-                    if (boundary || (nf & RMK_VF_BOUNDARY) != 0u || len > wake) {
+                if (act != NULL) {
+                    act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_PLACED);
+                    if (!(len > s->act_tol)) {
+                        /* below tol: v stays out of the next iteration */
+                    } else if (boundary || (nf & RMK_VF_BOUNDARY) != 0u || len > wake) {
                         act_mark_star(m, act, v);
                     } else {
                         /* moved, but too little for a neighbour's answer to

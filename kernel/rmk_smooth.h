@@ -278,6 +278,8 @@ int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift);
                                    that moved by more than tol h(v), its neighbours and a
                                    held vertex; the caller may set it (a changed fan) */
 #define RMK_SMOOTH_ACT_MOVED 4u /* moved by more than tol h(v); set here, cleared by the caller */
+#define RMK_SMOOTH_ACT_PLACED 8u /* moved at all; set here, cleared by the caller (whose
+                                    cached measures of v's triangles it makes stale) */
 /* After a restart: this iteration uses act ([mesh->max_vertices] bytes,
  * the caller's, unchanged by anything else until the iteration is done).
  * Its clear sweep sets ON from NEXT and clears NEXT (all: ON everywhere);

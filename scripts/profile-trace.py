@@ -7,6 +7,7 @@ arm-none-eabi-addr2line (-f -i: the inline chain) and prints the
 instructions per period (the count divided by PERIODS) by stage-level
 function and by the innermost three frames."""
 import collections
+import os
 import re
 import subprocess
 import sys
@@ -75,6 +76,17 @@ def main():
     print('\nby inline chain (innermost first):')
     for f, n in by_chain.most_common(30):
         print('%9.0f %5.1f%%  %s' % (n / periods, 100.0 * n / total, f))
+    fn = os.environ.get('PROFILE_LINES')
+    if fn:
+        by_line = collections.Counter()
+        for a in addrs:
+            fr = frames.get(a, ['?', '?'])
+            if fr[0] == fn:
+                by_line[fr[1].rsplit('/', 1)[-1]] += count[a]
+        print('\nby source line of %s:' % fn)
+        for f, n in sorted(by_line.items(), key=lambda x: (x[0].split(':')[0], int(x[0].split(':')[1].split()[0]) if x[0].split(':')[1].split()[0].isdigit() else 0)):
+            if n / periods >= 100:
+                print('%9.0f %5.1f%%  %s' % (n / periods, 100.0 * n / total, f))
 
 
 if __name__ == '__main__':

@@ -778,6 +778,81 @@ static void test_active_set_moves_only_near_the_motion(rmk_test *t)
     }
 }
 
+/* A q the sweep measured is taken again while no corner of its triangle
+ * moved (the q cache). The caller may change the mesh between calls with
+ * rmk's operators; a collapse changes the slot counts or free lists, so
+ * the mover measures every triangle again. Piston demo, scale 2, the
+ * defaults, the geometry held (most of the mesh at rest, its q from the
+ * cache): after 20 periods the caller collapses an interior edge between
+ * two calls; the next call's sweep takes no q from the cache (the one
+ * after it does again), and every report after it (each call a whole
+ * cycle) gives the mesh's min q and mean q bit for bit. */
+static void test_q_after_the_callers_collapse_is_the_meshes(rmk_test *t)
+{
+    static const rmk_sdf none = { NULL, NULL };
+    rmk_arena arena;
+    rmk_mover_params prm;
+    size_t k;
+    size_t q_off = 0u;
+    size_t measured = 0u;
+    bool collapsed = false;
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
+    if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_PISTON, RMK_R(2.0), 1000u,
+                                              &prm, &arena),
+                       RMK_OK)) {
+        return;
+    }
+    for (k = 0u; k < 30u; k++) {
+        rmk_mover_report r;
+        int st;
+        if (k == 20u) {
+            /* an interior edge the collapse takes, in the part of the
+             * mesh at rest (no active-set byte but ON at either end: the
+             * q of their triangles would be taken from the cache) */
+            rmk_mesh2 *m = &tm_demo.mesh;
+            const uint8_t *act = tm_demo.mover.act;
+            size_t e;
+            for (e = 0u; e < 3u * (size_t)m->nt && !collapsed; e++) { /* bound: 3 nt half-edges */
+                rmk_index a = m->tri[e];
+                rmk_index b = m->tri[rmk_edge_next((rmk_index)e)];
+                if (a != RMK_NONE && m->adj[e] != RMK_NONE &&
+                    ((m->vflag[a] | m->vflag[b]) & RMK_VF_BOUNDARY) == 0u &&
+                    ((act[a] | act[b]) & ~RMK_SMOOTH_ACT_ON) == 0u) {
+                    collapsed = rmk_mesh2_collapse(m, (rmk_index)e, RMK_COLLAPSE_ORG, NULL, NULL) ==
+                                RMK_OK;
+                }
+            }
+        }
+        st = rmk_mover_period(&tm_demo.mover, RMK_MOVE_NO_BUDGET, &r);
+        if (!RMK_CHECK_INT(t, st, RMK_OK)) {
+            break;
+        }
+        if (k == 20u) {
+            /* the call saw the change: its sweep took no q from the cache */
+            RMK_CHECK(t, !tm_demo.mover.qc_use);
+        } else if (k == 19u || k == 21u) {
+            RMK_CHECK(t, tm_demo.mover.qc_use); /* at rest it does */
+        } else {
+            /* the periods before and after */
+        }
+        if (k >= 20u && r.q_measured) {
+            rmk_real lo;
+            rmk_real slot_mean;
+            rmk_real sweep_mean;
+            tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
+            measured++;
+            if (r.min_q != lo || (r.mean_q != slot_mean && r.mean_q != sweep_mean)) {
+                q_off++;
+            }
+        }
+    }
+    RMK_CHECK(t, collapsed);
+    RMK_CHECK_INT(t, (int64_t)measured, 10);
+    RMK_CHECK_INT(t, (int64_t)q_off, 0);
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
 /* The boundary in the active set: a boundary vertex joins the spring
  * iteration only when the moved phi = 0 is more than active_tol h away
  * from it (or it or a neighbour moved, or its slice comes). The ellipse
@@ -2114,6 +2189,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_fast_motion_takes_substeps_and_recovers);
     RMK_TEST_RUN(t, test_full_size_ellipse_keeps_min_q_above_0_3);
     RMK_TEST_RUN(t, test_active_set_moves_only_near_the_motion);
+    RMK_TEST_RUN(t, test_q_after_the_callers_collapse_is_the_meshes);
     RMK_TEST_RUN(t, test_boundary_rests_where_the_geometry_stays);
     RMK_TEST_RUN(t, test_split_the_call_cannot_pay_waits_for_the_next);
     RMK_TEST_RUN(t, test_flip_the_call_cannot_pay_waits_for_the_next);
