@@ -1345,7 +1345,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
 /* l2[i] = the length^2 of edge i (corner i to corner i + 1) of triangle
  * slot t, with the differences and sums rmk_tri_quality and dist2 form
  * (the same bits). */
-static void sweep_lengths(const rmk_mesh2 *mesh, rmk_index t, rmk_real l2[3])
+static inline void sweep_lengths(const rmk_mesh2 *mesh, rmk_index t, rmk_real l2[3])
 {
     const rmk_index *c = &mesh->tri[3u * (size_t)t];
     const rmk_real *p0 = &mesh->xy[2u * (size_t)c[0]];

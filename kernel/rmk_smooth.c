@@ -480,10 +480,10 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     size_t u = from;
     int st = RMK_OK;
     while (u < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
-        size_t v = u++;
-        unsigned fl = m->vflag[v];
-        rmk_real *p = &m->xy[2u * v];
-        bool boundary = (fl & RMK_VF_BOUNDARY) != 0u;
+        size_t v;
+        unsigned fl;
+        rmk_real *p;
+        bool boundary;
         rmk_real fx;
         rmk_real fy;
         rmk_real q[2];
@@ -493,6 +493,16 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real limit;
         bool rescue;
         unsigned k;
+        while (part && u < to && (act[u] & RMK_SMOOTH_ACT_ON) == 0u) {
+            u++; /* bound: to - u slots; the slots out of the set, in a tight loop */
+        }
+        if (u == to) {
+            break;
+        }
+        v = u++;
+        fl = m->vflag[v];
+        p = &m->xy[2u * v];
+        boundary = (fl & RMK_VF_BOUNDARY) != 0u;
         if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u ||
             (part && (act[v] & RMK_SMOOTH_ACT_ON) == 0u)) {
             continue;
@@ -920,11 +930,18 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
     size_t v = from;
     int st = RMK_OK;
     while (v < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
-        size_t a = v++;
+        size_t a;
         rmk_real fx = R0;
         rmk_real fy = R0;
         rmk_real ha;
         bool fast;
+        while (v < to && (act[v] & RMK_SMOOTH_ACT_ON) == 0u) {
+            v++; /* bound: to - v slots; the slots out of the set, in a tight loop */
+        }
+        if (v == to) {
+            break;
+        }
+        a = v++;
         if ((act[a] & RMK_SMOOTH_ACT_ON) == 0u ||
             (vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
             continue;
