@@ -496,8 +496,9 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->act = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_vertices, 1u);
     m->qc = (rmk_real *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles * sizeof(rmk_real),
                                         sizeof(rmk_real));
+    m->qt = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles, 1u);
     if (m->corners == NULL || m->corner_at == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL ||
-        m->qc == NULL) {
+        m->qc == NULL || m->qt == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
     }
@@ -512,6 +513,9 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     }
     for (v = 0u; v < (size_t)mesh->max_vertices; v++) { /* bound: max_vertices */
         m->act[v] = (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+    }
+    for (v = 0u; v < (size_t)mesh->max_triangles; v++) { /* bound: max_triangles */
+        m->qt[v] = 1u;
     }
     st = rmk_smooth_begin(&m->smooth, mesh, arena, &sp);
     if (st != RMK_OK) {
@@ -735,13 +739,31 @@ static int run_springs(move_call *c, int *how)
 
 /* With an active set: v and its neighbours changed (the mover moved v or
  * changed its fan): into the next spring iteration and the next sweep
- * (one fan walk, rmk_slots_mark_star). */
+ * (one fan walk, rmk_slots_mark_star), and the triangles of v's fan into
+ * the quality stage's count (qt; a second walk). Every triangle an
+ * operation makes or changes is in the fan of the vertex it marks (the
+ * new vertex of a split and its flips, the kept one of a collapse, the
+ * moved one of a polish, both of a flip's new triangles at its diagonal's
+ * ends, the vertex a notch fill takes in). */
 static void mark_star(rmk_mover *m, rmk_index v)
 {
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_index e0;
+    rmk_index e;
+    unsigned k;
     if (m->prm.active_tol <= R0) {
         return;
     }
-    rmk_slots_mark_star(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+    rmk_slots_mark_star(mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK);
+    e0 = mesh->vtri[v];
+    e = e0;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE && e != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        m->qt[rmk_edge_tri(e)] = 1u;
+        e = rmk_edge_turn_ccw(mesh, e);
+        if (e == e0) {
+            break;
+        }
+    }
 }
 
 /* The periods a cycle spans, clamped to 1 .. RMK_MOVE_SPAN_MAX. */
@@ -2086,13 +2108,14 @@ static bool sweep_visited(const rmk_mover *m, size_t t)
 /* min q and mean q of the mesh at the end of the cycle (nothing moves
  * after this stage); one unit per triangle slot. Skipped when the sweep
  * measured them (run_sweep). With an active set a triangle the sweep
- * measured (its q in qc) and left as it was takes that q: every vertex
- * the sweep moved, and every vertex of a triangle it made (split,
- * collapse, flip), has ACT_MARK since the sweep's start (mark_star and
- * run_sweep_prep's clear), so a triangle without such a corner is the one
- * measured, at the same places. qc holds rmk_tri_quality_sides of the
- * lengths of sweep_lengths, rmk_tri_quality's bits, and the sums run in
- * slot order as before: the same min q and mean q. */
+ * measured (its q in qc) and left as it was takes that q: every triangle
+ * the sweep changed or made lies in the fan of a vertex it passed to
+ * mark_star, which sets the slot's qt, so a slot without qt (cleared here
+ * when measured) holds the triangle measured, at the same places (the
+ * sweep visited it: it was whole, or sweep_visited). qc holds
+ * rmk_tri_quality_sides of the lengths of sweep_lengths, rmk_tri_quality's
+ * bits, and the sums run in slot order as before: the same min q and mean
+ * q. */
 static void run_quality(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -2104,8 +2127,9 @@ static void run_quality(move_call *c, int *how)
     while (next_slots(c, (size_t)mesh->nt, &slot, &end, how)) {
         /* the sums in locals over the run (the same operations in the
          * same order) */
-        const uint8_t *act = m->act;
         const rmk_real *qc = m->qc;
+        uint8_t *qt = m->qt;
+        bool whole = m->qc_whole;
         rmk_real lo = m->min_q;
         rmk_real sum = m->sum_q;
         size_t nq = m->nq;
@@ -2115,11 +2139,11 @@ static void run_quality(move_call *c, int *how)
             if (tc[0] == RMK_NONE) {
                 continue;
             }
-            if (cached && ((act[tc[0]] | act[tc[1]] | act[tc[2]]) & ACT_MARK) == 0u &&
-                sweep_visited(m, slot)) {
+            if (cached && qt[slot] == 0u && (whole || sweep_visited(m, slot))) {
                 q = qc[slot];
             } else {
                 q = rmk_mesh2_triangle_quality(mesh, (rmk_index)slot);
+                qt[slot] = 0u;
             }
             if (q < lo) {
                 lo = q;

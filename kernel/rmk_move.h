@@ -364,6 +364,8 @@ typedef struct rmk_mover {
                                   and the caller changed nothing during it */
     uint8_t *act;              /* [max_vertices] active-set bytes (rmk_smooth_set_active) */
     rmk_real *qc;              /* [max_triangles] active set: each slot's q as the sweep measured it */
+    uint8_t *qt;               /* [max_triangles] active set: 1 = the slot's triangle may have
+                                  changed since its q was measured (a fan mark_star walked) */
     size_t qc_from;            /* the sweep's first slot */
     size_t qc_wrap;            /* the slot count where the sweep wrapped to slot 0; 0: not yet */
     size_t cycles;             /* cycles started */
@@ -394,6 +396,7 @@ typedef struct rmk_mover {
     (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
      3u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
      RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)) + \
+     RMK_ARENA_ARRAY_BYTES((max_t), 1u) + \
      RMK_BGRID_BYTES(max_v))
 
 /* The largest number of units one call can spend (see above), for nc
