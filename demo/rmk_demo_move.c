@@ -334,10 +334,23 @@ int rmk_demo_move_step(rmk_demo_move *d, size_t budget, rmk_mover_report *report
 
 int rmk_demo_move_warm_up(rmk_demo_move *d, rmk_mover_report *report)
 {
+    rmk_mover_report r;
+    size_t work = 0u;
+    unsigned k;
+    int st = RMK_OK;
     if (d == NULL || !d->mover_on || d->step != 0u) {
         return RMK_E_ARG;
     }
-    return rmk_mover_period(&d->mover, RMK_MOVE_NO_BUDGET, report);
+    /* bound: 1 + RMK_DEMO_MOVE_REST_PERIODS periods */
+    for (k = 0u; k <= RMK_DEMO_MOVE_REST_PERIODS && st == RMK_OK; k++) {
+        st = rmk_mover_period(&d->mover, RMK_MOVE_NO_BUDGET, &r);
+        work += r.work;
+    }
+    r.work = work;
+    if (report != NULL) {
+        *report = r;
+    }
+    return st;
 }
 
 int rmk_demo_move_end(rmk_demo_move *d)

@@ -127,15 +127,22 @@ int rmk_demo_move_geometry(rmk_demo_move *d, size_t k);
  * returns (RMK_OK, RMK_E_BUDGET: the mesh is valid, ...). */
 int rmk_demo_move_step(rmk_demo_move *d, size_t budget, rmk_mover_report *report);
 
-/* The warm-up a firmware runs before its control loop: one period of the
- * mover, no budget, with the geometry still at step 0. The first cycle
- * after rmk_mover_init is the whole one (every vertex in the spring
- * iteration, every triangle in the sweep's tests; ~1.8x a later period
- * on the demos, docs/move.md), so no control period pays for it. `rmk
- * move`, the bench and the demos' test run it; without it the first step
- * does that cycle. Only before the first step (d->step 0). Returns what
- * rmk_mover_period returns; RMK_E_ARG for a demo not set up or past
- * step 0. */
+/* The warm-up a firmware runs before its control loop, with the geometry
+ * still at step 0 and no budget: one period of the mover, then
+ * RMK_DEMO_MOVE_REST_PERIODS periods at rest. The first cycle after
+ * rmk_mover_init is the whole one (every vertex in the spring iteration,
+ * every triangle in the sweep's tests; ~1.8x a later period on the
+ * demos, docs/move.md), and it leaves most vertices in the active set;
+ * the periods at rest let the set decay to what the mesh at rest wants
+ * (one slice round, active_full cycles), so no control period pays for
+ * either (without them the first periods of the motion were the dearest
+ * of the run, docs/move.md "Round 10"). `rmk move`, the bench and the
+ * demos' test run it; without it the first steps do that work. Only
+ * before the first step (d->step 0). Returns the first failing status of
+ * rmk_mover_period, else RMK_OK; *report is the last period's, with
+ * report->work the units of all the warm-up's periods. RMK_E_ARG for a
+ * demo not set up or past step 0. */
+#define RMK_DEMO_MOVE_REST_PERIODS 16u
 int rmk_demo_move_warm_up(rmk_demo_move *d, rmk_mover_report *report);
 
 /* rmk_corner_fn (ctx = the rmk_demo_move): the nearest corner of the
