@@ -190,9 +190,11 @@
  * vertex slot, as any vertex may be a corner; taken for the corners
  * only), the motion of the last cycle, the positions at the cycle's
  * start and the active-set byte (f16: 6 reals, one index and one byte per
- * vertex slot, 27 bytes; d32: 53 bytes), one real per triangle slot
- * (the sweep's q of each triangle, which the quality stage reuses where
- * the sweep changed nothing), and the crossing guard's grid,
+ * vertex slot, 27 bytes; d32: 53 bytes), one real and one byte per
+ * triangle slot (the sweep's q of each triangle, which the next sweep
+ * takes again where no corner moved and the quality stage where the sweep
+ * changed nothing, and the byte that says the sweep changed it), and the
+ * crossing guard's grid,
  * RMK_BGRID_BYTES(max_v): 6 indices and one real per vertex slot (f16 16
  * bytes, d32 32), allocated with the guard off too.
  */
@@ -415,7 +417,12 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf);
  * (a vertex size), RMK_E_NOMEM. Between init and end nothing else may
  * allocate from the arena; the caller may change the mesh between calls
  * only through rmk's operators (the corner list is kept: corners are
- * never removed). */
+ * never removed). A change that alters the slot counts or the free lists
+ * (a split, a collapse, a fill) is seen at the next call: that cycle's
+ * sweep measures every triangle again. A flip or a vertex move of the
+ * caller's is not: like the active set, the report's q (taken from the
+ * last measure where no corner moved) sees it when the triangle's slot
+ * slice comes, within active_full cycles. */
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm);
 
 /* One control period (see above) within `budget` units and the deadline.

@@ -11,7 +11,8 @@
  * rmk_demo_move_step (the geometry's update to the next step, a few
  * hundred instructions, and rmk_mover_period). The initial mesh
  * (rmk_generate) is not measured; the mover's warm-up (its first, whole
- * cycle, rmk_demo_move_warm_up, run before the control loop) is measured
+ * cycle and RMK_DEMO_MOVE_REST_PERIODS periods at rest,
+ * rmk_demo_move_warm_up, run before the control loop) is measured
  * apart (instr_warm_up, work_warm_up). After each period, outside the
  * measurement: rmk_mesh2_check and the quality statistics.
  * One JSON line per demo ("move"): instr_max, instr_p99, instr_p50,
@@ -207,8 +208,9 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         }
     }
     if (rc == RMK_OK) {
-        /* the mover's first, whole cycle, before the control loop as a
-         * firmware runs it: measured apart (instr_warm_up) */
+        /* the mover's first, whole cycle and the periods at rest, before
+         * the control loop as a firmware runs it: measured apart
+         * (instr_warm_up) */
         bench_start();
         rc = rmk_demo_move_warm_up(d, &rep);
         warm = bench_stop();
