@@ -493,8 +493,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real limit;
         bool rescue;
         unsigned k;
-        while (part && u < to && (act[u] & RMK_SMOOTH_ACT_ON) == 0u) {
-            u++; /* bound: to - u slots; the slots out of the set, in a tight loop */
+        /* the slots out of the set, in a tight loop */
+        while (part && u < to && (act[u] & RMK_SMOOTH_ACT_ON) == 0u) { /* bound: to - u slots */
+            u++;
         }
         if (u == to) {
             break;
@@ -935,8 +936,9 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real fy = R0;
         rmk_real ha;
         bool fast;
-        while (v < to && (act[v] & RMK_SMOOTH_ACT_ON) == 0u) {
-            v++; /* bound: to - v slots; the slots out of the set, in a tight loop */
+        /* the slots out of the set, in a tight loop */
+        while (v < to && (act[v] & RMK_SMOOTH_ACT_ON) == 0u) { /* bound: to - v slots */
+            v++;
         }
         if (v == to) {
             break;
