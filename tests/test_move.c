@@ -684,10 +684,29 @@ static void tm_q_recount(const rmk_mover *mv, rmk_real *lo, rmk_real *slot_mean,
     *sweep_mean = n > 0u ? sum / (rmk_real)n : RMK_R(0.0);
 }
 
+/* Does report r's q differ from the demo mesh's (tm_q_recount)? Only for
+ * a report with q_measured. */
+static bool tm_q_differs(const rmk_mover_report *r)
+{
+    rmk_real lo;
+    rmk_real slot_mean;
+    rmk_real sweep_mean;
+    tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
+    return r->min_q != lo || (r->mean_q != slot_mean && r->mean_q != sweep_mean);
+}
+
+/* The fixture's arena and the mover's defaults without a domain (the
+ * demo sets its own). */
+static void tm_arena_defaults(rmk_test *t, rmk_arena *arena, rmk_mover_params *prm)
+{
+    static const rmk_sdf none = { NULL, NULL };
+    RMK_CHECK_INT(t, rmk_arena_init(arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(prm, &none), RMK_OK);
+}
+
 static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved_at)
 {
     size_t at = t->quick ? 100u : 250u; /* the period compared (the geometry moving) */
-    static const rmk_sdf none = { NULL, NULL };
     rmk_arena arena;
     rmk_mover_params prm;
     size_t k;
@@ -696,8 +715,7 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
     size_t low = 0u;
     size_t q_off = 0u;
     *moved_at = 0u;
-    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
-    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
+    tm_arena_defaults(t, &arena, &prm);
     prm.active_tol = tol;
     prm.active_full = 8u;
     if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, kind, RMK_R(2.0), 1000u, &prm, &arena),
@@ -728,16 +746,10 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
         if (r.q_measured && r.min_q < RMK_R(0.3)) {
             low++;
         }
-        if (r.q_measured) {
+        if (r.q_measured && tm_q_differs(&r)) {
             /* the report's q is the mesh's, bit for bit (the quality
              * stage takes the sweep's q of the triangles it left) */
-            rmk_real lo;
-            rmk_real slot_mean;
-            rmk_real sweep_mean;
-            tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
-            if (r.min_q != lo || (r.mean_q != slot_mean && r.mean_q != sweep_mean)) {
-                q_off++;
-            }
+            q_off++;
         }
         if (k == at) {
             for (v = 0u; v < (size_t)tm_demo.mesh.nv && 2u * v + 1u < 2u * FX_MAX_V; v++) {
@@ -789,15 +801,13 @@ static void test_active_set_moves_only_near_the_motion(rmk_test *t)
  * cycle) gives the mesh's min q and mean q bit for bit. */
 static void test_q_after_the_callers_collapse_is_the_meshes(rmk_test *t)
 {
-    static const rmk_sdf none = { NULL, NULL };
     rmk_arena arena;
     rmk_mover_params prm;
     size_t k;
     size_t q_off = 0u;
     size_t measured = 0u;
     bool collapsed = false;
-    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
-    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &none), RMK_OK);
+    tm_arena_defaults(t, &arena, &prm);
     if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_PISTON, RMK_R(2.0), 1000u,
                                               &prm, &arena),
                        RMK_OK)) {
@@ -837,14 +847,8 @@ static void test_q_after_the_callers_collapse_is_the_meshes(rmk_test *t)
             /* the periods before and after */
         }
         if (k >= 20u && r.q_measured) {
-            rmk_real lo;
-            rmk_real slot_mean;
-            rmk_real sweep_mean;
-            tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
             measured++;
-            if (r.min_q != lo || (r.mean_q != slot_mean && r.mean_q != sweep_mean)) {
-                q_off++;
-            }
+            q_off += tm_q_differs(&r) ? 1u : 0u;
         }
     }
     RMK_CHECK(t, collapsed);
