@@ -738,32 +738,19 @@ static int run_springs(move_call *c, int *how)
 }
 
 /* With an active set: v and its neighbours changed (the mover moved v or
- * changed its fan): into the next spring iteration and the next sweep
- * (one fan walk, rmk_slots_mark_star), and the triangles of v's fan into
- * the quality stage's count (qt; a second walk). Every triangle an
+ * changed its fan): into the next spring iteration and the next sweep,
+ * and the triangles of v's fan into the quality stage's count (qt); one
+ * fan walk, rmk_slots_mark_star_fan. Every triangle an
  * operation makes or changes is in the fan of the vertex it marks (the
  * new vertex of a split and its flips, the kept one of a collapse, the
  * moved one of a polish, both of a flip's new triangles at its diagonal's
  * ends, the vertex a notch fill takes in). */
 static void mark_star(rmk_mover *m, rmk_index v)
 {
-    const rmk_mesh2 *mesh = m->mesh;
-    rmk_index e0;
-    rmk_index e;
-    unsigned k;
     if (m->prm.active_tol <= R0) {
         return;
     }
-    rmk_slots_mark_star(mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK);
-    e0 = mesh->vtri[v];
-    e = e0;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE && e != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        m->qt[rmk_edge_tri(e)] = 1u;
-        e = rmk_edge_turn_ccw(mesh, e);
-        if (e == e0) {
-            break;
-        }
-    }
+    rmk_slots_mark_star_fan(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK, m->qt);
 }
 
 /* The periods a cycle spans, clamped to 1 .. RMK_MOVE_SPAN_MAX. */
@@ -1104,21 +1091,43 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
     return st;
 }
 
-/* Is the boundary edge (a, b) a poor chord of the boundary: its midpoint
- * farther than RMK_MOVE_CHORD l from phi = 0 (where the boundary bends
- * more than the size field resolves, e.g. an ellipse's tip), and long
- * enough that its halves stay above 2 beta h / 2? One phi call, only for
- * edges longer than 2 beta h. */
-static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real l2, rmk_real h)
+/* What the density control wants of an edge of length^2 l2 whose size is
+ * h: a split (longer than alpha h), a collapse (shorter than beta h), or
+ * for a boundary edge longer than 2 beta h the chord test (chord_too_far:
+ * a split when it says so, else nothing). The one rule of sweep_density
+ * and density_quiet. */
+#define WANT_NONE 0
+#define WANT_SPLIT 1
+#define WANT_COLLAPSE 2
+#define WANT_CHORD 3
+
+static inline int edge_want(const rmk_mover *m, rmk_real l2, rmk_real h, bool boundary)
+{
+    rmk_real s = m->prm.alpha * h;
+    if (l2 > s * s) {
+        return WANT_SPLIT;
+    }
+    if (boundary) {
+        s = RMK_R(2.0) * m->prm.beta * h;
+        if (l2 > s * s) {
+            return WANT_CHORD;
+        }
+    }
+    s = m->prm.beta * h;
+    return l2 < s * s ? WANT_COLLAPSE : WANT_NONE;
+}
+
+/* Is the boundary edge (a, b), of length^2 l2 above (2 beta h)^2
+ * (edge_want), a poor chord of the boundary: its midpoint farther than
+ * RMK_MOVE_CHORD l from phi = 0 (where the boundary bends more than the
+ * size field resolves, e.g. an ellipse's tip)? Long enough, its halves
+ * stay above 2 beta h / 2. One phi call. */
+static bool chord_too_far(const move_call *c, rmk_index a, rmk_index b, rmk_real l2)
 {
     const rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
-    rmk_real s = RMK_R(2.0) * m->prm.beta * h;
     rmk_real p[2];
     rmk_real f;
-    if (l2 <= s * s) {
-        return false;
-    }
     p[0] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a] + mesh->xy[2u * (size_t)b]);
     p[1] = RMK_R(0.5) * (mesh->xy[2u * (size_t)a + 1u] + mesh->xy[2u * (size_t)b + 1u]);
     f = m->prm.sdf->phi(p, m->prm.sdf->ctx);
@@ -1239,8 +1248,6 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
     const rmk_index *corner = &mesh->tri[3u * (size_t)t];
     const rmk_real *hv = mesh->h;
     bool vsize = m->prm.size.fn == NULL;
-    rmk_real alpha = m->prm.alpha;
-    rmk_real beta = m->prm.beta;
     unsigned i;
     *changed = false;
     for (i = 0u; i < 3u; i++) { /* bound: 3 edges */
@@ -1250,7 +1257,7 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
         rmk_index b;
         rmk_real h;
         rmk_real l2 = l2s[i];
-        rmk_real s;
+        int want;
         int st;
         if (tw != RMK_NONE && tw < e) {
             continue; /* the twin's triangle names this edge */
@@ -1269,8 +1276,14 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
             c->r.index = (size_t)e;
             return st;
         }
-        s = alpha * h;
-        if (l2 > s * s || (tw == RMK_NONE && chord_too_far(c, a, b, l2, h))) {
+        want = edge_want(m, l2, h, tw == RMK_NONE);
+        if (want == WANT_CHORD) {
+            want = chord_too_far(c, a, b, l2) ? WANT_SPLIT : WANT_NONE;
+        }
+        if (want == WANT_NONE) {
+            continue;
+        }
+        if (want == WANT_SPLIT) {
             if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
                 c->op_short = true;
                 return RMK_OK;
@@ -1279,10 +1292,6 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
             c->ops++;
             st = try_split(c, e, h, changed);
         } else {
-            s = beta * h;
-            if (l2 >= s * s) {
-                continue;
-            }
             if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
                 c->op_short = true;
                 return RMK_OK;
@@ -1384,6 +1393,30 @@ static inline void sweep_lengths(const rmk_mesh2 *mesh, rmk_index t, rmk_real l2
     l2[2] = dx * dx + dy * dy;
 }
 
+/* rmk_tri_quality's q from the lengths^2 of sweep_lengths (the same
+ * bits). */
+static inline rmk_real lengths_q(const rmk_real l2[3])
+{
+    return rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+}
+
+/* The q of triangle slot t none of whose corners changed by more than
+ * active_tol since the last sweep (their bytes or'ed: a): the one that
+ * sweep measured (qc) when none moved at all and the sweep may take it
+ * (cached), else measured and kept in qc. */
+static inline rmk_real clean_q(rmk_mover *m, size_t t, unsigned a, bool cached)
+{
+    rmk_real l2[3];
+    rmk_real q;
+    if (cached && (a & (ACT_STALE | ACT_MARK)) == 0u) {
+        return m->qc[t];
+    }
+    sweep_lengths(m->mesh, (rmk_index)t, l2);
+    q = lengths_q(l2);
+    m->qc[t] = q;
+    return q;
+}
+
 /* Triangle t, just visited, wants an operation the call cannot pay: the
  * visit is taken back (t is the sweep's next slot again, its unit given
  * back) and the call ends, so the next call starts at t with its whole
@@ -1406,10 +1439,9 @@ static void sweep_wait(move_call *c, rmk_index t, int *how)
 }
 
 /* Would sweep_density find nothing to do on triangle t (corners tc,
- * neighbours ta, edge lengths^2 l2; vertex sizes)? The same tests in the
- * same arithmetic: no edge longer than alpha h, none shorter than beta h,
- * and no boundary edge long enough for the chord test (that one, with
- * its phi call, and a bad size are left to sweep_density). */
+ * neighbours ta, edge lengths^2 l2; vertex sizes)? Its rule (edge_want)
+ * on each edge it names, with the same size: WANT_NONE on all (a chord
+ * test, with its phi call, and a bad size are left to sweep_density). */
 static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, const rmk_index *ta,
                           const rmk_real l2[3])
 {
@@ -1419,26 +1451,11 @@ static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, con
         size_t e = 3u * t + i;
         rmk_index tw = ta[i];
         rmk_real h;
-        rmk_real s;
         if (tw != RMK_NONE && (size_t)tw < e) {
             continue; /* the twin's triangle names this edge */
         }
         h = RMK_R(0.5) * (hv[tc[i]] + hv[tc[i == 2u ? 0u : i + 1u]]);
-        if (size_status(h) != RMK_OK) {
-            return false;
-        }
-        s = m->prm.alpha * h;
-        if (l2[i] > s * s) {
-            return false;
-        }
-        if (tw == RMK_NONE) {
-            s = RMK_R(2.0) * m->prm.beta * h;
-            if (l2[i] > s * s) {
-                return false;
-            }
-        }
-        s = m->prm.beta * h;
-        if (l2[i] < s * s) {
+        if (size_status(h) != RMK_OK || edge_want(m, l2[i], h, tw == RMK_NONE) != WANT_NONE) {
             return false;
         }
     }
@@ -1492,18 +1509,13 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
                 if (ops && !density_quiet(m, t, tc, &adj[3u * t], l2)) {
                     break;
                 }
-                q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
+                q = lengths_q(l2);
                 if (q < flip_q) {
                     break;
                 }
                 qc[t] = q;
-            } else if (cached && (a & (ACT_STALE | ACT_MARK)) == 0u) {
-                q = qc[t];
             } else {
-                rmk_real l2[3];
-                sweep_lengths(mesh, (rmk_index)t, l2);
-                q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]), rmk_sqrt(l2[0]));
-                qc[t] = q;
+                q = clean_q(m, t, a, cached);
             }
             lo = rmk_min(lo, q);
             sum += q;
@@ -1584,15 +1596,7 @@ static int run_sweep(move_call *c, int *how)
                  * moved at all that is the q the last sweep measured
                  * (qc; every change of a place or of a triangle marks the
                  * vertices, ACT_STALE and ACT_MARK): the same bits. */
-                rmk_real q0;
-                if (m->qc_use && (a & (ACT_STALE | ACT_MARK)) == 0u) {
-                    q0 = m->qc[t];
-                } else {
-                    sweep_lengths(mesh, t, l2);
-                    q0 = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
-                                                      rmk_sqrt(l2[0]));
-                    m->qc[t] = q0;
-                }
+                rmk_real q0 = clean_q(m, (size_t)t, a, m->qc_use);
                 if (m->lag_cycles > 0u) {
                     st = sweep_notches(c, t, &changed);
                     if (st != RMK_OK) {
@@ -1630,8 +1634,7 @@ static int run_sweep(move_call *c, int *how)
         }
         if (!changed && rmk_mesh2_triangle_live(mesh, t)) {
             /* rmk_tri_quality's sides, from the lengths at hand */
-            rmk_real q = rmk_tri_quality_sides_inline(rmk_sqrt(l2[1]), rmk_sqrt(l2[2]),
-                                                      rmk_sqrt(l2[0]));
+            rmk_real q = lengths_q(l2);
             if (q < m->prm.flip_q && c->flips < m->prm.max_ops &&
                 !can_pay(c, RMK_MOVE_OP_UNITS) && !began_here) {
                 /* a poor triangle whose flip or polish the call cannot

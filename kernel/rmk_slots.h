@@ -162,6 +162,11 @@ unsigned rmk_slots_fan_wraps(const rmk_mesh2 *m, rmk_index w);
  * the active sets and the polish: v moved or its fan changed). One walk
  * of v's fan, at most RMK_OPS_MAX_DEGREE triangles; v must be live. */
 void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits);
+
+/* rmk_slots_mark_star, and in the same walk tri_bytes[t] = 1 for every
+ * triangle t of v's fan (tri_bytes: [max_triangles], or NULL). */
+void rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
+                             uint8_t *tri_bytes);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 

@@ -500,12 +500,11 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         if (u == to) {
             break;
         }
-        v = u++;
+        v = u++; /* ON, or every slot (not part): the loop above passed the others */
         fl = m->vflag[v];
         p = &m->xy[2u * v];
         boundary = (fl & RMK_VF_BOUNDARY) != 0u;
-        if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u ||
-            (part && (act[v] & RMK_SMOOTH_ACT_ON) == 0u)) {
+        if ((fl & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
             continue;
         }
         hv = fn == NULL ? m->h[v] : fn(p, ctx);
@@ -943,9 +942,8 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
         if (v == to) {
             break;
         }
-        a = v++;
-        if ((act[a] & RMK_SMOOTH_ACT_ON) == 0u ||
-            (vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
+        a = v++; /* ON: the loop above passed the others */
+        if ((vflag[a] & (RMK_VF_DELETED | RMK_VF_FIXED | RMK_VF_CORNER)) != 0u) {
             continue;
         }
         ha = hv[a];
