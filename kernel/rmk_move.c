@@ -188,6 +188,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->splits = from->splits;
     to->collapses = from->collapses;
     to->flips = from->flips;
+    to->cycles = from->cycles;
     to->polished = from->polished;
     to->notches = from->notches;
     to->corners_lagging = from->corners_lagging;
@@ -1667,6 +1668,7 @@ static void report_clear(rmk_mover_report *r)
     r->splits = 0u;
     r->collapses = 0u;
     r->flips = 0u;
+    r->cycles = 0u;
     r->polished = 0u;
     r->notches = 0u;
     r->corners_lagging = 0u;
@@ -2402,6 +2404,26 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
         st = m->error;
     } else {
         st = run_cycle(&c, &how);
+        if (st == RMK_OK && how == RUN_DONE) {
+            c.r.cycles++;
+            if (m->prm.deadline != 0u && m->cycle_period != m->periods) {
+                /* a cycle begun in an earlier period is complete and the
+                 * period's time is not spent: the next cycle starts now
+                 * instead of idling until the next call (the geometry has
+                 * moved on meanwhile), within the units one cycle may take,
+                 * so the call's work stays within rmk_mover_max_units */
+                size_t most = rmk_mover_max_units(&m->prm, m->ncorners, (size_t)m->mesh->nv,
+                                                  (size_t)m->mesh->nt);
+                if (c.used < most) {
+                    c.budget = c.budget < most ? c.budget : most;
+                    c.until = c.until < c.budget ? c.until : c.budget;
+                    st = run_cycle(&c, &how);
+                    if (st == RMK_OK && how == RUN_DONE) {
+                        c.r.cycles++;
+                    }
+                }
+            }
+        }
         if (st != RMK_OK) {
             m->error = st;
         }

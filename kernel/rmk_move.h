@@ -14,7 +14,11 @@
  * complete (RMK_OK) or when the budget or the deadline would be passed
  * (RMK_E_BUDGET; the next call goes on from there, so a budget below one
  * cycle spreads the cycle over several calls and the mesh follows late
- * but stays valid). The stages:
+ * but stays valid). Under a deadline a call that completes a cycle begun
+ * in an earlier call starts the next one at once, in the same call, and
+ * so returns RMK_E_BUDGET when the deadline cuts that one (the period's
+ * time left is not idle while the mesh lags; report.cycles counts the
+ * cycles completed). The stages:
  *   1. save: the positions at the start of the cycle;
  *   then up to max_substeps sub-steps, each:
  *   2. corners: every RMK_VF_CORNER vertex is moved towards the place the
@@ -152,9 +156,10 @@
  * with S = max_substeps, I = spring_iters and W = 4 nv + 7 nt the units
  * of one spring iteration (rmk_smooth.h: at most 2 nv + 7 nt, or 3 nv +
  * nt with an active set) and its boundary marks (nv), and 4 nv of them
- * the grid's rebuild: a call
- * never does more than
- * the rest of one cycle, and never starts a unit it cannot pay for
+ * the grid's rebuild: a call never does more than the rest of one cycle
+ * (under a deadline, the cycle it starts after that gets what is left of
+ * this bound, so the bound holds for the call), and never starts a unit
+ * it cannot pay for
  * (rmk_mover_max_units computes the bound; tests/test_move.c checks both
  * on every call).
  *
@@ -317,6 +322,8 @@ typedef struct rmk_mover_report {
     size_t work;               /* units spent by this call */
     size_t substeps;           /* sub-steps started */
     size_t spring_iterations;  /* spring iterations completed in this call */
+    size_t cycles;             /* cycles completed in this call: 0 or 1, 2 under a
+                                  deadline (one begun earlier, then a whole one) */
     size_t splits, collapses, flips;
     size_t polished;           /* vertices moved by rmk_smooth_vertex_opt */
     size_t notches;            /* boundary notches filled (rmk_mesh2_fill_notch) */
@@ -427,8 +434,9 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
 
 /* One control period (see above) within `budget` units and the deadline.
  * Returns RMK_OK when the cycle is complete (report->caught_up says
- * whether the geometry is followed), RMK_E_BUDGET when the budget or the
- * deadline cut it (report->budget_out / deadline_out; the mesh is valid,
+ * whether the geometry is followed; under a deadline, the cycle the call
+ * started after completing one begun earlier), RMK_E_BUDGET when the
+ * budget or the deadline cut it (report->budget_out / deadline_out; the mesh is valid,
  * the next call goes on with the cycle), RMK_E_ARG, or an error of the size field
  * (RMK_E_NONFINITE, RMK_E_HRANGE; report->index), of the sdf
  * (RMK_E_NONFINITE) or of the corner function; after an error the mover

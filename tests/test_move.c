@@ -1611,6 +1611,61 @@ static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
     }
 }
 
+/* Under a deadline, a call that completes a cycle begun in an earlier call
+ * starts the next one instead of leaving the rest of its period idle;
+ * without a deadline it returns at the cycle's end. The channel at rest,
+ * a deadline of 10^9 cycles (never reached here) or none:
+ * - a cycle begun and completed in one call: that call does one cycle;
+ * - a cycle cut by a budget of 20 units, then a call without a budget:
+ *   two cycles under the deadline (the second whole), one without;
+ * - calls of 50 units each: under the deadline some call completes a
+ *   cycle and is cut in the next (RMK_E_BUDGET with cycles 1); without,
+ *   every call that completes one returns RMK_OK;
+ * and every call within its budget and rmk_mover_max_units. */
+static void test_deadline_call_goes_on_with_the_next_cycle(rmk_test *t)
+{
+    unsigned pass;
+    for (pass = 0u; pass < 2u; pass++) {
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        size_t k;
+        size_t went_on = 0u;
+        size_t ended = 0u;
+        RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, (int64_t)r.cycles, 1);
+        if (pass == 1u) {
+            RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1000000000u), RMK_OK);
+        }
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, (int64_t)r.cycles, 1);
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, 20u, &r), RMK_E_BUDGET);
+        RMK_CHECK_INT(t, (int64_t)r.cycles, 0);
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, (int64_t)r.cycles, pass == 1u ? 2 : 1);
+        RMK_CHECK(t, r.work <= rmk_mover_max_units(&prm, tm_mover.ncorners, tm_mesh.nv, tm_mesh.nt));
+        for (k = 0u; k < 200u; k++) { /* bound: 200 periods */
+            int st = rmk_mover_period(&tm_mover, 50u, &r);
+            RMK_CHECK(t, st == RMK_OK || st == RMK_E_BUDGET);
+            RMK_CHECK(t, r.work <= 50u);
+            if (r.cycles > 0u && st == RMK_E_BUDGET) {
+                went_on++;
+            }
+            if (r.cycles > 0u) {
+                ended++;
+            }
+        }
+        RMK_CHECK(t, ended > 0u);
+        if (pass == 1u) {
+            RMK_CHECK(t, went_on > 0u);
+        } else {
+            RMK_CHECK_INT(t, (int64_t)went_on, 0);
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+}
+
 /* The piston at scale 2 (~130 vertices, a cycle ~1,200 units) for 1000
  * periods of `budget` units each: the periods with a mesh rmk_mesh2_check
  * refuses, cut by the budget, with boundary crossings (tested every
@@ -2203,6 +2258,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_deadline_stops_the_call);
     RMK_TEST_RUN(t, test_set_deadline);
     RMK_TEST_RUN(t, test_deadline_plans_with_the_measured_costs);
+    RMK_TEST_RUN(t, test_deadline_call_goes_on_with_the_next_cycle);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
     RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);
