@@ -8,7 +8,9 @@
 # (the stage-level function an instruction was inlined into) and by inline
 # chain. The log goes through a pipe (a few hundred MB, never on disk).
 # Needs qemu-system-arm, arm-none-eabi-gcc / -addr2line, python3. One run
-# at a time (one build directory, build-profile).
+# at a time (one build directory, build-profile). PROFILE_EXTRA adds
+# flags to the bench: PROFILE_EXTRA=-DBENCH_MV_MOTION_STEPS=1000000u
+# spreads the motion over 10^6 steps, so the periods are (nearly) at rest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-ellipse}" in
@@ -21,7 +23,7 @@ build=build-profile
 # the flags are not a make dependency: the bench object is built again
 rm -f "$build/cortex-m4f/obj/bench/target/bench_move_target.o"
 make -s BUILD="$build" BENCH_TGT_NAMES=move \
-    BENCH_EXTRA="-DBENCH_MV_PROFILE -DBENCH_MV_PROFILE_CASE=$kind -DBENCH_MV_PROFILE_SUBSTEPS=${sub}u" \
+    BENCH_EXTRA="-DBENCH_MV_PROFILE -DBENCH_MV_PROFILE_CASE=$kind -DBENCH_MV_PROFILE_SUBSTEPS=${sub}u ${PROFILE_EXTRA:-}" \
     "$build/cortex-m4f/bench.elf" >/dev/null
 elf="$build/cortex-m4f/bench.elf"
 on=$(arm-none-eabi-nm "$elf" | awk '$3 == "bench_mv_prof_on" {print $1}')

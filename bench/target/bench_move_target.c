@@ -52,7 +52,9 @@
  * counts the instructions QEMU executes between them. */
 #ifdef BENCH_MV_PROFILE
 #define BENCH_MV_STEPS 120u
+#ifndef BENCH_MV_MOTION_STEPS /* e.g. 1000000u: periods at (nearly) rest */
 #define BENCH_MV_MOTION_STEPS 1000u
+#endif
 #define BENCH_MV_PROF_FROM 20u
 #ifndef BENCH_MV_PROFILE_CASE
 #define BENCH_MV_PROFILE_CASE RMK_DEMO_MOVE_ROTATING_ELLIPSE
