@@ -30,6 +30,7 @@
 #define ACT_SWEEP 32u /* changed since the last sweep: its triangles are visited */
 #define ACT_STALE 64u /* moved at all, or changed, since the last sweep
                          (RMK_SMOOTH_ACT_PLACED, ACT_SWEEP): its triangles' qc is stale */
+#define ACT_HELD 128u /* a squeezing boundary move was held once (spring_boundary_ok) */
 
 /* How a stage ended. */
 #define RUN_DONE 0
@@ -134,6 +135,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->alpha = RMK_R(1.5);
     prm->beta = RMK_R(0.6);
     prm->flip_q = RMK_R(0.8);
+    prm->squeeze_q = RMK_R(0.0); /* off: docs/move.md, round 11 */
     prm->polish_q = RMK_R(0.65);
     prm->max_ops = 8u;
     prm->sweep_slots = 0u;
@@ -166,6 +168,7 @@ static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
     to->alpha = from->alpha;
     to->beta = from->beta;
     to->flip_q = from->flip_q;
+    to->squeeze_q = from->squeeze_q;
     to->polish_q = from->polish_q;
     to->max_ops = from->max_ops;
     to->sweep_slots = from->sweep_slots;
@@ -203,6 +206,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->max_boundary = from->max_boundary;
     to->index = from->index;
     to->crossings_refused = from->crossings_refused;
+    to->squeezes_held = from->squeezes_held;
 }
 
 static bool params_ok(const rmk_mover_params *p)
@@ -213,7 +217,8 @@ static bool params_ok(const rmk_mover_params *p)
            real_ok(p->corner_radius) && p->corner_radius > R0 && real_ok(p->carry) &&
            p->carry >= R0 && p->carry <= R1 && real_ok(p->alpha) &&
            real_ok(p->beta) && p->beta > R0 && p->alpha >= RMK_R(2.0) * p->beta &&
-           real_ok(p->flip_q) && p->flip_q >= R0 && p->flip_q <= R1 && real_ok(p->polish_q) &&
+           real_ok(p->flip_q) && p->flip_q >= R0 && p->flip_q <= R1 && real_ok(p->squeeze_q) &&
+           p->squeeze_q >= R0 && p->squeeze_q <= R1 && real_ok(p->polish_q) &&
            p->polish_q >= R0 && p->polish_q <= p->flip_q &&
            p->max_ops <= RMK_OPS_MAX_DEGREE * 64u && real_ok(p->fscale) && p->fscale > R1 &&
            real_ok(p->dt) && p->dt > R0 && p->dt <= R1 && real_ok(p->active_tol) &&
@@ -328,12 +333,57 @@ static bool move_refused(rmk_mover *m, rmk_index v, const rmk_real c[2])
     return false;
 }
 
-/* rmk_smooth's last test of a boundary move (rmk_smooth_params.boundary_ok). */
+/* Would boundary vertex v at c squeeze a triangle (v, b, w) of its fan:
+ * leave its q below squeeze_q, lower than it is, and the triangle flatter
+ * (v nearer the line b w: its doubled area, with the base b w, smaller)?
+ * A move away from b w (the piston face pulling back) is never one. */
+static bool squeezes(const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2], rmk_real floor_q)
+{
+    const rmk_index *tri = mesh->tri;
+    const rmk_index *adj = mesh->adj;
+    const rmk_real *xy = mesh->xy;
+    const rmk_real *pv = &xy[2u * (size_t)v];
+    size_t e0 = (size_t)mesh->vtri[v];
+    size_t e = e0;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        size_t en = e % 3u == 2u ? e - 2u : e + 1u;
+        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge into v */
+        const rmk_real *pb = &xy[2u * (size_t)tri[en]];
+        const rmk_real *pw = &xy[2u * (size_t)tri[pe]];
+        rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
+        size_t n = (size_t)adj[pe];
+        if (qn < floor_q && qn < rmk_tri_quality_inline(pv, pb, pw) &&
+            rmk_tri_area2(c, pb, pw) < rmk_tri_area2(pv, pb, pw)) {
+            return true;
+        }
+        if (n == (size_t)RMK_NONE || n == e0) {
+            return false;
+        }
+        e = n;
+    }
+    return false;
+}
+
+/* rmk_smooth's last test of a boundary move (rmk_smooth_params.boundary_ok):
+ * while the mesh lags by a few periods, a move that squeezes is held once
+ * (ACT_HELD; rmk_smooth then tries half of it, which passes): the tip of
+ * the ellipse that runs into an interior vertex gives the springs and the
+ * sweep one more try before it flattens a triangle (docs/move.md, round
+ * 11). Then the crossing guard. */
 static bool spring_boundary_ok(void *ctx, const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2])
 {
     rmk_mover *m = (rmk_mover *)ctx;
-    (void)mesh;
-    return !move_refused(m, v, c);
+    if (m->prm.squeeze_q > R0 && m->lag_cycles > 0u && m->span <= RMK_MOVE_SQUEEZE_SPAN) {
+        uint8_t *act = m->act;
+        if ((act[v] & ACT_HELD) == 0u && squeezes(mesh, v, c, m->prm.squeeze_q)) {
+            act[v] = (uint8_t)(act[v] | ACT_HELD);
+            m->squeezed++;
+            return false;
+        }
+        act[v] = (uint8_t)(act[v] & (uint8_t)~ACT_HELD);
+    }
+    return !m->prm.crossing_guard || !move_refused(m, v, c);
 }
 
 /* May the boundary edge a -> b be split with the new vertex anywhere
@@ -447,10 +497,8 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     sp->wake_by_reach = true;
     sp->size = p->size;
     sp->sdf = p->sdf;
-    if (p->crossing_guard) {
-        sp->boundary_ok = spring_boundary_ok;
-        sp->boundary_ctx = m;
-    }
+    sp->boundary_ok = spring_boundary_ok; /* the squeeze hold and the crossing guard */
+    sp->boundary_ctx = m;
 }
 
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
@@ -566,6 +614,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->gphase = 0u;
     m->gcells = 0u;
     m->refused = 0u;
+    m->squeezed = 0u;
     if (prm->crossing_guard) {
         rmk_bgrid_build(&m->grid, mesh);
     }
@@ -1683,6 +1732,7 @@ static void report_clear(rmk_mover_report *r)
     r->max_boundary = R0;
     r->index = 0u;
     r->crossings_refused = 0u;
+    r->squeezes_held = 0u;
 }
 
 /* The positions at the start of the cycle (for the motion of the
@@ -2380,6 +2430,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
     c.last = c.t0;
     m->refused = 0u;
+    m->squeezed = 0u;
     {
         rmk_index sig[4];
         mesh_sig(m->mesh, sig);
@@ -2433,6 +2484,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     }
     c.r.work = c.used;
     c.r.crossings_refused = m->refused;
+    c.r.squeezes_held = m->squeezed;
     mesh_sig(m->mesh, m->sig);
     c.r.corners_lagging = m->lagging;
     c.r.caught_up = st == RMK_OK && how == RUN_DONE && m->caught_up;

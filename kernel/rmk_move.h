@@ -243,6 +243,11 @@
 #ifndef RMK_MOVE_NOTCH_COS
 #define RMK_MOVE_NOTCH_COS RMK_R(0.9659258262890683)
 #endif
+/* The squeeze hold (prm.squeeze_q): only while a cycle spans at most this
+ * many periods (a mesh that lags further follows its boundary first). */
+#ifndef RMK_MOVE_SQUEEZE_SPAN
+#define RMK_MOVE_SQUEEZE_SPAN 6u
+#endif
 /* The fold test of the crossing guard and the notch fill run while the
  * cycles are spread over several periods (a budget below one cycle) and
  * for this many cycles after: a mesh whose cycles keep up with the
@@ -293,6 +298,13 @@ typedef struct rmk_mover_params {
     rmk_real max_step;         /* largest corner move per sub-step, in h, > 0; 0.25 */
     rmk_real alpha, beta;      /* split above alpha h, collapse below beta h; 1.5, 0.6 */
     rmk_real flip_q;           /* flip test for triangles below this q, 0 .. 1; 0.8 */
+    rmk_real squeeze_q;        /* while the mesh lags (a cycle over 2 ..
+                                  RMK_MOVE_SQUEEZE_SPAN periods): a boundary vertex's
+                                  spring move that leaves a triangle of its fan below
+                                  this q, lower and flatter than before, is held once
+                                  (halved; the next try passes), 0 .. 1; 0 = off, the
+                                  default (0.45 helps a turning part under a deadline
+                                  and harms a squeezed channel: docs/move.md, round 11) */
     rmk_real polish_q;         /* no flip and q below this: its corners get
                                   rmk_smooth_vertex_opt, 0 .. flip_q; 0.65 */
     unsigned max_ops;          /* per cycle: splits + collapses, flips, and
@@ -340,6 +352,8 @@ typedef struct rmk_mover_report {
     size_t index;              /* a bad size: where (rmk_smooth / sweep) */
     size_t crossings_refused;  /* boundary moves (each try), splits and collapses the
                                   crossing guard refused in this call */
+    size_t squeezes_held;      /* boundary spring moves held once by the squeeze rule
+                                  (prm.squeeze_q) in this call */
 } rmk_mover_report;
 
 /* The mover's state; fields private. */
@@ -396,6 +410,7 @@ typedef struct rmk_mover {
     unsigned gphase;           /* the rebuild's part: 0 none, 1 measure, 2 clear, 3 file, 4 zones */
     size_t gcells;             /* cells the rebuild clears */
     size_t refused;            /* crossing refusals of this call */
+    size_t squeezed;           /* squeezing boundary moves held once in this call */
     rmk_index sig[4];          /* nv, nt and the free-list heads at the last return */
 } rmk_mover;
 

@@ -1611,6 +1611,56 @@ static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
     }
 }
 
+/* The squeeze hold (prm.squeeze_q 0.45; off by default): the channel with one interior vertex
+ * held (RMK_VF_FIXED) 0.2 h below the top wall, so its triangles with the
+ * wall's vertices are flat (q ~0.27); then the top wall comes down by
+ * 0.04 h, which flattens them further. In a cycle that starts after one
+ * spread over two calls (the mesh lags) the wall vertices' moves that
+ * would do it are held once; with squeeze_q 0 (the default), or when the
+ * mesh follows (no cycle spread over calls), none is. The mesh stays
+ * valid in all. */
+static void test_squeeze_hold_acts_only_while_the_mesh_lags(rmk_test *t)
+{
+    unsigned pass;
+    size_t held[3];
+    for (pass = 0u; pass < 3u; pass++) { /* 0: lagging, 1: lagging and off, 2: following */
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        rmk_index w = (rmk_index)(3u * (TM_NX + 1u) + 6u); /* row 3, x = 1.5 */
+        if (!RMK_CHECK_INT(t, tm_setup(), RMK_OK)) {
+            return;
+        }
+        tm_mesh.xy[2u * w + 1u] = (rmk_real)(1.0 - 0.2 * TM_H);
+        tm_mesh.vflag[w] |= RMK_VF_FIXED;
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
+        prm.corner = tm_corner;
+        prm.corner_ctx = &tm_geom;
+        RMK_CHECK(t, prm.squeeze_q == RMK_R(0.0)); /* off by default */
+        if (pass != 1u) {
+            prm.squeeze_q = RMK_R(0.45);
+        }
+        if (!RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &prm), RMK_OK)) {
+            return;
+        }
+        RMK_CHECK(t, tm_min_q() < RMK_R(0.45));
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, pass == 2u ? RMK_MOVE_NO_BUDGET : 20u, &r),
+                      pass == 2u ? RMK_OK : RMK_E_BUDGET);
+        if (pass != 2u) {
+            RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        }
+        tm_nodes[0].u.box.cy = (rmk_real)(0.5 - 0.02 * TM_H); /* the top at 1 - 0.04 h */
+        tm_nodes[0].u.box.hy = (rmk_real)(0.5 - 0.02 * TM_H);
+        RMK_CHECK_INT(t, rmk_mover_period(&tm_mover, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+        held[pass] = r.squeezes_held;
+        RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_end(&tm_mover), RMK_OK);
+    }
+    RMK_CHECK(t, held[0] > 0u);
+    RMK_CHECK_INT(t, (int64_t)held[1], 0);
+    RMK_CHECK_INT(t, (int64_t)held[2], 0);
+}
+
 /* Under a deadline, a call that completes a cycle begun in an earlier call
  * starts the next one instead of leaving the rest of its period idle;
  * without a deadline it returns at the cycle's end. The channel at rest,
@@ -2259,6 +2309,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_set_deadline);
     RMK_TEST_RUN(t, test_deadline_plans_with_the_measured_costs);
     RMK_TEST_RUN(t, test_deadline_call_goes_on_with_the_next_cycle);
+    RMK_TEST_RUN(t, test_squeeze_hold_acts_only_while_the_mesh_lags);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
     RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);

@@ -38,8 +38,10 @@
  * mover that learns its costs as it goes (the warm-up's measurement only),
  * then one preset with the costs the first run ended with
  * (unit_cycles, op_cycles: a calibration, as a firmware would keep one from
- * an earlier run; preset 1). The result depends on the speed of the
- * machine, so these hashes are not compared across targets.
+ * an earlier run; preset 1). Last, each demo under the deadline again,
+ * learning, with the squeeze hold on (prm.squeeze_q 0.45, off by default;
+ * key squeeze_q_x100). The result depends on the speed of the machine, so
+ * these hashes are not compared across targets.
  */
 #include "bench_target.h"
 #include "rmk.h"
@@ -148,12 +150,13 @@ static void bench_mv_hex(uint32_t h, char out[11])
  * period the issue's goal names; a motion the mesh did not catch up with
  * goes on in the next period). deadline: 0 none, else the instructions
  * each period may take (after the warm-up, see above); preset 1: the
- * mover starts with the costs the last deadline run learned. */
+ * mover starts with the costs the last deadline run learned; squeeze_q:
+ * prm.squeeze_q (0: off, the mover's default). */
 static uint32_t bench_mv_unit_cycles; /* the last deadline run's learned costs */
 static uint32_t bench_mv_op_cycles;
 
 static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t deadline,
-                          unsigned preset)
+                          unsigned preset, rmk_real squeeze_q)
 {
     static const rmk_sdf none = { NULL, NULL }; /* the demo sets its own domain */
     rmk_mover_params prm;
@@ -196,6 +199,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         if (substeps > 0u) {
             prm.max_substeps = substeps;
         }
+        prm.squeeze_q = squeeze_q;
         rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_MOTION_STEPS, &prm,
                                  &bench_mv_arena);
     }
@@ -291,6 +295,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     bench_json_u32("steps", BENCH_MV_STEPS);
     bench_json_u32("max_substeps", prm.max_substeps);
     bench_json_u32("deadline_instr", deadline);
+    bench_json_u32("squeeze_q_x100", (uint32_t)(squeeze_q * RMK_R(100.0) + RMK_R(0.5)));
     if (deadline != 0u) {
         bench_json_u32("deadline_port_cycles", port_deadline);
         bench_json_u32("instr_per_port_cycle", ratio);
@@ -339,15 +344,18 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
 void bench_move(void)
 {
 #ifdef BENCH_MV_PROFILE
-    bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, 0u, 0u);
+    bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, 0u, 0u, RMK_R(0.0));
 #else
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, 0u, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, 0u, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u, 0u, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 1u, 0u, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 1u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 0u);
-    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 1u);
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, 0u, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, 0u, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 1u, 0u, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 1u, 0u, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 1u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 0u, RMK_R(0.0));
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 1u, RMK_R(0.0));
+    /* the squeeze hold (prm.squeeze_q, off by default) under the deadline */
+    bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, BENCH_MV_GOAL, 0u, RMK_R(0.45));
+    bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, BENCH_MV_GOAL, 0u, RMK_R(0.45));
 #endif
 }
