@@ -255,6 +255,7 @@ int rmk_demo_move_setup(rmk_demo_move *d, rmk_demo_move_case kind, rmk_real scal
     d->step = 0u;
     d->arena = arena;
     d->mover_on = false;
+    d->moving_box = true;
     st = rmk_demo_move_capacity(kind, scale, &d->max_vertices, &d->max_triangles);
     if (st == RMK_OK) {
         st = dm_build_geometry(d);
@@ -319,13 +320,42 @@ int rmk_demo_move_setup(rmk_demo_move *d, rmk_demo_move_case kind, rmk_real scal
     return st;
 }
 
+/* Where the geometry moves from one step to the next, a margin of 2 h
+ * around it: the piston's face between its two places (the walls and the
+ * fixed end do not move), the disc the ellipse turns in (the box's walls
+ * do not move). Outside, the boundary stays where it was. */
+static void dm_moving_box(const rmk_demo_move *d, rmk_real len0, rmk_real box[4])
+{
+    rmk_real m = RMK_R(2.0) * d->h;
+    if (d->kind == RMK_DEMO_MOVE_PISTON) {
+        rmk_real len1 = RMK_R(2.0) * d->nodes[0].u.box.hx;
+        box[0] = rmk_min(len0, len1) - m;
+        box[1] = -m;
+        box[2] = rmk_max(len0, len1) + m;
+        box[3] = RMK_R(1.0) + m;
+    } else {
+        box[0] = -(DM_ELL_A + m);
+        box[1] = -(DM_ELL_A + m);
+        box[2] = DM_ELL_A + m;
+        box[3] = DM_ELL_A + m;
+    }
+}
+
 int rmk_demo_move_step(rmk_demo_move *d, size_t budget, rmk_mover_report *report)
 {
     int st;
+    rmk_real len0;
+    rmk_real box[4];
     if (d == NULL || !d->mover_on) {
         return RMK_E_ARG;
     }
+    len0 = RMK_R(2.0) * d->nodes[0].u.box.hx; /* the piston's length before the step */
     st = rmk_demo_move_geometry(d, d->step + 1u);
+    if (st != RMK_OK) {
+        return st;
+    }
+    dm_moving_box(d, len0, box);
+    st = rmk_mover_set_moving_box(&d->mover, d->moving_box ? box : NULL);
     if (st != RMK_OK) {
         return st;
     }

@@ -80,6 +80,8 @@ typedef struct rmk_demo_move {
     rmk_mover_params prm;        /* as given to rmk_mover_init */
     rmk_mover mover;
     bool mover_on;               /* the mover is initialised */
+    bool moving_box;             /* each step tells the mover where the geometry moves
+                                  (rmk_mover_set_moving_box; true from setup) */
 } rmk_demo_move;
 
 /* The case called `name` (NUL-terminated): RMK_OK and *kind, or RMK_E_ARG. */

@@ -207,6 +207,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->index = from->index;
     to->crossings_refused = from->crossings_refused;
     to->squeezes_held = from->squeezes_held;
+    to->rests_passed = from->rests_passed;
 }
 
 static bool params_ok(const rmk_mover_params *p)
@@ -615,6 +616,17 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->gcells = 0u;
     m->refused = 0u;
     m->squeezed = 0u;
+    m->still_set = false;
+    m->moved_all[0] = true;
+    m->moved_all[1] = true;
+    {
+        unsigned i;
+        for (i = 0u; i < 4u; i++) { /* bound: 4 coordinates */
+            m->still_box[i] = R0;
+            m->moved_box[0][i] = R0;
+            m->moved_box[1][i] = R0;
+        }
+    }
     if (prm->crossing_guard) {
         rmk_bgrid_build(&m->grid, mesh);
     }
@@ -632,6 +644,27 @@ int rmk_mover_end(rmk_mover *m)
     m->mesh = NULL;
     m->smooth_started = false;
     return st;
+}
+
+int rmk_mover_set_moving_box(rmk_mover *m, const rmk_real box[4])
+{
+    if (m == NULL || m->mesh == NULL || !m->smooth_started) {
+        return RMK_E_ARG;
+    }
+    if (box == NULL) {
+        m->still_set = false;
+        return RMK_OK;
+    }
+    if (!real_ok(box[0]) || !real_ok(box[1]) || !real_ok(box[2]) || !real_ok(box[3]) ||
+        !(box[0] <= box[2]) || !(box[1] <= box[3])) {
+        return RMK_E_ARG;
+    }
+    m->still_box[0] = box[0];
+    m->still_box[1] = box[1];
+    m->still_box[2] = box[2];
+    m->still_box[3] = box[3];
+    m->still_set = true;
+    return RMK_OK;
 }
 
 int rmk_mover_set_deadline(rmk_mover *m, uint32_t cycles)
@@ -1733,6 +1766,7 @@ static void report_clear(rmk_mover_report *r)
     r->index = 0u;
     r->crossings_refused = 0u;
     r->squeezes_held = 0u;
+    r->rests_passed = 0u;
 }
 
 /* The positions at the start of the cycle (for the motion of the
@@ -2003,6 +2037,63 @@ static bool boundary_rests(const rmk_mover *m, size_t v)
     return f <= tol && f >= -tol;
 }
 
+/* The union of the moving box (or "anywhere") into the boxes of the
+ * calls since the boundary marks' pass began: every call, at its start. */
+static void moved_add(rmk_mover *m, bool anywhere)
+{
+    unsigned i;
+    if (anywhere || !m->still_set) {
+        m->moved_all[0] = true;
+        return;
+    }
+    if (m->moved_all[0]) {
+        return;
+    }
+    for (i = 0u; i < 2u; i++) { /* bound: 2 axes */
+        m->moved_box[0][i] = rmk_min(m->moved_box[0][i], m->still_box[i]);
+        m->moved_box[0][2u + i] = rmk_max(m->moved_box[0][2u + i], m->still_box[2u + i]);
+    }
+}
+
+/* At the start of a pass of the boundary marks: the calls since the last
+ * pass began become "the pass before", and this call's box starts the
+ * new one. */
+static void moved_turn(rmk_mover *m)
+{
+    unsigned i;
+    m->moved_all[1] = m->moved_all[0];
+    for (i = 0u; i < 4u; i++) { /* bound: 4 coordinates */
+        m->moved_box[1][i] = m->moved_box[0][i];
+        m->moved_box[0][i] = m->still_box[i];
+    }
+    m->moved_all[0] = !m->still_set;
+}
+
+/* May the boundary marks pass boundary vertex v (act byte a) without its
+ * rest test? It rested at its last test (it was not in the last
+ * iteration's set, which every vertex whose test failed joins), nothing
+ * moved or changed it since (no mark of the mover's, not placed by the
+ * carry) and it lies outside every box the caller gave since the pass
+ * before this one began, which is before that test: there the boundary
+ * did not move (rmk_mover_set_moving_box), so the test would find it at
+ * rest again. */
+static bool rests_outside(const rmk_mover *m, size_t v, unsigned a)
+{
+    const rmk_real *p = &m->mesh->xy[2u * v];
+    unsigned k;
+    if ((a & (RMK_SMOOTH_ACT_ON | RMK_SMOOTH_ACT_PLACED | ACT_MARK)) != 0u) {
+        return false;
+    }
+    for (k = 0u; k < 2u; k++) { /* bound: 2 boxes */
+        const rmk_real *b = m->moved_box[k];
+        if (m->moved_all[k] ||
+            (p[0] >= b[0] && p[0] <= b[2] && p[1] >= b[1] && p[1] <= b[3])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 static void run_boundary_mark(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -2019,11 +2110,20 @@ static void run_boundary_mark(move_call *c, int *how)
         size_t slice = m->slice;
         size_t r = v % full;
         for (; v < end; v++) { /* bound: the run's end - v slots */
-            if (r == slice ||
-                ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER | RMK_VF_FIXED)) ==
-                     RMK_VF_BOUNDARY &&
-                 (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u && !boundary_rests(m, v))) {
+            if (r == slice) {
                 act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
+            } else if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER |
+                                    RMK_VF_FIXED)) == RMK_VF_BOUNDARY &&
+                       (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u) {
+                if (rests_outside(m, v, act[v])) {
+                    c->r.rests_passed++;
+                } else if (!boundary_rests(m, v)) {
+                    act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
+                } else {
+                    /* at rest: tested */
+                }
+            } else {
+                /* not a boundary vertex to test */
             }
             r++;
             if (r == full) {
@@ -2134,9 +2234,16 @@ static void run_grid(move_call *c, int *how)
 
 /* The stage that starts a spring iteration: with an active set (and not a
  * whole cycle) the boundary marks first. */
-static int spring_stage(const rmk_mover *m)
+/* The next spring iteration's first stage: with an active set its
+ * boundary marks, whose pass begins here (moved_turn). */
+static void enter_springs(rmk_mover *m)
 {
-    return m->full ? ST_SPRING_START : ST_BOUNDARY_MARK;
+    if (m->full) {
+        m->stage = ST_SPRING_START;
+    } else {
+        moved_turn(m);
+        m->stage = ST_BOUNDARY_MARK;
+    }
 }
 
 /* The report's min q and mean q from the sums m->min_q, sum_q, nq. */
@@ -2273,7 +2380,7 @@ static int run_cycle(move_call *c, int *how)
             if (m->sub == 0u) {
                 m->stage = ST_CARRY;
             } else {
-                m->stage = spring_stage(m);
+                enter_springs(m);
             }
             m->cursor = 0u;
             m->iter = 0u;
@@ -2283,7 +2390,7 @@ static int run_cycle(move_call *c, int *how)
             if (*how == RUN_CUT) {
                 return RMK_OK;
             }
-            m->stage = spring_stage(m);
+            enter_springs(m);
             m->cursor = 0u;
             break;
         case ST_BOUNDARY_MARK:
@@ -2321,7 +2428,7 @@ static int run_cycle(move_call *c, int *how)
             m->iter++;
             m->cursor = 0u;
             if (m->iter < m->prm.spring_iters) {
-                m->stage = spring_stage(m);
+                enter_springs(m);
             } else {
                 m->stage = ST_CHECK;
             }
@@ -2433,9 +2540,15 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     m->squeezed = 0u;
     {
         rmk_index sig[4];
+        bool changed;
         mesh_sig(m->mesh, sig);
-        if (sig[0] != m->sig[0] || sig[1] != m->sig[1] || sig[2] != m->sig[2] ||
-            sig[3] != m->sig[3]) {
+        changed = sig[0] != m->sig[0] || sig[1] != m->sig[1] || sig[2] != m->sig[2] ||
+                  sig[3] != m->sig[3];
+        /* the geometry's motion since the last call: where the caller
+         * says, or anywhere (the caller changed the mesh: every boundary
+         * vertex is tested again) */
+        moved_add(m, changed);
+        if (changed) {
             /* the caller changed the mesh: no q of the sweep under way or
              * of the last one is taken as it was; with the crossing guard
              * the grid is rebuilt at the next cycle's start, and until

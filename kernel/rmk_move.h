@@ -354,6 +354,8 @@ typedef struct rmk_mover_report {
                                   crossing guard refused in this call */
     size_t squeezes_held;      /* boundary spring moves held once by the squeeze rule
                                   (prm.squeeze_q) in this call */
+    size_t rests_passed;       /* boundary rest tests passed in this call: the vertex
+                                  rested, outside the moving box (rmk_mover_set_moving_box) */
 } rmk_mover_report;
 
 /* The mover's state; fields private. */
@@ -376,6 +378,9 @@ typedef struct rmk_mover {
     unsigned iter;             /* spring iteration of the sub-step */
     size_t lagging;            /* corners not at their place in this sub-step */
     bool caught_up;            /* of the last completed sub-step */
+    bool still_set;            /* a moving box was given (still_box) */
+    bool moved_all[2];         /* [k]: the calls of moved_box[k] may have moved the
+                                  geometry anywhere */
     rmk_real max_boundary;     /* of the last completed spring iteration */
     rmk_real min_q, sum_q;     /* the sweep's or the quality stage's sums so far */
     size_t nq;
@@ -411,6 +416,9 @@ typedef struct rmk_mover {
     size_t gcells;             /* cells the rebuild clears */
     size_t refused;            /* crossing refusals of this call */
     size_t squeezed;           /* squeezing boundary moves held once in this call */
+    rmk_real still_box[4];     /* rmk_mover_set_moving_box: x0, y0, x1, y1 */
+    rmk_real moved_box[2][4];  /* the union of the boxes of the calls since the boundary
+                                  marks' pass began [0], and of the pass before [1] */
     rmk_index sig[4];          /* nv, nt and the free-list heads at the last return */
 } rmk_mover;
 
@@ -462,6 +470,21 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report);
  * the next calls: e.g. none for the warm-up, then the control period's.
  * Errors: RMK_E_ARG (m not initialised). */
 int rmk_mover_set_deadline(rmk_mover *m, uint32_t cycles);
+
+/* States where the geometry may move until the next call: box = x0, y0,
+ * x1, y1 (x0 <= x1, y0 <= y1, finite), or NULL for anywhere (the default).
+ * The caller promises that outside the box the domain's boundary did not
+ * move since the last call, and the sizes did not change there. The
+ * boundary marks of the active set (one phi call per boundary vertex per
+ * spring iteration, the rest test) then pass a boundary vertex outside
+ * the box that rested at its last test and has not moved or changed since
+ * (not in the last iteration's set, no mark of the mover's, not placed by
+ * the carry): it rests, as its test would find. The caller sets the box
+ * before each call whose motion it bounds (a piston: from the face's last
+ * place to its next, a few h wide); a call after the caller changed the
+ * mesh tests every boundary vertex. RMK_E_ARG: no mover, or a box that is
+ * not finite or not ordered (the box in force stays). */
+int rmk_mover_set_moving_box(rmk_mover *m, const rmk_real box[4]);
 
 /* Gives the bytes back (rolls the arena back to its level before init).
  * Errors: RMK_E_ARG. */

@@ -587,6 +587,66 @@ static void tm_run_demo(rmk_test *t, rmk_demo_move_case kind, const char *bits)
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
+#define TM_BOX_STEPS 200u
+/* rmk_mover_set_moving_box: each demo (scale 2, 200 steps: a motion slow
+ * enough that parts of the moving boundary rest at times) with the box
+ * its steps give (the default) and without: the mesh hash after every
+ * step is the same, and only the run with the box passes rest tests
+ * (report.rests_passed). A wrong box, one that leaves the piston's face
+ * out, makes 199 of the 200 hashes differ (checked). A box that is not
+ * finite or not ordered, or no mover: RMK_E_ARG. */
+static void test_moving_box_passes_rest_tests_and_changes_nothing(rmk_test *t)
+{
+    static uint32_t hash[TM_BOX_STEPS];
+    unsigned kind;
+    for (kind = 0u; kind < RMK_DEMO_MOVE_NCASES; kind++) {
+        unsigned pass;
+        size_t passed[2] = { 0u, 0u };
+        size_t differ = 0u;
+        for (pass = 0u; pass < 2u; pass++) { /* 0: with the box, 1: without */
+            rmk_arena arena;
+            size_t k;
+            RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+            if (!RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, (rmk_demo_move_case)kind, RMK_R(2.0),
+                                                      TM_BOX_STEPS, NULL, &arena),
+                               RMK_OK)) {
+                return;
+            }
+            RMK_CHECK(t, tm_demo.moving_box);
+            tm_demo.moving_box = pass == 0u;
+            RMK_CHECK_INT(t, rmk_demo_move_warm_up(&tm_demo, NULL), RMK_OK);
+            for (k = 0u; k < TM_BOX_STEPS; k++) { /* bound: TM_BOX_STEPS steps */
+                rmk_mover_report r;
+                uint32_t h;
+                RMK_CHECK_INT(t, rmk_demo_move_step(&tm_demo, RMK_MOVE_NO_BUDGET, &r), RMK_OK);
+                passed[pass] += r.rests_passed;
+                h = rmk_demo_move_hash(&tm_demo.mesh);
+                if (pass == 0u) {
+                    hash[k] = h;
+                } else if (h != hash[k]) {
+                    differ++;
+                }
+            }
+            RMK_CHECK_INT(t, rmk_mesh2_check(&tm_demo.mesh, NULL), RMK_OK);
+            if (pass == 0u) {
+                const rmk_real bad[4] = { RMK_R(1.0), RMK_R(0.0), RMK_R(0.0), RMK_R(1.0) };
+                rmk_real nan[4] = { RMK_R(0.0), RMK_R(0.0), RMK_R(1.0), RMK_R(1.0) };
+                nan[2] = nan[2] / nan[0]; /* inf */
+                RMK_CHECK_INT(t, rmk_mover_set_moving_box(NULL, bad), RMK_E_ARG);
+                RMK_CHECK_INT(t, rmk_mover_set_moving_box(&tm_demo.mover, bad), RMK_E_ARG);
+                RMK_CHECK_INT(t, rmk_mover_set_moving_box(&tm_demo.mover, nan), RMK_E_ARG);
+                RMK_CHECK(t, tm_demo.mover.still_set); /* the box in force stays */
+                RMK_CHECK_INT(t, rmk_mover_set_moving_box(&tm_demo.mover, NULL), RMK_OK);
+                RMK_CHECK(t, !tm_demo.mover.still_set);
+            }
+            RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+        }
+        RMK_CHECK(t, passed[0] > 0u);
+        RMK_CHECK_INT(t, (int64_t)passed[1], 0);
+        RMK_CHECK_INT(t, (int64_t)differ, 0);
+    }
+}
+
 static void test_demos_run_the_same_on_every_target(rmk_test *t)
 {
     tm_run_demo(t, RMK_DEMO_MOVE_ROTATING_ELLIPSE, "move_demo_rotating_ellipse");
@@ -2310,6 +2370,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_deadline_plans_with_the_measured_costs);
     RMK_TEST_RUN(t, test_deadline_call_goes_on_with_the_next_cycle);
     RMK_TEST_RUN(t, test_squeeze_hold_acts_only_while_the_mesh_lags);
+    RMK_TEST_RUN(t, test_moving_box_passes_rest_tests_and_changes_nothing);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
     RMK_TEST_RUN(t, test_split_clean_up_stops_at_its_flip_cap);
