@@ -71,7 +71,8 @@
  *   boundary vertex off the moved phi = 0 by more than active_tol h (one
  *   phi call per boundary vertex: where the geometry did not move, the
  *   boundary rests like the interior and lies within active_tol h of
- *   phi = 0), the vertices the mover changed (corners, splits,
+ *   phi = 0; none for a resting one outside the caller's moving box,
+ *   rmk_mover_set_moving_box), the vertices the mover changed (corners, splits,
  *   collapses, flips, polish) and a rolling slice of the vertex slots
  *   (slot mod active_full = cycle mod active_full), rmk_smooth_set_active;
  *   the sweep tests only the triangles with such a vertex and the same
