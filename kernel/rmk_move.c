@@ -2233,9 +2233,8 @@ static void run_grid(move_call *c, int *how)
 }
 
 /* The stage that starts a spring iteration: with an active set (and not a
- * whole cycle) the boundary marks first. */
-/* The next spring iteration's first stage: with an active set its
- * boundary marks, whose pass begins here (moved_turn). */
+ * whole cycle) the boundary marks first, whose pass begins here
+ * (moved_turn). */
 static void enter_springs(rmk_mover *m)
 {
     if (m->full) {

@@ -483,8 +483,10 @@ int rmk_mover_set_deadline(rmk_mover *m, uint32_t cycles);
  * the carry): it rests, as its test would find. The caller sets the box
  * before each call whose motion it bounds (a piston: from the face's last
  * place to its next, a few h wide); a call after the caller changed the
- * mesh tests every boundary vertex. RMK_E_ARG: no mover, or a box that is
- * not finite or not ordered (the box in force stays). */
+ * mesh's slots tests every boundary vertex (a vertex the caller only moved
+ * is tested again when its slot slice comes, within active_full cycles,
+ * as for the q cache above). RMK_E_ARG: no mover, or a box that is not
+ * finite or not ordered (the box in force stays). */
 int rmk_mover_set_moving_box(rmk_mover *m, const rmk_real box[4]);
 
 /* Gives the bytes back (rolls the arena back to its level before init).
