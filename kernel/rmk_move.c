@@ -340,25 +340,21 @@ static bool move_refused(rmk_mover *m, rmk_index v, const rmk_real c[2])
  * A move away from b w (the piston face pulling back) is never one. */
 static bool squeezes(const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2], rmk_real floor_q)
 {
-    const rmk_index *tri = mesh->tri;
-    const rmk_index *adj = mesh->adj;
     const rmk_real *xy = mesh->xy;
     const rmk_real *pv = &xy[2u * (size_t)v];
-    size_t e0 = (size_t)mesh->vtri[v];
-    size_t e = e0;
+    rmk_index e0 = mesh->vtri[v];
+    rmk_index e = e0;
     unsigned k;
     for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        size_t en = e % 3u == 2u ? e - 2u : e + 1u;
-        size_t pe = e % 3u == 0u ? e + 2u : e - 1u; /* the half-edge into v */
-        const rmk_real *pb = &xy[2u * (size_t)tri[en]];
-        const rmk_real *pw = &xy[2u * (size_t)tri[pe]];
+        const rmk_real *pb = &xy[2u * (size_t)rmk_edge_dest(mesh, e)];
+        const rmk_real *pw = &xy[2u * (size_t)mesh->tri[rmk_edge_prev(e)]];
         rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
-        size_t n = (size_t)adj[pe];
+        rmk_index n = rmk_edge_turn_ccw(mesh, e);
         if (qn < floor_q && qn < rmk_tri_quality_inline(pv, pb, pw) &&
             rmk_tri_area2(c, pb, pw) < rmk_tri_area2(pv, pb, pw)) {
             return true;
         }
-        if (n == (size_t)RMK_NONE || n == e0) {
+        if (n == RMK_NONE || n == e0) {
             return false;
         }
         e = n;
@@ -384,7 +380,7 @@ static bool spring_boundary_ok(void *ctx, const rmk_mesh2 *mesh, rmk_index v, co
         }
         act[v] = (uint8_t)(act[v] & (uint8_t)~ACT_HELD);
     }
-    return !m->prm.crossing_guard || !move_refused(m, v, c);
+    return !move_refused(m, v, c);
 }
 
 /* May the boundary edge a -> b be split with the new vertex anywhere
@@ -498,8 +494,10 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     sp->wake_by_reach = true;
     sp->size = p->size;
     sp->sdf = p->sdf;
-    sp->boundary_ok = spring_boundary_ok; /* the squeeze hold and the crossing guard */
-    sp->boundary_ctx = m;
+    if (p->crossing_guard || p->squeeze_q > R0) {
+        sp->boundary_ok = spring_boundary_ok; /* the squeeze hold and the crossing guard */
+        sp->boundary_ctx = m;
+    }
 }
 
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
@@ -2070,13 +2068,13 @@ static void moved_turn(rmk_mover *m)
 }
 
 /* May the boundary marks pass boundary vertex v (act byte a) without its
- * rest test? It rested at its last test (it was not in the last
- * iteration's set, which every vertex whose test failed joins), nothing
- * moved or changed it since (no mark of the mover's, not placed by the
- * carry) and it lies outside every box the caller gave since the pass
- * before this one began, which is before that test: there the boundary
- * did not move (rmk_mover_set_moving_box), so the test would find it at
- * rest again. */
+ * rest test, when both moved_box are boxes (no moved_all)? It rested at
+ * its last test (it was not in the last iteration's set, which every
+ * vertex whose test failed joins), nothing moved or changed it since (no
+ * mark of the mover's, not placed by the carry) and it lies outside every
+ * box the caller gave since the pass before this one began, which is
+ * before that test: there the boundary did not move
+ * (rmk_mover_set_moving_box), so the test would find it at rest again. */
 static bool rests_outside(const rmk_mover *m, size_t v, unsigned a)
 {
     const rmk_real *p = &m->mesh->xy[2u * v];
@@ -2086,8 +2084,7 @@ static bool rests_outside(const rmk_mover *m, size_t v, unsigned a)
     }
     for (k = 0u; k < 2u; k++) { /* bound: 2 boxes */
         const rmk_real *b = m->moved_box[k];
-        if (m->moved_all[k] ||
-            (p[0] >= b[0] && p[0] <= b[2] && p[1] >= b[1] && p[1] <= b[3])) {
+        if (p[0] >= b[0] && p[0] <= b[2] && p[1] >= b[1] && p[1] <= b[3]) {
             return false;
         }
     }
@@ -2109,13 +2106,14 @@ static void run_boundary_mark(move_call *c, int *how)
         size_t full = (size_t)m->prm.active_full;
         size_t slice = m->slice;
         size_t r = v % full;
+        bool boxes = !m->moved_all[0] && !m->moved_all[1]; /* rests_outside may pass some */
         for (; v < end; v++) { /* bound: the run's end - v slots */
             if (r == slice) {
                 act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
             } else if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER |
                                     RMK_VF_FIXED)) == RMK_VF_BOUNDARY &&
                        (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u) {
-                if (rests_outside(m, v, act[v])) {
+                if (boxes && rests_outside(m, v, act[v])) {
                     c->r.rests_passed++;
                 } else if (!boundary_rests(m, v)) {
                     act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);

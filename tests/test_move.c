@@ -88,13 +88,20 @@ static int tm_setup(void)
     return st;
 }
 
-/* The mover over tm_mesh (as tm_setup left it, or changed since), with
- * the defaults and the channel's corners. */
-static int tm_start(rmk_mover_params *prm)
+/* The mover's defaults over the channel, with the channel's corners. */
+static int tm_params(rmk_mover_params *prm)
 {
     int st = rmk_mover_defaults(prm, &tm_sdf);
     prm->corner = tm_corner;
     prm->corner_ctx = &tm_geom;
+    return st;
+}
+
+/* The mover over tm_mesh (as tm_setup left it, or changed since), with
+ * tm_params. */
+static int tm_start(rmk_mover_params *prm)
+{
+    int st = tm_params(prm);
     if (st != RMK_OK) {
         return st;
     }
@@ -331,9 +338,7 @@ static void test_work_bound_holds_at_the_caps(rmk_test *t)
     size_t k;
     size_t over = 0u;
     RMK_CHECK_INT(t, tm_setup(), RMK_OK);
-    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
-    prm.corner = tm_corner;
-    prm.corner_ctx = &tm_geom;
+    RMK_CHECK_INT(t, tm_params(&prm), RMK_OK);
     prm.max_substeps = 3u;
     prm.spring_iters = 2u;
     prm.max_step = RMK_R(0.05); /* every corner move is cut: all sub-steps run */
@@ -1692,9 +1697,7 @@ static void test_squeeze_hold_acts_only_while_the_mesh_lags(rmk_test *t)
         }
         tm_mesh.xy[2u * w + 1u] = (rmk_real)(1.0 - 0.2 * TM_H);
         tm_mesh.vflag[w] |= RMK_VF_FIXED;
-        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, &tm_sdf), RMK_OK);
-        prm.corner = tm_corner;
-        prm.corner_ctx = &tm_geom;
+        RMK_CHECK_INT(t, tm_params(&prm), RMK_OK);
         RMK_CHECK(t, prm.squeeze_q == RMK_R(0.0)); /* off by default */
         if (pass != 1u) {
             prm.squeeze_q = RMK_R(0.45);
