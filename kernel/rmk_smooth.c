@@ -1300,17 +1300,21 @@ bool rmk_smooth_opt_targets(const rmk_mesh2 *m, rmk_index v, rmk_real tg[4][2])
 /* rmk_smooth_opt_candidate; with inside false an interior candidate's
  * phi < 0 is left to the caller (who tests the fan first: both are pure,
  * so the order decides nothing). */
-static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
-                          const rmk_real tg[4][2], unsigned k, bool inside, rmk_real c[2]);
+static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_sdf_grad_fn grad,
+                          rmk_index v, const rmk_real tg[4][2], unsigned k, bool inside,
+                          rmk_real c[2]);
 
 bool rmk_smooth_opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
                               const rmk_real tg[4][2], unsigned k, rmk_real c[2])
 {
-    return opt_candidate(m, sdf, v, tg, k, true, c);
+    return opt_candidate(m, sdf, NULL, v, tg, k, true, c);
 }
 
-static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
-                          const rmk_real tg[4][2], unsigned k, bool inside, rmk_real c[2])
+/* With grad, a boundary candidate is projected by project_grad (at most
+ * RMK_SMOOTH_PROJECT_STEPS grad calls), else by rmk_project_point. */
+static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_sdf_grad_fn grad,
+                          rmk_index v, const rmk_real tg[4][2], unsigned k, bool inside,
+                          rmk_real c[2])
 {
     const rmk_real *p = &m->xy[2u * (size_t)v];
     c[0] = tg[k][0];
@@ -1326,7 +1330,11 @@ static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v,
         pp.h = hl;
         pp.tol = RMK_R(16.0) * RMK_REAL_EPSILON * (hl + rmk_abs(c[0]) + rmk_abs(c[1]));
         pp.max_iter = RMK_SMOOTH_PROJECT_STEPS;
-        if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
+        if (grad != NULL) {
+            if (!project_grad(grad, sdf, c, pp.tol, pp.max_iter)) {
+                return false;
+            }
+        } else if (rmk_project_point(sdf, c, &pp, c, NULL) != RMK_OK) {
             return false;
         }
     } else if (inside && sdf != NULL && sdf->phi != NULL && !(sdf->phi(c, sdf->ctx) < R0)) {
@@ -1344,6 +1352,12 @@ int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *m
 
 int rmk_smooth_vertex_opt_below(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,
                                 bool *moved)
+{
+    return rmk_smooth_vertex_opt_grad(m, sdf, NULL, v, q_skip, moved);
+}
+
+int rmk_smooth_vertex_opt_grad(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_sdf_grad_fn grad,
+                               rmk_index v, rmk_real q_skip, bool *moved)
 {
     rmk_real *p;
     rmk_real tg[4][2];
@@ -1376,7 +1390,7 @@ int rmk_smooth_vertex_opt_below(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, r
         rmk_real c[2];
         rmk_real q1;
         rmk_real s1;
-        if (!opt_candidate(m, sdf, v, tg, k, false, c)) {
+        if (!opt_candidate(m, sdf, grad, v, tg, k, false, c)) {
             continue;
         }
         if (!fan_quality(m, v, c, q0, &q1, &s1)) { /* q1 < q0 is refused below anyway */

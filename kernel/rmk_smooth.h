@@ -345,6 +345,17 @@ int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool
 int rmk_smooth_vertex_opt_below(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,
                                 bool *moved);
 
+/* rmk_smooth_vertex_opt_below with a boundary vertex's candidates
+ * projected by Newton steps with grad (phi and its gradient in one call,
+ * sdf's ctx; rmk_sdf_grad_fn) instead of central differences: at most
+ * RMK_SMOOTH_PROJECT_STEPS grad calls per candidate instead of 1 + 5
+ * RMK_SMOOTH_PROJECT_STEPS phi calls (the mover's polish: docs/move.md,
+ * round 12). The same stop (|phi| <= the tolerance, or the last step) and
+ * the same rules otherwise; grad NULL is rmk_smooth_vertex_opt_below.
+ * Same errors. */
+int rmk_smooth_vertex_opt_grad(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_sdf_grad_fn grad,
+                               rmk_index v, rmk_real q_skip, bool *moved);
+
 /* The candidate places rmk_smooth_vertex_opt tries for v, for a caller
  * that judges them by another rule (the driver's mean sweeps): targets
  * writes, in the order they are tried, the mean apex of the equilateral

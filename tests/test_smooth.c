@@ -564,6 +564,73 @@ static void test_gradient_projection_stops_at_its_step_cap(rmk_test *t)
     }
 }
 
+/* ts_disc_grad, its calls counted in ts_grad_calls instead of the disc's
+ * (the disc's count is phi's alone). */
+static rmk_real ts_disc_grad_apart(const rmk_real p[2], rmk_real g[2], void *ctx)
+{
+    ts_disc *d = (ts_disc *)ctx;
+    size_t phi_calls = d->calls;
+    rmk_real f = ts_disc_grad(p, g, ctx);
+    d->calls = phi_calls;
+    ts_grad_calls++;
+    return f;
+}
+
+/* The polish with a gradient (rmk_smooth_vertex_opt_grad, the mover's):
+ * one sweep over the disc's vertices with central differences (grad NULL)
+ * and one with the disc's exact gradient, from the same mesh. Both keep
+ * the mesh valid, never lower its min q and move boundary vertices; with
+ * the gradient no boundary vertex calls phi, each calls grad at most
+ * RMK_SMOOTH_PROJECT_STEPS times per candidate (4), the sweep makes fewer
+ * calls in all and its boundary ends as close to phi = 0. */
+static void test_vertex_opt_with_a_gradient_projects_with_fewer_calls(rmk_test *t)
+{
+    ts_disc disc;
+    rmk_sdf sdf;
+    size_t calls[2];
+    size_t moved_boundary[2];
+    rmk_real worst[2];
+    unsigned k;
+    sdf.phi = ts_disc_phi;
+    sdf.ctx = &disc;
+    for (k = 0u; k < 2u; k++) { /* differences, gradient */
+        rmk_mesh2_stats s0;
+        rmk_mesh2_stats s1;
+        size_t v;
+        if (!RMK_CHECK_INT(t, ts_disc_setup(8u, 41u, &disc), RMK_OK)) {
+            return;
+        }
+        ts_grad_calls = 0u;
+        moved_boundary[k] = 0u;
+        rmk_mesh2_stats_compute(&ts_mesh, &s0);
+        for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+            bool moved = false;
+            bool boundary = (ts_mesh.vflag[v] & RMK_VF_BOUNDARY) != 0u;
+            size_t phi0 = disc.calls;
+            size_t grad0 = ts_grad_calls;
+            rmk_sdf_grad_fn grad = k == 0u ? NULL : ts_disc_grad_apart;
+            RMK_CHECK_INT(t, rmk_smooth_vertex_opt_grad(&ts_mesh, &sdf, grad, (rmk_index)v,
+                                                        RMK_R(2.0), &moved),
+                          RMK_OK);
+            if (boundary && moved) {
+                moved_boundary[k]++;
+            }
+            if (boundary && k == 1u) {
+                RMK_CHECK_INT(t, disc.calls - phi0, 0u);
+                RMK_CHECK(t, ts_grad_calls - grad0 <= 4u * RMK_SMOOTH_PROJECT_STEPS);
+            }
+        }
+        RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+        rmk_mesh2_stats_compute(&ts_mesh, &s1);
+        RMK_CHECK(t, s1.min_q >= s0.min_q);
+        calls[k] = disc.calls + ts_grad_calls;
+        worst[k] = ts_disc_worst(&disc);
+    }
+    RMK_CHECK(t, moved_boundary[0] > 0u && moved_boundary[1] > 0u);
+    RMK_CHECK(t, calls[1] < calls[0]);
+    RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
+}
+
 /* RMK_SMOOTH_INSIDE_NEAR on the square (straight sides: an interior
  * vertex can only leave the domain across a boundary edge, so only a
  * vertex with a boundary neighbour can): the same bits as the default
@@ -1226,6 +1293,7 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_forward_differences_project_with_fewer_phi_calls);
     RMK_TEST_RUN(t, test_gradient_projection_needs_one_call_per_step);
     RMK_TEST_RUN(t, test_gradient_projection_stops_at_its_step_cap);
+    RMK_TEST_RUN(t, test_vertex_opt_with_a_gradient_projects_with_fewer_calls);
     RMK_TEST_RUN(t, test_inside_test_near_the_boundary_only_gives_the_same_mesh);
     RMK_TEST_RUN(t, test_drift_moves_interior_vertices_on_top_of_the_springs);
     RMK_TEST_RUN(t, test_fixed_and_corner_nodes_do_not_move_boundary_stays_on_phi_zero);
