@@ -5,7 +5,10 @@ Counts each executed instruction between the executions of the marker
 functions at ON and OFF (hex addresses), symbolizes the addresses with
 arm-none-eabi-addr2line (-f -i: the inline chain) and prints the
 instructions per period (the count divided by PERIODS) by stage-level
-function and by the innermost three frames."""
+function and by the innermost three frames. With PROFILE_CALLS set, also
+the bl / blx instructions executed per period by call site (frames and
+target; a blx through a register is a function pointer, e.g. sdf->phi);
+with PROFILE_LINES=FN the instructions by source line of FN."""
 import collections
 import os
 import re
@@ -76,6 +79,20 @@ def main():
     print('\nby inline chain (innermost first):')
     for f, n in by_chain.most_common(30):
         print('%9.0f %5.1f%%  %s' % (n / periods, 100.0 * n / total, f))
+
+    if os.environ.get('PROFILE_CALLS'):
+        dis = subprocess.run(['arm-none-eabi-objdump', '-d', elf], capture_output=True, text=True, check=True).stdout
+        calls = {}
+        for line in dis.splitlines():
+            m = re.match(r'\s*([0-9a-f]+):\s+(?:[0-9a-f]{4}\s?){1,2}\s+(blx?)\s+(.*)', line)
+            if m:
+                calls[int(m.group(1), 16)] = m.group(3).strip()
+        rows = [(count[a], a) for a in calls if count.get(a, 0) > 0]
+        rows.sort(reverse=True)
+        print('\ncalls (count per period, caller frames, target):')
+        for n, a in rows[:60]:
+            fr = frames.get(a, ['?', '?'])
+            print('%9.1f  %s  %s' % (n / periods, ' < '.join(fr[0::2][:3]) + ' @' + fr[1].rsplit('/', 1)[-1], calls[a]))
     fn = os.environ.get('PROFILE_LINES')
     if fn:
         by_line = collections.Counter()

@@ -48,16 +48,22 @@
 #include "rmk_demo_move.h"
 
 /* BENCH_MV_PROFILE (scripts/profile-move.sh): one demo only
- * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), the first 120
- * periods of its 1000-step motion, and bench_mv_prof_on /
- * bench_mv_prof_off around each period from the 21st on: the script
- * counts the instructions QEMU executes between them. */
+ * (BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS), the first
+ * BENCH_MV_STEPS (120) periods of its 1000-step motion, and
+ * bench_mv_prof_on / bench_mv_prof_off around each period after the
+ * first BENCH_MV_PROF_FROM (20): the script counts the instructions QEMU
+ * executes between them. BENCH_MV_TRACE (any build) prints a "trace"
+ * line per period: its instructions, work and operations. */
 #ifdef BENCH_MV_PROFILE
+#ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 120u
+#endif
 #ifndef BENCH_MV_MOTION_STEPS /* e.g. 1000000u: periods at (nearly) rest */
 #define BENCH_MV_MOTION_STEPS 1000u
 #endif
+#ifndef BENCH_MV_PROF_FROM
 #define BENCH_MV_PROF_FROM 20u
+#endif
 #ifndef BENCH_MV_PROFILE_CASE
 #define BENCH_MV_PROFILE_CASE RMK_DEMO_MOVE_ROTATING_ELLIPSE
 #endif
@@ -244,6 +250,20 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         n = bench_stop();
         BENCH_MV_PROF(k, bench_mv_prof_off);
         bench_mv_instr[k] = n;
+#ifdef BENCH_MV_TRACE
+        bench_json_begin("trace");
+        bench_json_u32("k", (uint32_t)k);
+        bench_json_u32("n", n);
+        bench_json_u32("work", (uint32_t)rep.work);
+        bench_json_u32("splits", (uint32_t)rep.splits);
+        bench_json_u32("collapses", (uint32_t)rep.collapses);
+        bench_json_u32("flips", (uint32_t)rep.flips);
+        bench_json_u32("polished", (uint32_t)rep.polished);
+        bench_json_u32("notches", (uint32_t)rep.notches);
+        bench_json_u32("held", (uint32_t)rep.held);
+        bench_json_u32("q", (uint32_t)(rep.min_q * 10000.0f));
+        bench_json_end();
+#endif
         sum += n;
         if (deadline != 0u && n > deadline) {
             over++;
