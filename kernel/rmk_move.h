@@ -47,7 +47,7 @@
  *      control where the motion stretched or squeezed the mesh); the edges
  *      of a triangle with q < flip_q are flipped when the Delaunay rule
  *      wants it, and when none is and q < polish_q its corners are moved to
- *      better places (rmk_smooth_vertex_opt); at most max_ops splits and
+ *      better places (rmk_smooth_vertex_opt_grad with prm.grad); at most max_ops splits and
  *      collapses, at most max_ops flips and at most max_ops moves per
  *      cycle; with sweep_slots the sweep visits only that many slots per
  *      cycle (the rolling cursor goes on from there next time); a
@@ -287,7 +287,8 @@ typedef int (*rmk_corner_fn)(const rmk_real p[2], rmk_real radius, rmk_real out[
 typedef struct rmk_mover_params {
     const rmk_sdf *sdf;        /* the domain now; required (read at every call) */
     rmk_sdf_grad_fn grad;      /* phi with its gradient for sdf (same ctx), or NULL:
-                                  the projection takes differences of phi */
+                                  the projections (the springs' and the polish's,
+                                  rmk_smooth_vertex_opt_grad) take differences of phi */
     rmk_density_size size;     /* the wanted size (fn NULL: the vertex sizes mesh->h) */
     rmk_corner_fn corner;      /* NULL: corners stay where they are */
     void *corner_ctx;
