@@ -443,7 +443,8 @@ static int polish_vertex(rmk_mover *m, rmk_index v, bool *moved)
     int st;
     old[0] = p[0];
     old[1] = p[1];
-    st = rmk_smooth_vertex_opt_grad(mesh, m->prm.sdf, m->prm.grad, v, RMK_R(2.0), moved);
+    st = rmk_smooth_vertex_opt_grad(mesh, m->prm.sdf, m->prm.grad, v, RMK_SMOOTH_OPT_ALWAYS,
+                                    moved);
     if (st != RMK_OK || !*moved || !m->prm.crossing_guard ||
         (mesh->vflag[v] & RMK_VF_BOUNDARY) == 0u) {
         return st;

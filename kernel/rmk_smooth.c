@@ -1347,7 +1347,7 @@ static bool opt_candidate(const rmk_mesh2 *m, const rmk_sdf *sdf, rmk_sdf_grad_f
 
 int rmk_smooth_vertex_opt(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, bool *moved)
 {
-    return rmk_smooth_vertex_opt_below(m, sdf, v, RMK_R(2.0), moved); /* q <= 1: never left */
+    return rmk_smooth_vertex_opt_grad(m, sdf, NULL, v, RMK_SMOOTH_OPT_ALWAYS, moved);
 }
 
 int rmk_smooth_vertex_opt_below(rmk_mesh2 *m, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,

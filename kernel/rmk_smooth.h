@@ -338,10 +338,13 @@ int rmk_smooth_iteration(rmk_mesh2 *mesh, rmk_arena *arena, const rmk_smooth_par
  * range or deleted). The mesh stays valid. */
 int rmk_smooth_vertex_opt(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, bool *moved);
 
+/* A q_skip above every q (q <= 1): no vertex is left alone. */
+#define RMK_SMOOTH_OPT_ALWAYS RMK_R(2.0)
+
 /* rmk_smooth_vertex_opt, but a vertex whose fan's min q is already at
  * least q_skip stays without trying a candidate (one fan walk): the
  * driver's polish leaves fans that good alone. rmk_smooth_vertex_opt is
- * this with q_skip = 2 (never). Same errors. */
+ * this with q_skip = RMK_SMOOTH_OPT_ALWAYS. Same errors. */
 int rmk_smooth_vertex_opt_below(rmk_mesh2 *mesh, const rmk_sdf *sdf, rmk_index v, rmk_real q_skip,
                                 bool *moved);
 

@@ -610,7 +610,7 @@ static void test_vertex_opt_with_a_gradient_projects_with_fewer_calls(rmk_test *
             size_t grad0 = ts_grad_calls;
             rmk_sdf_grad_fn grad = k == 0u ? NULL : ts_disc_grad_apart;
             RMK_CHECK_INT(t, rmk_smooth_vertex_opt_grad(&ts_mesh, &sdf, grad, (rmk_index)v,
-                                                        RMK_R(2.0), &moved),
+                                                        RMK_SMOOTH_OPT_ALWAYS, &moved),
                           RMK_OK);
             if (boundary && moved) {
                 moved_boundary[k]++;
@@ -628,11 +628,11 @@ static void test_vertex_opt_with_a_gradient_projects_with_fewer_calls(rmk_test *
     }
     RMK_CHECK(t, moved_boundary[0] > 0u && moved_boundary[1] > 0u);
     RMK_CHECK(t, calls[1] < calls[0]);
-    RMK_CHECK_INT(t, rmk_smooth_vertex_opt_grad(NULL, &sdf, ts_disc_grad_apart, 0u, RMK_R(2.0),
-                                                NULL),
+    RMK_CHECK_INT(t, rmk_smooth_vertex_opt_grad(NULL, &sdf, ts_disc_grad_apart, 0u,
+                                                RMK_SMOOTH_OPT_ALWAYS, NULL),
                   RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_smooth_vertex_opt_grad(&ts_mesh, &sdf, ts_disc_grad_apart, ts_mesh.nv,
-                                                RMK_R(2.0), NULL),
+                                                RMK_SMOOTH_OPT_ALWAYS, NULL),
                   RMK_E_INDEX);
     RMK_CHECK(t, worst[1] <= RMK_R(2.0) * worst[0] + RMK_R(16.0) * RMK_REAL_EPSILON * disc.r);
 }

@@ -53,7 +53,9 @@
  * bench_mv_prof_on / bench_mv_prof_off around each period after the
  * first BENCH_MV_PROF_FROM (20): the script counts the instructions QEMU
  * executes between them. BENCH_MV_TRACE (any build) prints a "trace"
- * line per period: its instructions, work and operations. */
+ * line per period: its instructions, work and operations (the lines
+ * without a deadline keep their hashes; under a deadline the writes
+ * between periods move the port timer's phase, so the cuts differ). */
 #ifdef BENCH_MV_PROFILE
 #ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 120u
@@ -261,7 +263,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         bench_json_u32("polished", (uint32_t)rep.polished);
         bench_json_u32("notches", (uint32_t)rep.notches);
         bench_json_u32("held", (uint32_t)rep.held);
-        bench_json_u32("q", (uint32_t)(rep.min_q * 10000.0f));
+        bench_json_u32("min_q_x10000", bench_mv_q(rep.min_q));
         bench_json_end();
 #endif
         sum += n;
