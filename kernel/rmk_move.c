@@ -136,6 +136,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->beta = RMK_R(0.6);
     prm->flip_q = RMK_R(0.8);
     prm->squeeze_q = RMK_R(0.0); /* off: docs/move.md, round 11 */
+    prm->mend_q = RMK_R(0.3);    /* docs/move.md, round 13 */
     prm->polish_q = RMK_R(0.65);
     prm->max_ops = 8u;
     prm->sweep_slots = 0u;
@@ -169,6 +170,7 @@ static void params_copy(rmk_mover_params *to, const rmk_mover_params *from)
     to->beta = from->beta;
     to->flip_q = from->flip_q;
     to->squeeze_q = from->squeeze_q;
+    to->mend_q = from->mend_q;
     to->polish_q = from->polish_q;
     to->max_ops = from->max_ops;
     to->sweep_slots = from->sweep_slots;
@@ -207,6 +209,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->index = from->index;
     to->crossings_refused = from->crossings_refused;
     to->squeezes_held = from->squeezes_held;
+    to->mends = from->mends;
     to->rests_passed = from->rests_passed;
 }
 
@@ -219,7 +222,8 @@ static bool params_ok(const rmk_mover_params *p)
            p->carry >= R0 && p->carry <= R1 && real_ok(p->alpha) &&
            real_ok(p->beta) && p->beta > R0 && p->alpha >= RMK_R(2.0) * p->beta &&
            real_ok(p->flip_q) && p->flip_q >= R0 && p->flip_q <= R1 && real_ok(p->squeeze_q) &&
-           p->squeeze_q >= R0 && p->squeeze_q <= R1 && real_ok(p->polish_q) &&
+           p->squeeze_q >= R0 && p->squeeze_q <= R1 && real_ok(p->mend_q) && p->mend_q >= R0 &&
+           p->mend_q <= R1 && real_ok(p->polish_q) &&
            p->polish_q >= R0 && p->polish_q <= p->flip_q &&
            p->max_ops <= RMK_OPS_MAX_DEGREE * 64u && real_ok(p->fscale) && p->fscale > R1 &&
            real_ok(p->dt) && p->dt > R0 && p->dt <= R1 && real_ok(p->active_tol) &&
@@ -362,12 +366,51 @@ static bool squeezes(const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2], rm
     return false;
 }
 
+/* The mend (prm.mend_q): notes the triangles of v's fan that v at c
+ * leaves below mend_q, for run_mends. For a move (c not v's place) only
+ * those it makes worse; for a vertex just made (c its place) every one.
+ * A triangle noted already is not noted again; a note past
+ * RMK_MOVE_MEND_MAX is dropped (the sweep still visits the triangle). */
+static void mend_note(rmk_mover *m, rmk_index v, const rmk_real c[2])
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    const rmk_real *xy = mesh->xy;
+    const rmk_real *pv = &xy[2u * (size_t)v];
+    rmk_real floor_q = m->prm.mend_q;
+    rmk_index e0 = mesh->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        const rmk_real *pb = &xy[2u * (size_t)rmk_edge_dest(mesh, e)];
+        const rmk_real *pw = &xy[2u * (size_t)mesh->tri[rmk_edge_prev(e)]];
+        rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
+        rmk_index n = rmk_edge_turn_ccw(mesh, e);
+        if (qn < floor_q && (c == pv || qn < rmk_tri_quality_inline(pv, pb, pw))) {
+            rmk_index t = (rmk_index)((size_t)e / 3u);
+            bool listed = false;
+            unsigned i;
+            for (i = 0u; i < m->nmend; i++) { /* bound: RMK_MOVE_MEND_MAX entries */
+                listed = listed || m->mend[i] == t;
+            }
+            if (!listed && m->nmend < RMK_MOVE_MEND_MAX) {
+                m->mend[m->nmend] = t;
+                m->nmend++;
+            }
+        }
+        if (n == RMK_NONE || n == e0) {
+            return;
+        }
+        e = n;
+    }
+}
+
 /* rmk_smooth's last test of a boundary move (rmk_smooth_params.boundary_ok):
  * while the mesh lags by a few periods, a move that squeezes is held once
  * (ACT_HELD; rmk_smooth then tries half of it, which passes): the tip of
  * the ellipse that runs into an interior vertex gives the springs and the
  * sweep one more try before it flattens a triangle (docs/move.md, round
- * 11). Then the crossing guard. */
+ * 11). Then the crossing guard; a move it lets through, while the mesh
+ * lags, is looked at by the mend (mend_note). */
 static bool spring_boundary_ok(void *ctx, const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2])
 {
     rmk_mover *m = (rmk_mover *)ctx;
@@ -380,7 +423,13 @@ static bool spring_boundary_ok(void *ctx, const rmk_mesh2 *mesh, rmk_index v, co
         }
         act[v] = (uint8_t)(act[v] & (uint8_t)~ACT_HELD);
     }
-    return !move_refused(m, v, c);
+    if (move_refused(m, v, c)) {
+        return false;
+    }
+    if (m->prm.mend_q > R0 && m->lag_cycles > 0u) {
+        mend_note(m, v, c);
+    }
+    return true;
 }
 
 /* May the boundary edge a -> b be split with the new vertex anywhere
@@ -495,8 +544,8 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     sp->wake_by_reach = true;
     sp->size = p->size;
     sp->sdf = p->sdf;
-    if (p->crossing_guard || p->squeeze_q > R0) {
-        sp->boundary_ok = spring_boundary_ok; /* the squeeze hold and the crossing guard */
+    if (p->crossing_guard || p->squeeze_q > R0 || p->mend_q > R0) {
+        sp->boundary_ok = spring_boundary_ok; /* the squeeze hold, the crossing guard, the mend */
         sp->boundary_ctx = m;
     }
 }
@@ -615,6 +664,8 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->gcells = 0u;
     m->refused = 0u;
     m->squeezed = 0u;
+    m->nmend = 0u;
+    m->mended = 0u;
     m->still_set = false;
     m->moved_all[0] = true;
     m->moved_all[1] = true;
@@ -781,8 +832,17 @@ static bool can_pay(move_call *c, size_t n)
     return true;
 }
 
+static int run_mends(move_call *c, bool whole);
+
+/* Units a spring stretch under a work budget leaves for the mend's visits
+ * of the triangles it notes (while the mesh lags, mend on), when the rest
+ * of the budget is more than twice this. Under a deadline the stretches
+ * are shorter (RMK_MOVE_CHUNK) and the clock pays the visits. */
+#define MEND_RESERVE ((size_t)RMK_MOVE_MEND_MAX * RMK_MOVE_OP_UNITS)
+
 /* Goes on with the current spring iteration until it is complete or the
- * budget / deadline cuts it. */
+ * budget / deadline cuts it; after each stretch the mend's visits
+ * (run_mends; between iterations with the density control). */
 static int run_springs(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
@@ -794,15 +854,25 @@ static int run_springs(move_call *c, int *how)
      * only changes phase. */
     for (k = 0u; k <= 5u * (size_t)m->mesh->nv + 8u * (size_t)m->mesh->nt + 1u; k++) {
         size_t before = m->smooth.report.units;
+        size_t room;
         int st;
+        int mst;
         if (!may_start(c)) {
             *how = RUN_CUT;
             return RMK_OK;
         }
         /* the stretch may_start allows: the rest of the budget, or with a
          * deadline what fits the cycles left (may_start_slow) */
-        st = rmk_smooth_step(&m->smooth, c->until - c->used, &sr);
+        room = c->until - c->used;
+        if (m->prm.mend_q > R0 && m->lag_cycles > 0u && room > 2u * MEND_RESERVE) {
+            room -= MEND_RESERVE;
+        }
+        st = rmk_smooth_step(&m->smooth, room, &sr);
         c->used += m->smooth.report.units - before;
+        mst = m->nmend > 0u ? run_mends(c, st == RMK_OK) : RMK_OK;
+        if (mst != RMK_OK) {
+            return mst;
+        }
         if (st == RMK_OK) {
             c->r.spring_iterations++;
             c->r.held = sr.held;
@@ -1161,6 +1231,11 @@ static int try_split(move_call *c, rmk_index e, rmk_real h, bool *done)
         m->act[v] = (uint8_t)(RMK_SMOOTH_ACT_NEXT | ACT_MARK);
         st = legalize(c, v);
         mark_star(m, v);
+        if (sdf != NULL && m->prm.mend_q > R0 && m->lag_cycles > 0u) {
+            /* a projected split of a lagging boundary: its point may land
+             * next to the vertex across the edge */
+            mend_note(m, v, &m->mesh->xy[2u * (size_t)v]);
+        }
         return st;
     }
     if (st == RMK_E_CAPACITY) {
@@ -1391,8 +1466,9 @@ static int sweep_density(move_call *c, rmk_index t, const rmk_real l2s[3], bool 
 
 /* A poor triangle t (quality q): a Delaunay flip of one of its edges (at
  * most one), and if t is still there and poor, its corners to better
- * places. Sets m->sweep_changed when it changes the mesh. q0: t's q. */
-static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
+ * places. Sets m->sweep_changed when it changes the mesh. q0: t's q.
+ * Sets bit i of *moved_corners when corner i of t (after the flip) moved. */
+static int sweep_flip(move_call *c, rmk_index t, rmk_real q0, unsigned *moved_corners)
 {
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
@@ -1450,6 +1526,7 @@ static int sweep_flip(move_call *c, rmk_index t, rmk_real q0)
             c->r.polished++;
             m->sweep_changed = true;
             mark_star(m, corner[i]);
+            *moved_corners |= 1u << i;
         }
     }
     return RMK_OK;
@@ -1617,6 +1694,69 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     return t - t0;
 }
 
+/* The mend (prm.mend_q): the noted triangles (mend_note) visited as the
+ * sweep visits a poor one: with `whole` (no spring iteration under way)
+ * the density control of its edges first, then the flip and the polish
+ * (sweep_flip). Each visit is RMK_MOVE_OP_UNITS units and one of the
+ * call's max_ops vertex moves (c->polish), so rmk_mover_max_units holds;
+ * when those are spent the notes are dropped (the sweep still visits the
+ * triangles). A visit the call cannot pay waits in the list for the next
+ * call. A vertex the polish moved moves no more in the spring iteration
+ * under way (ON cleared: its force is of its old place); mark_star puts
+ * it into the next one. */
+static int run_mends(move_call *c, bool whole)
+{
+    rmk_mover *m = c->m;
+    rmk_mesh2 *mesh = m->mesh;
+    unsigned k;
+    /* bound: a pass removes an entry; a visit may note up to
+     * RMK_MOVE_MEND_MAX new ones (a split's fan), and at most max_ops
+     * visits are paid, so (max_ops + 1) RMK_MOVE_MEND_MAX passes */
+    for (k = 0u; k < (m->prm.max_ops + 1u) * RMK_MOVE_MEND_MAX && m->nmend > 0u; k++) {
+        rmk_index t = m->mend[m->nmend - 1u];
+        rmk_real l2[3];
+        bool changed = false;
+        int st = RMK_OK;
+        if (c->polish >= m->prm.max_ops) {
+            m->nmend = 0u;
+            return RMK_OK;
+        }
+        if (!can_pay(c, RMK_MOVE_OP_UNITS)) {
+            return RMK_OK;
+        }
+        m->nmend--;
+        if ((size_t)t >= (size_t)mesh->nt || !rmk_mesh2_triangle_live(mesh, t)) {
+            continue;
+        }
+        c->used += RMK_MOVE_OP_UNITS;
+        c->polish++;
+        m->mended++;
+        sweep_lengths(mesh, t, l2);
+        if (whole && c->ops < m->prm.max_ops) {
+            st = sweep_density(c, t, l2, &changed);
+            if (changed) {
+                m->sweep_changed = true; /* as sweep_flip's: no sums of a sweep under way hold */
+            }
+        }
+        if (st == RMK_OK && !changed && rmk_mesh2_triangle_live(mesh, t)) {
+            unsigned moved = 0u;
+            unsigned i;
+            st = sweep_flip(c, t, lengths_q(l2), &moved);
+            for (i = 0u; i < 3u; i++) { /* bound: 3 corners; a polished one stops */
+                if ((moved & (1u << i)) != 0u) {
+                    rmk_index v = mesh->tri[3u * (size_t)t + i];
+                    m->act[v] = (uint8_t)(m->act[v] & (uint8_t)~RMK_SMOOTH_ACT_ON);
+                }
+            }
+        }
+        if (st != RMK_OK) {
+            return st;
+        }
+    }
+    m->nmend = 0u; /* not reached with entries left: the bound above */
+    return RMK_OK;
+}
+
 /* The rolling sweep: the nt slots there were at its start, from the
  * rolling cursor on (m->cursor counts the slots visited). It also sums
  * the quality of each triangle it leaves unchanged: when the sweep saw
@@ -1707,6 +1847,9 @@ static int run_sweep(move_call *c, int *how)
                 sweep_wait(c, t, how);
                 return RMK_OK;
             }
+            if (st == RMK_OK && m->nmend > 0u) {
+                st = run_mends(c, true); /* what a split of t noted */
+            }
             if (st != RMK_OK) {
                 return st;
             }
@@ -1717,6 +1860,7 @@ static int run_sweep(move_call *c, int *how)
         if (!changed && rmk_mesh2_triangle_live(mesh, t)) {
             /* rmk_tri_quality's sides, from the lengths at hand */
             rmk_real q = lengths_q(l2);
+            unsigned moved = 0u;
             if (q < m->prm.flip_q && c->flips < m->prm.max_ops &&
                 !can_pay(c, RMK_MOVE_OP_UNITS) && !began_here) {
                 /* a poor triangle whose flip or polish the call cannot
@@ -1730,7 +1874,7 @@ static int run_sweep(move_call *c, int *how)
             m->sum_q += q;
             m->nq++;
             m->qc[t] = q;
-            st = sweep_flip(c, t, q);
+            st = sweep_flip(c, t, q, &moved);
             if (st != RMK_OK) {
                 return st;
             }
@@ -1765,6 +1909,7 @@ static void report_clear(rmk_mover_report *r)
     r->index = 0u;
     r->crossings_refused = 0u;
     r->squeezes_held = 0u;
+    r->mends = 0u;
     r->rests_passed = 0u;
 }
 
@@ -2536,6 +2681,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.last = c.t0;
     m->refused = 0u;
     m->squeezed = 0u;
+    m->mended = 0u;
     {
         rmk_index sig[4];
         bool changed;
@@ -2553,6 +2699,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
              * then no boundary change is made */
             m->qc_use = false;
             m->qc_whole = false;
+            m->nmend = 0u; /* the noted slots may hold other triangles now */
             if (m->prm.crossing_guard) {
                 m->grid_stale = true;
                 if (m->stage == ST_GRID) {
@@ -2562,10 +2709,18 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
             }
         }
     }
+    if (m->stage == ST_QUALITY || m->stage == ST_MOTION || m->stage == ST_GRID ||
+        m->stage == ST_SAVE || m->stage == ST_CARRY) {
+        m->nmend = 0u; /* past the sweep: the next one visits what changed */
+    }
     if (m->error != RMK_OK) {
         st = m->error;
     } else {
-        st = run_cycle(&c, &how);
+        /* the mend's visits the last call could not pay, first */
+        st = m->nmend > 0u ? run_mends(&c, m->stage != ST_SPRINGS) : RMK_OK;
+        if (st == RMK_OK) {
+            st = run_cycle(&c, &how);
+        }
         if (st == RMK_OK && how == RUN_DONE) {
             c.r.cycles++;
             if (m->prm.deadline != 0u && m->cycle_period != m->periods) {
@@ -2596,6 +2751,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.r.work = c.used;
     c.r.crossings_refused = m->refused;
     c.r.squeezes_held = m->squeezed;
+    c.r.mends = m->mended;
     mesh_sig(m->mesh, m->sig);
     c.r.corners_lagging = m->lagging;
     c.r.caught_up = st == RMK_OK && how == RUN_DONE && m->caught_up;

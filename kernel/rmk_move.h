@@ -100,6 +100,23 @@
  *   budget every cycle is one period and neither rule acts.
  *   6. motion: the motion of each boundary vertex over the cycle, for the
  *      next cycle's carry.
+ *   Mend (mend_q > 0, the default 0.3): while the mesh lags, a boundary
+ *   vertex's spring move that leaves a triangle of its fan below mend_q
+ *   and lower than before (the tip of a turning part running into an
+ *   interior vertex), and a projected boundary split whose new vertex's
+ *   fan has a triangle below mend_q (the projection landing next to the
+ *   vertex across), note that triangle (at most RMK_MOVE_MEND_MAX at a
+ *   time). The call visits the noted triangles as the sweep visits a
+ *   poor one, without waiting for the sweep, which may be periods away
+ *   when the cycles are spread: after each stretch of the springs (and
+ *   at the start of the next call if it could not pay them) the flip and
+ *   polish, between spring iterations and in the sweep the density
+ *   control too. A polished vertex moves no more in the spring iteration
+ *   under way (its force is of its old place). Each visit is charged
+ *   RMK_MOVE_OP_UNITS and counted with the sweep's vertex moves (max_ops
+ *   per cycle), so the work bound below is unchanged; report.mends
+ *   counts the visits. While the cycles keep up with the periods nothing
+ *   is noted: the results are those of mend_q 0.
  *
  * Crossing guard (crossing_guard, on by default): rmk_mesh2_check's
  * invariants are local, and a mesh far behind its geometry can pass them
@@ -249,6 +266,11 @@
 #ifndef RMK_MOVE_SQUEEZE_SPAN
 #define RMK_MOVE_SQUEEZE_SPAN 6u
 #endif
+/* The mend (prm.mend_q): the triangles noted and not yet visited, at
+ * most (a note past it is dropped; the sweep still visits the triangle). */
+#ifndef RMK_MOVE_MEND_MAX
+#define RMK_MOVE_MEND_MAX 4u
+#endif
 /* The fold test of the crossing guard and the notch fill run while the
  * cycles are spread over several periods (a budget below one cycle) and
  * for this many cycles after: a mesh whose cycles keep up with the
@@ -307,6 +329,11 @@ typedef struct rmk_mover_params {
                                   (halved; the next try passes), 0 .. 1; 0 = off, the
                                   default (0.45 helps a turning part under a deadline
                                   and harms a squeezed channel: docs/move.md, round 11) */
+    rmk_real mend_q;           /* while the mesh lags: a boundary spring move or a
+                                  projected boundary split that leaves a triangle below
+                                  this q (and, for a move, lower than before) is mended
+                                  at once, as the sweep would mend it (below), 0 .. 1;
+                                  0 = off; 0.3 (docs/move.md, round 13) */
     rmk_real polish_q;         /* no flip and q below this: its corners get
                                   rmk_smooth_vertex_opt, 0 .. flip_q; 0.65 */
     unsigned max_ops;          /* per cycle: splits + collapses, flips, and
@@ -356,6 +383,7 @@ typedef struct rmk_mover_report {
                                   crossing guard refused in this call */
     size_t squeezes_held;      /* boundary spring moves held once by the squeeze rule
                                   (prm.squeeze_q) in this call */
+    size_t mends;              /* triangles the mend visited in this call (prm.mend_q) */
     size_t rests_passed;       /* boundary rest tests passed in this call: the vertex
                                   rested, outside the moving box (rmk_mover_set_moving_box) */
 } rmk_mover_report;
@@ -418,6 +446,9 @@ typedef struct rmk_mover {
     size_t gcells;             /* cells the rebuild clears */
     size_t refused;            /* crossing refusals of this call */
     size_t squeezed;           /* squeezing boundary moves held once in this call */
+    rmk_index mend[RMK_MOVE_MEND_MAX]; /* triangle slots noted for the mend (prm.mend_q) */
+    unsigned nmend;            /* entries of mend */
+    size_t mended;             /* mend visits of this call */
     rmk_real still_box[4];     /* rmk_mover_set_moving_box: x0, y0, x1, y1 */
     rmk_real moved_box[2][4];  /* the union of the boxes of the calls since the boundary
                                   marks' pass began [0], and of the pass before [1] */

@@ -410,6 +410,13 @@ static void test_bad_input_gets_its_status(rmk_test *t)
     bad = prm;
     bad.active_full = 0u;
     RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad = prm;
+    bad.mend_q = RMK_R(-0.1);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad.mend_q = RMK_R(1.5);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
+    bad.mend_q = tm_nan_size(NULL, NULL);
+    RMK_CHECK_INT(t, rmk_mover_init(&tm_mover, &tm_mesh, &tm_arena, &bad), RMK_E_ARG);
     RMK_CHECK_INT(t, rmk_mover_init(NULL, &tm_mesh, &tm_arena, &prm), RMK_E_ARG);
     /* a vertex size <= 0, then NaN */
     tm_mesh.h[3] = RMK_R(0.0);
@@ -1724,6 +1731,129 @@ static void test_squeeze_hold_acts_only_while_the_mesh_lags(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)held[2], 0);
 }
 
+/* One run of the mend's test: the full-size ellipse (scale 1, the 1000-step
+ * motion) after the warm-up, `steps` calls of `budget` units (0: none)
+ * with mend_q = q. Counts the steps after which the mesh has a triangle
+ * below 0.3 (*low), the lowest min q (*lo), the mend's visits (*mends),
+ * the calls that failed, left an invalid mesh or passed their budget or
+ * rmk_mover_max_units (*bad), the calls with visits and no budget
+ * (*mends_unbudgeted); *hash the mesh's at the end. */
+typedef struct tm_mend_run {
+    size_t low, mends, bad, mends_unbudgeted;
+    rmk_real lo;
+    uint32_t hash;
+} tm_mend_run;
+
+static void tm_mend_run_at(rmk_test *t, rmk_real scale, size_t steps, size_t budget, rmk_real q,
+                           tm_mend_run *out)
+{
+    rmk_arena arena;
+    rmk_mover_params prm;
+    rmk_mover_report r;
+    size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_ROTATING_ELLIPSE, scale);
+    size_t k;
+    out->low = 0u;
+    out->mends = 0u;
+    out->bad = 0u;
+    out->mends_unbudgeted = 0u;
+    out->lo = RMK_R(1.0);
+    out->hash = 0u;
+    RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
+    if (bytes == 0u || bytes > FX_ARENA_BYTES) {
+        out->bad++;
+        return;
+    }
+    RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+    RMK_CHECK_INT(t, rmk_mover_defaults(&prm, NULL), RMK_OK);
+    prm.mend_q = q;
+    RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_ROTATING_ELLIPSE, scale, 1000u,
+                                         &prm, &arena),
+                  RMK_OK);
+    RMK_CHECK_INT(t, rmk_demo_move_warm_up(&tm_demo, &r), RMK_OK);
+    for (k = 0u; k < steps; k++) {
+        rmk_mesh2_stats stats;
+        size_t most;
+        int st = rmk_demo_move_step(&tm_demo, budget == 0u ? RMK_MOVE_NO_BUDGET : budget, &r);
+        most = rmk_mover_max_units(&tm_demo.prm, tm_demo.mover.ncorners, tm_demo.mesh.nv,
+                                   tm_demo.mesh.nt);
+        if ((st != RMK_OK && st != RMK_E_BUDGET) || rmk_mesh2_check(&tm_demo.mesh, NULL) != RMK_OK ||
+            rmk_mesh2_stats_compute(&tm_demo.mesh, &stats) != RMK_OK || r.work > most ||
+            (budget != 0u && r.work > budget)) {
+            out->bad++;
+            break;
+        }
+        out->mends += r.mends;
+        if (budget == 0u && r.mends > 0u) {
+            out->mends_unbudgeted++;
+        }
+        if (stats.min_q < RMK_R(0.3)) {
+            out->low++;
+        }
+        if (stats.min_q < out->lo) {
+            out->lo = stats.min_q;
+        }
+    }
+    out->hash = rmk_demo_move_hash(&tm_demo.mesh);
+    RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+}
+
+/* The mend (prm.mend_q, 0.3 by default): the full-size ellipse under work
+ * budgets of 700 .. 1200 units (a cycle spread over 4 to 8 periods),
+ * the first 400 steps (quick: 700 and 800 units, 150 steps), with the
+ * mend and without (mend_q 0): without it the tip of the turning
+ * ellipse leaves a triangle below 0.3 after some calls (39 of the 2400
+ * steps; quick 5 of 300), with it after none, the lowest min q 0.303;
+ * the mend visits some triangles (24 visits; quick 7) and every call is
+ * valid and within its budget and rmk_mover_max_units. Without a budget
+ * (scale 2, 100 steps) the mesh follows, nothing is noted and the mesh is
+ * the same bits with and without the mend. */
+static void test_mend_keeps_a_lagging_ellipse_above_0_3(rmk_test *t)
+{
+    static const size_t budgets[6] = {700u, 800u, 900u, 1000u, 1100u, 1200u};
+    size_t nb = t->quick ? 2u : 6u;
+    size_t steps = t->quick ? 150u : 400u;
+    size_t low[2] = {0u, 0u};
+    size_t mends[2] = {0u, 0u};
+    rmk_real lo[2] = {RMK_R(1.0), RMK_R(1.0)};
+    tm_mend_run run;
+    uint32_t hash_off;
+    size_t i;
+    unsigned on;
+    for (on = 0u; on < 2u; on++) {
+        for (i = 0u; i < nb; i++) {
+            tm_mend_run_at(t, RMK_R(1.0), steps, budgets[i], on != 0u ? RMK_R(0.3) : RMK_R(0.0),
+                           &run);
+            RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+            low[on] += run.low;
+            mends[on] += run.mends;
+            lo[on] = rmk_min(lo[on], run.lo);
+        }
+    }
+    RMK_CHECK_INT(t, (int64_t)mends[0], 0);
+    RMK_CHECK(t, low[0] > 0u); /* the control: without the mend it dips */
+    RMK_CHECK(t, mends[1] > 0u);
+    RMK_CHECK_INT(t, (int64_t)low[1], 0);
+    RMK_CHECK(t, lo[1] >= RMK_R(0.3));
+    rmk_test_write("    mend: steps below q 0.3 without / with ");
+    rmk_test_putu(low[0]);
+    rmk_test_write(" / ");
+    rmk_test_putu(low[1]);
+    rmk_test_write(", lowest min q ");
+    rmk_test_putd((double)lo[0], 3);
+    rmk_test_write(" / ");
+    rmk_test_putd((double)lo[1], 3);
+    rmk_test_write(", visits ");
+    rmk_test_putu(mends[1]);
+    rmk_test_write("\n");
+    tm_mend_run_at(t, RMK_R(2.0), 100u, 0u, RMK_R(0.0), &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    hash_off = run.hash;
+    tm_mend_run_at(t, RMK_R(2.0), 100u, 0u, RMK_R(0.3), &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.mends_unbudgeted, 0);
+    RMK_CHECK_INT(t, (int64_t)run.hash, (int64_t)hash_off);
+}
+
 /* Under a deadline, a call that completes a cycle begun in an earlier call
  * starts the next one instead of leaving the rest of its period idle;
  * without a deadline it returns at the cycle's end. The channel at rest,
@@ -2373,6 +2503,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_deadline_plans_with_the_measured_costs);
     RMK_TEST_RUN(t, test_deadline_call_goes_on_with_the_next_cycle);
     RMK_TEST_RUN(t, test_squeeze_hold_acts_only_while_the_mesh_lags);
+    RMK_TEST_RUN(t, test_mend_keeps_a_lagging_ellipse_above_0_3);
     RMK_TEST_RUN(t, test_moving_box_passes_rest_tests_and_changes_nothing);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
