@@ -107,6 +107,7 @@ bench: $(BENCH_BINS) $(BUILD)/host/rmk
 	@RMK=$(BUILD)/host/rmk bash bench/bench_cases.sh
 	@RMK=$(BUILD)/host/rmk bash bench/bench_remesh.sh
 	@RMK=$(BUILD)/host/rmk bash bench/bench_move.sh
+	@bash bench/bench_move_scan.sh
 
 # ---------------------------------------------------------------- checks
 check-host: $(HOST_TEST_BINS)

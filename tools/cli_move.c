@@ -25,7 +25,8 @@
 const char rmk_usage_move[] =
     "usage: rmk move CASE --steps N [--budget B] [-s SCALE] [--every K]\n"
     "                [--substeps S] [--iters I] [--carry C] [--sweep N]\n"
-    "                [--active TOL] [--full K] [--squeeze Q] [--mesh FILE] -o DIR\n"
+    "                [--active TOL] [--full K] [--squeeze Q] [--mend Q] [--mesh FILE]\n"
+    "                -o DIR\n"
     "\n"
     "Runs a moving-mesh demo (docs/move_demos.md): the initial mesh of CASE, the\n"
     "mover's warm-up (no budget, the geometry at its start: the first, whole\n"
@@ -65,6 +66,9 @@ const char rmk_usage_move[] =
     "  --squeeze Q    the mover's squeeze_q, 0 .. 1: while the mesh lags, a boundary\n"
     "                 move that flattens a triangle below Q is held once (default 0:\n"
     "                 off; helps a turning part, harms a squeezed channel)\n"
+    "  --mend Q       the mover's mend_q, 0 .. 1: while the mesh lags, a triangle a\n"
+    "                 boundary move or split leaves below Q is mended at once\n"
+    "                 (default 0.3; 0: off)\n"
     "  --mesh FILE    the last step's mesh into FILE too (.msh, .mesh, .vtk or .svg)\n"
     "\n"
     "Exit status 1 if a mesh fails its check or the mover fails.\n"
@@ -135,7 +139,7 @@ static int write_frame(const char *dir, const rmk_demo_move *d, FILE *err)
 int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
 {
     const char *name = NULL, *dir = NULL, *mesh_path = NULL;
-    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0, active = -1.0, full = 0.0, squeeze = -1.0;
+    double steps = 0.0, budget = 0.0, scale = 1.0, every = 1.0, substeps = 0.0, iters = 0.0, carry = -1.0, sweep = 0.0, active = -1.0, full = 0.0, squeeze = -1.0, mend = -1.0;
     double t_periods = 0.0, min_q = 2.0, sum_work = 0.0;
     int i, have_steps = 0, st, ret = 0;
     rmk_demo_move_case kind;
@@ -195,6 +199,9 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
         } else if (strcmp(a, "--squeeze") == 0 && nx) {
             if (!parse_real(argv[++i], &squeeze) || !(squeeze >= 0.0) || !(squeeze <= 1.0))
                 return move_usage(err, "--squeeze needs a q from 0 to 1, not", argv[i]);
+        } else if (strcmp(a, "--mend") == 0 && nx) {
+            if (!parse_real(argv[++i], &mend) || !(mend >= 0.0) || !(mend <= 1.0))
+                return move_usage(err, "--mend needs a q from 0 to 1, not", argv[i]);
         } else if (strcmp(a, "--mesh") == 0 && nx) {
             mesh_path = argv[++i];
         } else if (strcmp(a, "-o") == 0 && nx) {
@@ -242,6 +249,7 @@ int rmk_cmd_move(int argc, char **argv, const char *prog, FILE *out, FILE *err)
     if (iters > 0.0) prm.spring_iters = (unsigned)iters;
     if (carry >= 0.0) prm.carry = (rmk_real)carry;
     if (squeeze >= 0.0) prm.squeeze_q = (rmk_real)squeeze;
+    if (mend >= 0.0) prm.mend_q = (rmk_real)mend;
     if (sweep > 0.0) prm.sweep_slots = (size_t)sweep;
     if (active >= 0.0) prm.active_tol = (rmk_real)active;
     if (full > 0.0) prm.active_full = (unsigned)full;

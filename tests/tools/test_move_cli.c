@@ -261,6 +261,7 @@ static void test_move_bad_arguments_give_distinct_errors(rmk_test *t)
         { "move", "piston", "--steps", "5", "-s", "100", "-o", dir, NULL },
         { "move", "piston", "--steps", "5", "--every", "0", "-o", dir, NULL },
         { "move", "piston", "--steps", "5", "--substeps", "65", "-o", dir, NULL },
+        { "move", "piston", "--steps", "5", "--mend", "1.5", "-o", dir, NULL },
         { "move", "piston", "--steps", "5", NULL },
         { "move", "piston", "--steps", "5", "--bogus", "-o", dir, NULL },
         { "move", "piston", "extra", "--steps", "5", "-o", dir, NULL },
