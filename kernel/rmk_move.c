@@ -338,70 +338,71 @@ static bool move_refused(rmk_mover *m, rmk_index v, const rmk_real c[2])
     return false;
 }
 
+/* The mend (prm.mend_q): triangle slot t into the mover's list, unless it
+ * is there; a note past RMK_MOVE_MEND_MAX is dropped (the sweep still
+ * visits the triangle). */
+static void mend_add(rmk_mover *m, rmk_index t)
+{
+    bool listed = false;
+    unsigned i;
+    for (i = 0u; i < m->nmend; i++) { /* bound: RMK_MOVE_MEND_MAX entries */
+        listed = listed || m->mend[i] == t;
+    }
+    if (!listed && m->nmend < RMK_MOVE_MEND_MAX) {
+        m->mend[m->nmend] = t;
+        m->nmend++;
+    }
+}
+
+/* The triangles (v, b, w) of v's fan that v at c leaves below floor_q and
+ * lower than they are (c v's own place, a vertex just made: every one
+ * below floor_q); with `flatter` only those whose doubled area with the
+ * base b w c makes smaller (v nearer the line b w). Without a mover
+ * (note NULL): is there one (the first ends the walk)? With one: each is
+ * noted for the mend (mend_add); returns whether any was. */
+static bool fan_worse(rmk_mover *note, const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2],
+                      rmk_real floor_q, bool flatter)
+{
+    const rmk_real *xy = mesh->xy;
+    const rmk_real *pv = &xy[2u * (size_t)v];
+    rmk_index e0 = mesh->vtri[v];
+    rmk_index e = e0;
+    bool found = false;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        const rmk_real *pb = &xy[2u * (size_t)rmk_edge_dest(mesh, e)];
+        const rmk_real *pw = &xy[2u * (size_t)mesh->tri[rmk_edge_prev(e)]];
+        rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
+        rmk_index n = rmk_edge_turn_ccw(mesh, e);
+        if (qn < floor_q && (c == pv || qn < rmk_tri_quality_inline(pv, pb, pw)) &&
+            (!flatter || rmk_tri_area2(c, pb, pw) < rmk_tri_area2(pv, pb, pw))) {
+            if (note == NULL) {
+                return true;
+            }
+            mend_add(note, (rmk_index)((size_t)e / 3u));
+            found = true;
+        }
+        if (n == RMK_NONE || n == e0) {
+            return found;
+        }
+        e = n;
+    }
+    return found;
+}
+
 /* Would boundary vertex v at c squeeze a triangle (v, b, w) of its fan:
- * leave its q below squeeze_q, lower than it is, and the triangle flatter
- * (v nearer the line b w: its doubled area, with the base b w, smaller)?
+ * leave its q below squeeze_q, lower than it is, and the triangle flatter?
  * A move away from b w (the piston face pulling back) is never one. */
 static bool squeezes(const rmk_mesh2 *mesh, rmk_index v, const rmk_real c[2], rmk_real floor_q)
 {
-    const rmk_real *xy = mesh->xy;
-    const rmk_real *pv = &xy[2u * (size_t)v];
-    rmk_index e0 = mesh->vtri[v];
-    rmk_index e = e0;
-    unsigned k;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        const rmk_real *pb = &xy[2u * (size_t)rmk_edge_dest(mesh, e)];
-        const rmk_real *pw = &xy[2u * (size_t)mesh->tri[rmk_edge_prev(e)]];
-        rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
-        rmk_index n = rmk_edge_turn_ccw(mesh, e);
-        if (qn < floor_q && qn < rmk_tri_quality_inline(pv, pb, pw) &&
-            rmk_tri_area2(c, pb, pw) < rmk_tri_area2(pv, pb, pw)) {
-            return true;
-        }
-        if (n == RMK_NONE || n == e0) {
-            return false;
-        }
-        e = n;
-    }
-    return false;
+    return fan_worse(NULL, mesh, v, c, floor_q, true);
 }
 
-/* The mend (prm.mend_q): notes the triangles of v's fan that v at c
- * leaves below mend_q, for run_mends. For a move (c not v's place) only
- * those it makes worse; for a vertex just made (c its place) every one.
- * A triangle noted already is not noted again; a note past
- * RMK_MOVE_MEND_MAX is dropped (the sweep still visits the triangle). */
+/* The mend: notes the triangles of v's fan that v at c leaves below
+ * mend_q (for a move, those it makes worse), for run_mends. */
 static void mend_note(rmk_mover *m, rmk_index v, const rmk_real c[2])
 {
-    const rmk_mesh2 *mesh = m->mesh;
-    const rmk_real *xy = mesh->xy;
-    const rmk_real *pv = &xy[2u * (size_t)v];
-    rmk_real floor_q = m->prm.mend_q;
-    rmk_index e0 = mesh->vtri[v];
-    rmk_index e = e0;
-    unsigned k;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE; k++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
-        const rmk_real *pb = &xy[2u * (size_t)rmk_edge_dest(mesh, e)];
-        const rmk_real *pw = &xy[2u * (size_t)mesh->tri[rmk_edge_prev(e)]];
-        rmk_real qn = rmk_tri_quality_inline(c, pb, pw);
-        rmk_index n = rmk_edge_turn_ccw(mesh, e);
-        if (qn < floor_q && (c == pv || qn < rmk_tri_quality_inline(pv, pb, pw))) {
-            rmk_index t = (rmk_index)((size_t)e / 3u);
-            bool listed = false;
-            unsigned i;
-            for (i = 0u; i < m->nmend; i++) { /* bound: RMK_MOVE_MEND_MAX entries */
-                listed = listed || m->mend[i] == t;
-            }
-            if (!listed && m->nmend < RMK_MOVE_MEND_MAX) {
-                m->mend[m->nmend] = t;
-                m->nmend++;
-            }
-        }
-        if (n == RMK_NONE || n == e0) {
-            return;
-        }
-        e = n;
-    }
+    (void)fan_worse(m, m->mesh, v, c, m->prm.mend_q, false);
 }
 
 /* rmk_smooth's last test of a boundary move (rmk_smooth_params.boundary_ok):
