@@ -870,7 +870,9 @@ static int run_springs(move_call *c, int *how)
         }
         st = rmk_smooth_step(&m->smooth, room, &sr);
         c->used += m->smooth.report.units - before;
-        mst = m->nmend > 0u ? run_mends(c, st == RMK_OK) : RMK_OK;
+        /* the visits of what this stretch noted (none after an error) */
+        mst = m->nmend > 0u && (st == RMK_OK || st == RMK_E_BUDGET) ? run_mends(c, st == RMK_OK)
+                                                                    : RMK_OK;
         if (mst != RMK_OK) {
             return mst;
         }
