@@ -271,6 +271,9 @@
 #ifndef RMK_MOVE_MEND_MAX
 #define RMK_MOVE_MEND_MAX 4u
 #endif
+#if RMK_MOVE_MEND_MAX < 1 || RMK_MOVE_MEND_MAX > 64
+#error "RMK_MOVE_MEND_MAX must be 1 .. 64 (the mover's list of noted triangles)"
+#endif
 /* The fold test of the crossing guard and the notch fill run while the
  * cycles are spread over several periods (a budget below one cycle) and
  * for this many cycles after: a mesh whose cycles keep up with the
