@@ -2624,6 +2624,7 @@ static int run_cycle(move_call *c, int *how)
                 return st;
             }
             m->cursor = 0u;
+            m->nmend = 0u; /* the mend's notes left: the next sweep visits what changed */
             if (!m->sweep_changed && m->sweep_n == (size_t)m->mesh->nt) {
                 quality_done(c); /* the sweep measured every triangle as it is */
                 m->stage = ST_MOTION;
@@ -2711,10 +2712,6 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
                 }
             }
         }
-    }
-    if (m->stage == ST_QUALITY || m->stage == ST_MOTION || m->stage == ST_GRID ||
-        m->stage == ST_SAVE || m->stage == ST_CARRY) {
-        m->nmend = 0u; /* past the sweep: the next one visits what changed */
     }
     if (m->error != RMK_OK) {
         st = m->error;
