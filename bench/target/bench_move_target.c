@@ -42,6 +42,13 @@
  * learning, with the squeeze hold on (prm.squeeze_q 0.45, off by default;
  * key squeeze_q_x100). The result depends on the speed of the machine, so
  * these hashes are not compared across targets.
+ *
+ * BENCH_MV_DEADLINE_SCAN (bench/bench_move_deadline.sh): instead of the
+ * lines above, each demo with the mover's defaults under the deadlines
+ * BENCH_MV_SCAN_FROM, + BENCH_MV_SCAN_STEP, .. BENCH_MV_SCAN_TO
+ * instructions (learning): how the quality during the motion depends on
+ * the time a period has. One run is chaotic (its cuts fall where the
+ * timer's phase puts them); the scan is the statistic.
  */
 #include "bench_target.h"
 #include "rmk.h"
@@ -78,6 +85,18 @@
 #endif
 #ifndef BENCH_MV_MOTION_STEPS
 #define BENCH_MV_MOTION_STEPS BENCH_MV_STEPS /* the steps the demo's motion spans */
+#endif
+#ifndef BENCH_MV_SCAN_FROM
+#define BENCH_MV_SCAN_FROM 100000u
+#endif
+#ifndef BENCH_MV_SCAN_TO
+#define BENCH_MV_SCAN_TO 300000u
+#endif
+#ifndef BENCH_MV_SCAN_STEP
+#define BENCH_MV_SCAN_STEP 20000u
+#endif
+#if BENCH_MV_SCAN_STEP < 1
+#error "BENCH_MV_SCAN_STEP must be at least 1"
 #endif
 #define BENCH_MV_ARENA_BYTES (512u * 1024u)
 #define BENCH_MV_GOAL 168000u
@@ -365,8 +384,15 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
 
 void bench_move(void)
 {
-#ifdef BENCH_MV_PROFILE
+#if defined(BENCH_MV_PROFILE)
     bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, 0u, 0u, RMK_R(0.0));
+#elif defined(BENCH_MV_DEADLINE_SCAN)
+    uint32_t dl;
+    /* bound: (TO - FROM) / STEP + 1 deadlines */
+    for (dl = BENCH_MV_SCAN_FROM; dl <= BENCH_MV_SCAN_TO; dl += BENCH_MV_SCAN_STEP) {
+        bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, dl, 0u, RMK_R(0.0));
+        bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, dl, 0u, RMK_R(0.0));
+    }
 #else
     bench_mv_case(RMK_DEMO_MOVE_ROTATING_ELLIPSE, 0u, 0u, 0u, RMK_R(0.0));
     bench_mv_case(RMK_DEMO_MOVE_PISTON, 0u, 0u, 0u, RMK_R(0.0));
