@@ -53,6 +53,7 @@ typedef struct {
     bool op_short;       /* the sweep wanted an operation the call could not pay */
     bool out_of_time;    /* the last operation can_pay refused was the deadline's */
     bool op_open;        /* deadline: can_pay let an operation start since the last read */
+    bool mend_kept;      /* a spring stretch of this call kept MEND_RESERVE for the mend */
 } move_call;
 
 static bool real_ok(rmk_real x)
@@ -145,7 +146,7 @@ int rmk_mover_defaults(rmk_mover_params *prm, const rmk_sdf *sdf)
     prm->halvings = RMK_SMOOTH_HALVINGS;
     prm->project_steps = 2u;
     prm->deadline = 0u;
-    prm->active_tol = RMK_R(0.005);
+    prm->active_tol = RMK_R(0.05); /* docs/move.md, round 14 */
     prm->active_full = 16u;
     prm->crossing_guard = true;
     return RMK_OK;
@@ -865,8 +866,21 @@ static int run_springs(move_call *c, int *how)
         /* the stretch may_start allows: the rest of the budget, or with a
          * deadline what fits the cycles left (may_start_slow) */
         room = c->until - c->used;
-        if (m->prm.mend_q > R0 && m->lag_cycles > 0u && room > 2u * MEND_RESERVE) {
-            room -= MEND_RESERVE;
+        if (m->prm.mend_q > R0 && m->lag_cycles > 0u) {
+            if (room > 2u * MEND_RESERVE) {
+                room -= MEND_RESERVE;
+                c->mend_kept = true;
+            } else if (c->mend_kept) {
+                /* the reserve an earlier stretch kept is the mend's: a
+                 * later stretch gets only what lies beyond it */
+                if (room <= MEND_RESERVE) {
+                    *how = RUN_CUT;
+                    return RMK_OK;
+                }
+                room -= MEND_RESERVE;
+            } else {
+                /* too little for a reserve: the stretch takes it all */
+            }
         }
         st = rmk_smooth_step(&m->smooth, room, &sr);
         c->used += m->smooth.report.units - before;
@@ -2678,6 +2692,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.op_short = false;
     c.out_of_time = false;
     c.op_open = false;
+    c.mend_kept = false;
     report_clear(&c.r);
     m->periods++;
     c.r.period = m->periods;

@@ -65,9 +65,10 @@
  *      sweep (rmk_smooth_restart_lagged; the sweep's splits and collapses
  *      in between change it a little), and only interior vertices next to
  *      the boundary are tested against phi (RMK_SMOOTH_INSIDE_NEAR).
- *   Active set (active_tol > 0, the default 0.005): after the first, whole
- *   cycle, each spring iteration moves only the vertices that moved by
- *   more than active_tol h in the last one, their neighbours, every
+ *   Active set (active_tol > 0, the default 0.05, docs/move.md round
+ *   14): after the first, whole cycle, each spring iteration moves only
+ *   the vertices that moved by more than active_tol h in the last one,
+ *   their neighbours, every
  *   boundary vertex off the moved phi = 0 by more than active_tol h (one
  *   phi call per boundary vertex: where the geometry did not move, the
  *   boundary rests like the interior and lies within active_tol h of
@@ -349,10 +350,10 @@ typedef struct rmk_mover_params {
     unsigned project_steps;    /* Newton steps of the boundary projection, 1 ..
                                   RMK_PROJECT_MAX_ITER: 2 */
     uint32_t deadline;         /* cycles of rmk_port_cycles() per call; 0 = none */
-    rmk_real active_tol;       /* 0 (default): every vertex in every spring iteration and
-                                  every triangle in every sweep; > 0: an active set
-                                  (below), a vertex that moved by at most this many h
-                                  rests; finite */
+    rmk_real active_tol;       /* 0: every vertex in every spring iteration and every
+                                  triangle in every sweep; > 0: an active set (above),
+                                  a vertex that moved by at most this many h rests;
+                                  finite; 0.05 */
     unsigned active_full;      /* with active_tol: each cycle takes the slots of one
                                   slice (slot mod active_full) whole, so every vertex
                                   and triangle is seen every active_full cycles, >= 1; 16 */

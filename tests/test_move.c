@@ -1801,10 +1801,13 @@ static void tm_mend_run_at(rmk_test *t, rmk_real scale, size_t steps, size_t bud
  * budgets of 700 .. 1200 units (a cycle spread over 4 to 8 periods),
  * the first 400 steps (quick: 700 and 800 units, 150 steps), with the
  * mend and without (mend_q 0): without it the tip of the turning
- * ellipse leaves a triangle below 0.3 after some calls (39 of the 2400
- * steps; quick 5 of 300), with it after none, the lowest min q 0.303;
- * the mend visits some triangles (24 visits; quick 7) and every call is
- * valid and within its budget and rmk_mover_max_units. Without a budget
+ * ellipse leaves a triangle below 0.3 after some calls (20 of the 2400
+ * steps in float, 24 in double; quick 2 or 3 of 300), with it after none,
+ * the lowest min q 0.301 (quick 0.311); the mend visits some triangles
+ * (23 / 26 visits; quick 3 or 4) and every call is valid and within its
+ * budget and rmk_mover_max_units. It fails when a spring stretch may
+ * spend the units an earlier stretch of the call kept for the visits
+ * (one step at 0.284; docs/move.md, round 14). Without a budget
  * (scale 2, 100 steps) the mesh follows, nothing is noted and the mesh is
  * the same bits with and without the mend. */
 static void test_mend_keeps_a_lagging_ellipse_above_0_3(rmk_test *t)
