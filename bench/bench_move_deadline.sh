@@ -24,7 +24,7 @@
 #
 # Exit status 1 when the bench failed or a mesh was invalid.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 build=${DEADLINE_BUILD:-build-deadline}
 out="$build/bench"
 mkdir -p "$out"

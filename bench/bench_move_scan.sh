@@ -24,7 +24,7 @@
 #
 # Exit status 1 when a mesh was invalid or a run failed. About a minute.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 budgets=${SCAN_BUDGETS:-$(seq 300 50 1500)}
 extra=${SCAN_ARGS:-}
 out=${BENCH_OUT:-build/bench/move_scan}
