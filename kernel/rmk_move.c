@@ -24,6 +24,9 @@
 #define ST_BOUNDARY_MARK 9 /* active set: the boundary vertices into the next iteration */
 #define ST_SWEEP_PREP 10   /* active set: which vertices changed since the last sweep */
 #define ST_GRID 11         /* crossing guard: the grid rebuilt when wanted (cycle start) */
+#if ST_GRID >= RMK_MOVE_STAGES
+#error "RMK_MOVE_STAGES must count the stages (stage_cycles)"
+#endif
 
 /* The mover's bits in its active-set bytes, next to rmk_smooth's ACT_*: */
 #define ACT_MARK 16u  /* changed by the mover (corner, split, collapse, flip, polish) */
@@ -53,6 +56,8 @@ typedef struct {
     bool op_short;       /* the sweep wanted an operation the call could not pay */
     bool out_of_time;    /* the last operation can_pay refused was the deadline's */
     bool op_open;        /* deadline: can_pay let an operation start since the last read */
+    int rate_stage;      /* deadline: the stage whose units the stretch since the last read
+                            counts (stage_cycles) */
     bool mend_kept;      /* a spring stretch of this call kept MEND_RESERVE for the mend */
 } move_call;
 
@@ -653,6 +658,9 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->nq = 0u;
     m->smooth_started = true;
     m->unit_cycles = 0u;
+    for (v = 0u; v < RMK_MOVE_STAGES; v++) { /* bound: RMK_MOVE_STAGES stages */
+        m->stage_cycles[v] = 0u;
+    }
     m->op_cycles = 0u;
     m->periods = 0u;
     m->cycle_period = 0u;
@@ -749,6 +757,9 @@ static uint32_t deadline_read(move_call *c)
         if (per > (size_t)m->unit_cycles) {
             m->unit_cycles = (uint32_t)per; /* per <= took */
         }
+        if (per > (size_t)m->stage_cycles[c->rate_stage]) {
+            m->stage_cycles[c->rate_stage] = (uint32_t)per;
+        }
     } else {
         /* nothing done since the last read */
     }
@@ -763,12 +774,25 @@ static uint32_t deadline_read(move_call *c)
 static size_t deadline_fit(const move_call *c, uint32_t spent)
 {
     const rmk_mover *m = c->m;
-    uint32_t rate = m->unit_cycles > 0u ? m->unit_cycles : 1u;
-    rate = rate <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? rate * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
+    uint32_t all = m->unit_cycles > 0u ? m->unit_cycles : 1u;
+    uint32_t own = m->stage_cycles[c->rate_stage];
+    uint32_t left;
+    all = all <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? all * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
+    own = own <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? own * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
     if (spent >= m->prm.deadline) {
         return 0u;
     }
-    return (size_t)((m->prm.deadline - spent - 1u) / rate);
+    left = m->prm.deadline - spent - 1u;
+    if (own > 0u && own < all && left > all) {
+        /* the stage's own cost for all units but one, which may cost the
+         * most any unit has: (n - 1) own + all <= left */
+        uint32_t more = (left - all) / own;
+        return (size_t)more + 1u;
+    }
+    {
+        uint32_t fit = left / all;
+        return (size_t)fit;
+    }
 }
 
 /* May the call start the next unit? Past `until`: at the budget, no; with
@@ -786,7 +810,11 @@ static bool may_start_slow(move_call *c)
         c->until = c->budget; /* not reached: without a deadline until is the budget */
         return true;
     }
-    fit = deadline_fit(c, deadline_read(c));
+    {
+        uint32_t spent = deadline_read(c); /* counts the last stretch to its stage */
+        c->rate_stage = c->m->stage;      /* the next is planned at this stage's cost */
+        fit = deadline_fit(c, spent);
+    }
     if (fit == 0u) {
         c->r.deadline_out = true;
         return false;
@@ -1650,17 +1678,71 @@ static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, con
  * operations in the same order as run_sweep's, and the cursors, the units
  * and the sums go on: the same bits as run_sweep's own visits, in a loop
  * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
- * visit). Only with vertex sizes and while the mesh does not lag (then
- * every slot has the notch test); with qc_use false every q is measured. */
+ * visit). Only with vertex sizes; while the mesh lags a triangle with a
+ * boundary edge is left to run_sweep (its notch test: sweep_notches does
+ * nothing on the others); with qc_use false every q is measured. */
+/* Has the triangle whose neighbours are ta an edge on the boundary? */
+static inline bool has_boundary_edge(const rmk_index *ta)
+{
+    return ta[0] == RMK_NONE || ta[1] == RMK_NONE || ta[2] == RMK_NONE;
+}
+
+/* The clean slots from t on, before stop, of a quiet run (below): dead
+ * ones passed, the q of each triangle no corner of which changed counted
+ * into *lo, *sum, *nq as run_sweep's clean visit counts it (clean_q: the
+ * cached q when no corner moved at all and qc_use, else measured and
+ * kept). Returns the first slot not taken: stop, or one that wants the
+ * full visit (a corner changed), or with `lag` one with a boundary edge
+ * (*notch set: run_sweep's visit, with the notch test). */
+static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, rmk_real *lo,
+                                 rmk_real *sum, size_t *nq, bool *notch)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    const rmk_index *tri = mesh->tri;
+    const rmk_index *adj = mesh->adj;
+    const uint8_t *act = m->act;
+    rmk_real *qc = m->qc;
+    /* clean_q's test as one mask: the cached q when (a | force) has no
+     * bit of ACT_STALE | ACT_MARK; without the cache force makes every q
+     * measured */
+    unsigned force = m->qc_use ? 0u : ACT_STALE;
+    for (; t < stop; t++) { /* bound: stop - t slots */
+        const rmk_index *tc = &tri[3u * t];
+        unsigned a;
+        rmk_real q;
+        if (tc[0] == RMK_NONE) {
+            continue;
+        }
+        a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]];
+        if ((a & ACT_SWEEP) != 0u) {
+            break; /* changed: the full visit */
+        }
+        if (lag && has_boundary_edge(&adj[3u * t])) {
+            *notch = true;
+            break;
+        }
+        if (((a | force) & (ACT_STALE | ACT_MARK)) == 0u) {
+            q = qc[t];
+        } else {
+            rmk_real l2[3];
+            sweep_lengths(mesh, (rmk_index)t, l2);
+            q = lengths_q(l2);
+            qc[t] = q;
+        }
+        *lo = rmk_min(*lo, q);
+        *sum += q;
+        (*nq)++;
+    }
+    return t;
+}
+
 static size_t sweep_quiet_run(move_call *c, size_t most)
 {
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
     const rmk_index *tri = mesh->tri;
     const rmk_index *adj = mesh->adj;
-    const uint8_t *act = m->act;
     rmk_real *qc = m->qc;
-    bool cached = m->qc_use;
     bool whole = m->full;
     bool ops = c->ops < m->prm.max_ops;
     rmk_real flip_q = m->prm.flip_q;
@@ -1668,39 +1750,53 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     size_t slice = m->slice;
     size_t t0 = m->sweep_cursor;
     size_t end = (size_t)mesh->nt - t0 < most ? (size_t)mesh->nt : t0 + most;
-    size_t r = t0 % full; /* t mod full, kept up along the run */
+    bool lag = m->lag_cycles > 0u; /* a boundary edge then wants its notch test */
     rmk_real lo = m->min_q;
     rmk_real sum = m->sum_q;
     size_t nq = m->nq;
-    size_t t;
-    for (t = t0; t < end; t++) { /* bound: most slots */
-        const rmk_index *tc = &tri[3u * t];
-        if (tc[0] != RMK_NONE) {
-            unsigned a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]];
-            rmk_real q;
-            if (whole || r == slice || (a & ACT_SWEEP) != 0u) {
-                /* run_sweep's full visit, when it would find nothing */
-                rmk_real l2[3];
-                sweep_lengths(mesh, (rmk_index)t, l2);
-                if (ops && !density_quiet(m, t, tc, &adj[3u * t], l2)) {
-                    break;
-                }
-                q = lengths_q(l2);
-                if (q < flip_q) {
-                    break;
-                }
-                qc[t] = q;
-            } else {
-                q = clean_q(m, t, a, cached);
+    size_t t = t0;
+    bool notch = false;
+    /* bound: a pass takes at least one slot (t grows) and t < end <= t0 +
+     * most, so at most `most` passes */
+    while (t < end) {
+        const rmk_index *tc;
+        if (!whole) {
+            /* the clean slots up to the next one of the cycle's slice (t
+             * mod full == slice), in a tight loop: as run_sweep's clean
+             * visits, the same q in the same order */
+            size_t gap = (slice + full - t % full) % full;
+            size_t stop = end - t > gap ? t + gap : end;
+            /* two copies, so the loop without the boundary test keeps its
+             * locals in registers */
+            t = lag ? quiet_clean(m, true, t, stop, &lo, &sum, &nq, &notch)
+                    : quiet_clean(m, false, t, stop, &lo, &sum, &nq, &notch);
+            if (t == end || notch) {
+                break;
             }
+        }
+        /* slot t: of the slice, changed, or any in a whole cycle: run_sweep's
+         * full visit, when it would find nothing */
+        tc = &tri[3u * t];
+        if (tc[0] != RMK_NONE) {
+            rmk_real l2[3];
+            rmk_real q;
+            if (lag && has_boundary_edge(&adj[3u * t])) {
+                break;
+            }
+            sweep_lengths(mesh, (rmk_index)t, l2);
+            if (ops && !density_quiet(m, t, tc, &adj[3u * t], l2)) {
+                break;
+            }
+            q = lengths_q(l2);
+            if (q < flip_q) {
+                break;
+            }
+            qc[t] = q;
             lo = rmk_min(lo, q);
             sum += q;
             nq++;
         }
-        r++;
-        if (r == full) {
-            r = 0u;
-        }
+        t++;
     }
     m->min_q = lo;
     m->sum_q = sum;
@@ -1784,7 +1880,7 @@ static int run_sweep(move_call *c, int *how)
     rmk_mover *m = c->m;
     rmk_mesh2 *mesh = m->mesh;
     rmk_real l2[3];
-    bool fast = m->lag_cycles == 0u && m->prm.size.fn == NULL;
+    bool fast = m->prm.size.fn == NULL;
     /* bound: sweep_n slots (nt at the start of the sweep); a pass takes at
      * least one */
     while (m->cursor < m->sweep_n) {
@@ -2262,33 +2358,34 @@ static void run_boundary_mark(move_call *c, int *how)
     size_t end;
     /* bound: nv vertex slots from the cursor, at least one per pass */
     while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
-        /* the loads out of the loop (a byte store may alias them), and
-         * v mod active_full counted along */
+        /* the loads out of the loop (a byte store may alias them) */
         const uint8_t *vflag = mesh->vflag;
         uint8_t *act = m->act;
         size_t full = (size_t)m->prm.active_full;
         size_t slice = m->slice;
-        size_t r = v % full;
         bool boxes = !m->moved_all[0] && !m->moved_all[1]; /* rests_outside may pass some */
-        for (; v < end; v++) { /* bound: the run's end - v slots */
-            if (r == slice) {
-                act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
-            } else if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER |
-                                    RMK_VF_FIXED)) == RMK_VF_BOUNDARY &&
-                       (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u) {
-                if (boxes && rests_outside(m, v, act[v])) {
-                    c->r.rests_passed++;
-                } else if (!boundary_rests(m, v)) {
-                    act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
-                } else {
-                    /* at rest: tested */
+        /* bound: a pass takes at least one slot of the run */
+        while (v < end) {
+            /* the slots up to the next one of the slice (v mod full ==
+             * slice), then that one */
+            size_t gap = (slice + full - v % full) % full;
+            size_t stop = end - v > gap ? v + gap : end;
+            for (; v < stop; v++) { /* bound: stop - v slots */
+                if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER |
+                                 RMK_VF_FIXED)) == RMK_VF_BOUNDARY &&
+                    (act[v] & RMK_SMOOTH_ACT_NEXT) == 0u) {
+                    if (boxes && rests_outside(m, v, act[v])) {
+                        c->r.rests_passed++;
+                    } else if (!boundary_rests(m, v)) {
+                        act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT);
+                    } else {
+                        /* at rest: tested */
+                    }
                 }
-            } else {
-                /* not a boundary vertex to test */
             }
-            r++;
-            if (r == full) {
-                r = 0u;
+            if (v < end) {
+                act[v] = (uint8_t)(act[v] | RMK_SMOOTH_ACT_NEXT); /* the slice's */
+                v++;
             }
         }
     }
@@ -2493,6 +2590,12 @@ static int run_cycle(move_call *c, int *how)
     size_t cap = 11u + (size_t)m->prm.max_substeps * (3u + 3u * (size_t)m->prm.spring_iters);
     for (k = 0u; k < cap; k++) { /* bound: cap stage passes, see above */
         int st = RMK_OK;
+        if (m->prm.deadline != 0u && m->stage != c->rate_stage && c->until > c->used) {
+            /* a deadline plans each stage's units at its own cost
+             * (stage_cycles): the stretch ends here, and the next unit
+             * reads the clock */
+            c->until = c->used;
+        }
         switch (m->stage) {
         case ST_GRID:
             run_grid(c, how);
@@ -2698,6 +2801,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     c.r.period = m->periods;
     c.t0 = m->prm.deadline != 0u ? rmk_port_cycles() : 0u;
     c.last = c.t0;
+    c.rate_stage = m->stage;
     m->refused = 0u;
     m->squeezed = 0u;
     m->mended = 0u;

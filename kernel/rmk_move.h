@@ -186,7 +186,13 @@
  * start and then after each stretch of units it allowed itself: as many
  * units as fit the cycles left at RMK_MOVE_RATE_MARGIN times the most
  * cycles per unit this mover has measured between two reads
- * (m->unit_cycles, at least 1), at most RMK_MOVE_CHUNK. An operation of
+ * (m->unit_cycles, at least 1), at most RMK_MOVE_CHUNK. A stretch stays
+ * within one stage of the cycle, and once a stage has been measured
+ * (m->stage_cycles) its stretch is planned at its own most for all units
+ * but one, which may cost m->unit_cycles: a sweep slot costs a fraction
+ * of a boundary vertex's spring move, and planning every unit at the
+ * dearest read the clock ~300 times a period (docs/move.md, round 14).
+ * An operation of
  * the sweep (RMK_MOVE_OP_UNITS units) reads the clock before it and is
  * timed alone: it starts only if the cycles left exceed the most one has
  * taken (m->op_cycles; before the first, its units at the planned rate).
@@ -299,6 +305,9 @@
  * unit measured so far (a stretch's rate is its mean: one costlier unit
  * in it is not seen alone). */
 #define RMK_MOVE_RATE_MARGIN 2u
+/* The stages of a cycle (the table above), for the deadline's costs per
+ * stage. */
+#define RMK_MOVE_STAGES 12u
 /* Largest max_substeps and spring_iters. */
 #define RMK_MOVE_MAX_SUBSTEPS 64u
 #define RMK_MOVE_MAX_ITERS 64u
@@ -436,6 +445,9 @@ typedef struct rmk_mover {
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t unit_cycles;      /* deadline: the most cycles per unit measured between two
                                   clock reads (rounded up) */
+    uint32_t stage_cycles[RMK_MOVE_STAGES]; /* deadline: the same, per stage of the cycle
+                                  (0: none measured yet; a stretch then plans with
+                                  unit_cycles) */
     uint32_t op_cycles;        /* deadline: the most cycles one operation has taken */
     size_t periods;
     size_t cycle_period;       /* the period in which the current cycle started */

@@ -1625,7 +1625,9 @@ static void test_set_deadline(rmk_test *t)
  *   same run without the preset does operations (so the test can fail);
  *   the calls that waited for an operation make cycles span periods, so
  *   there are fewer spring iterations than periods, but some;
- * - the costs measured are kept and only grow. */
+ * - the costs measured are kept and only grow; each stage's own most
+ *   (stage_cycles, which plans that stage's stretches) is at most
+ *   unit_cycles, and at least three stages have one. */
 static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
 {
     rmk_mover_params prm;
@@ -1646,6 +1648,8 @@ static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
         size_t ops = 0u;
         size_t out = 0u;
         size_t springs = 0u;
+        size_t staged = 0u;
+        unsigned i;
         uint32_t unit0;
         RMK_CHECK_INT(t, tm_init(&prm), RMK_OK);
         RMK_CHECK_INT(t, rmk_mover_set_deadline(&tm_mover, 1000000000u), RMK_OK);
@@ -1666,7 +1670,15 @@ static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
             }
             RMK_CHECK(t, tm_mover.unit_cycles >= unit0);
             unit0 = tm_mover.unit_cycles;
+            for (i = 0u; i < RMK_MOVE_STAGES; i++) { /* bound: RMK_MOVE_STAGES stages */
+                /* a stage's most is one of the stretches unit_cycles saw */
+                RMK_CHECK(t, tm_mover.stage_cycles[i] <= tm_mover.unit_cycles);
+                if (k == 39u && tm_mover.stage_cycles[i] > 0u) {
+                    staged++;
+                }
+            }
         }
+        RMK_CHECK(t, staged >= 3u); /* the springs, the sweep and another stage measured */
         RMK_CHECK_INT(t, rmk_mesh2_check(&tm_mesh, NULL), RMK_OK);
         RMK_CHECK(t, springs > 0u);
         RMK_CHECK(t, tm_mover.unit_cycles > 0u); /* measured */
