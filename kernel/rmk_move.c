@@ -1666,21 +1666,6 @@ static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, con
     return true;
 }
 
-/* A run of the sweep's slots from sweep_cursor on at which run_sweep
- * would do nothing but count the triangle's q: dead slots, triangles no
- * corner of which changed since the last sweep (run_sweep's clean ones),
- * and the others (changed, or of the cycle's slice, or all in a whole
- * cycle) when the density tests find nothing (density_quiet, or the
- * call's operations are spent) and q >= flip_q. At most `most` slots and
- * none past the last slot. A triangle no corner of which moved at all (no
- * ACT_STALE, no ACT_MARK) takes the q the last sweep measured (qc), the
- * others are measured (and qc kept up); the q are summed with the same
- * operations in the same order as run_sweep's, and the cursors, the units
- * and the sums go on: the same bits as run_sweep's own visits, in a loop
- * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
- * visit). Only with vertex sizes; while the mesh lags a triangle with a
- * boundary edge is left to run_sweep (its notch test: sweep_notches does
- * nothing on the others); with qc_use false every q is measured. */
 /* Has the triangle whose neighbours are ta an edge on the boundary? */
 static inline bool has_boundary_edge(const rmk_index *ta)
 {
@@ -1736,6 +1721,21 @@ static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, 
     return t;
 }
 
+/* A run of the sweep's slots from sweep_cursor on at which run_sweep
+ * would do nothing but count the triangle's q: dead slots, triangles no
+ * corner of which changed since the last sweep (run_sweep's clean ones),
+ * and the others (changed, or of the cycle's slice, or all in a whole
+ * cycle) when the density tests find nothing (density_quiet, or the
+ * call's operations are spent) and q >= flip_q. At most `most` slots and
+ * none past the last slot. A triangle no corner of which moved at all (no
+ * ACT_STALE, no ACT_MARK) takes the q the last sweep measured (qc), the
+ * others are measured (and qc kept up); the q are summed with the same
+ * operations in the same order as run_sweep's, and the cursors, the units
+ * and the sums go on: the same bits as run_sweep's own visits, in a loop
+ * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
+ * visit). Only with vertex sizes; while the mesh lags a triangle with a
+ * boundary edge is left to run_sweep (its notch test: sweep_notches does
+ * nothing on the others); with qc_use false every q is measured. */
 static size_t sweep_quiet_run(move_call *c, size_t most)
 {
     rmk_mover *m = c->m;

@@ -191,7 +191,7 @@
  * (m->stage_cycles) its stretch is planned at its own most for all units
  * but one, which may cost m->unit_cycles: a sweep slot costs a fraction
  * of a boundary vertex's spring move, and planning every unit at the
- * dearest read the clock ~300 times a period (docs/move.md, round 14).
+ * dearest read the clock ~380 times a period (docs/move.md, round 14).
  * An operation of
  * the sweep (RMK_MOVE_OP_UNITS units) reads the clock before it and is
  * timed alone: it starts only if the cycles left exceed the most one has
