@@ -777,6 +777,7 @@ static size_t deadline_fit(const move_call *c, uint32_t spent)
     uint32_t all = m->unit_cycles > 0u ? m->unit_cycles : 1u;
     uint32_t own = m->stage_cycles[c->rate_stage];
     uint32_t left;
+    uint32_t fit;
     all = all <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? all * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
     own = own <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? own * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
     if (spent >= m->prm.deadline) {
@@ -786,13 +787,11 @@ static size_t deadline_fit(const move_call *c, uint32_t spent)
     if (own > 0u && own < all && left > all) {
         /* the stage's own cost for all units but one, which may cost the
          * most any unit has: (n - 1) own + all <= left */
-        uint32_t more = (left - all) / own;
-        return (size_t)more + 1u;
+        fit = (left - all) / own + 1u; /* < left: no wrap */
+    } else {
+        fit = left / all;
     }
-    {
-        uint32_t fit = left / all;
-        return (size_t)fit;
-    }
+    return (size_t)fit;
 }
 
 /* May the call start the next unit? Past `until`: at the budget, no; with
@@ -895,19 +894,16 @@ static int run_springs(move_call *c, int *how)
          * deadline what fits the cycles left (may_start_slow) */
         room = c->until - c->used;
         if (m->prm.mend_q > R0 && m->lag_cycles > 0u) {
-            if (room > 2u * MEND_RESERVE) {
-                room -= MEND_RESERVE;
-                c->mend_kept = true;
-            } else if (c->mend_kept) {
-                /* the reserve an earlier stretch kept is the mend's: a
-                 * later stretch gets only what lies beyond it */
+            /* kept once the rest is more than twice the reserve; a later
+             * stretch of the call gets only what lies beyond it (with too
+             * little for a reserve ever, the stretch takes it all) */
+            c->mend_kept = c->mend_kept || room > 2u * MEND_RESERVE;
+            if (c->mend_kept) {
                 if (room <= MEND_RESERVE) {
                     *how = RUN_CUT;
                     return RMK_OK;
                 }
                 room -= MEND_RESERVE;
-            } else {
-                /* too little for a reserve: the stretch takes it all */
             }
         }
         st = rmk_smooth_step(&m->smooth, room, &sr);
@@ -1666,6 +1662,14 @@ static bool density_quiet(const rmk_mover *m, size_t t, const rmk_index *tc, con
     return true;
 }
 
+/* The end of the run of slots from t on, before end, that holds no slot
+ * of the cycle's slice (slot mod full == slice): that slot, or end. */
+static inline size_t slice_stop(size_t t, size_t end, size_t full, size_t slice)
+{
+    size_t gap = (slice + full - t % full) % full;
+    return end - t > gap ? t + gap : end;
+}
+
 /* Has the triangle whose neighbours are ta an edge on the boundary? */
 static inline bool has_boundary_edge(const rmk_index *ta)
 {
@@ -1674,23 +1678,17 @@ static inline bool has_boundary_edge(const rmk_index *ta)
 
 /* The clean slots from t on, before stop, of a quiet run (below): dead
  * ones passed, the q of each triangle no corner of which changed counted
- * into *lo, *sum, *nq as run_sweep's clean visit counts it (clean_q: the
- * cached q when no corner moved at all and qc_use, else measured and
- * kept). Returns the first slot not taken: stop, or one that wants the
- * full visit (a corner changed), or with `lag` one with a boundary edge
- * (*notch set: run_sweep's visit, with the notch test). */
+ * into *lo, *sum, *nq as run_sweep's clean visit counts it (clean_q).
+ * Returns the first slot not taken: stop, or one that wants the full
+ * visit (a corner changed), or with `lag` one with a boundary edge (its
+ * notch test is run_sweep's). */
 static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, rmk_real *lo,
-                                 rmk_real *sum, size_t *nq, bool *notch)
+                                 rmk_real *sum, size_t *nq)
 {
-    const rmk_mesh2 *mesh = m->mesh;
-    const rmk_index *tri = mesh->tri;
-    const rmk_index *adj = mesh->adj;
+    const rmk_index *tri = m->mesh->tri;
+    const rmk_index *adj = m->mesh->adj;
     const uint8_t *act = m->act;
-    rmk_real *qc = m->qc;
-    /* clean_q's test as one mask: the cached q when (a | force) has no
-     * bit of ACT_STALE | ACT_MARK; without the cache force makes every q
-     * measured */
-    unsigned force = m->qc_use ? 0u : ACT_STALE;
+    bool cached = m->qc_use;
     for (; t < stop; t++) { /* bound: stop - t slots */
         const rmk_index *tc = &tri[3u * t];
         unsigned a;
@@ -1703,17 +1701,9 @@ static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, 
             break; /* changed: the full visit */
         }
         if (lag && has_boundary_edge(&adj[3u * t])) {
-            *notch = true;
             break;
         }
-        if (((a | force) & (ACT_STALE | ACT_MARK)) == 0u) {
-            q = qc[t];
-        } else {
-            rmk_real l2[3];
-            sweep_lengths(mesh, (rmk_index)t, l2);
-            q = lengths_q(l2);
-            qc[t] = q;
-        }
+        q = clean_q(m, t, a, cached);
         *lo = rmk_min(*lo, q);
         *sum += q;
         (*nq)++;
@@ -1755,7 +1745,6 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     rmk_real sum = m->sum_q;
     size_t nq = m->nq;
     size_t t = t0;
-    bool notch = false;
     /* bound: a pass takes at least one slot (t grows) and t < end <= t0 +
      * most, so at most `most` passes */
     while (t < end) {
@@ -1764,18 +1753,18 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
             /* the clean slots up to the next one of the cycle's slice (t
              * mod full == slice), in a tight loop: as run_sweep's clean
              * visits, the same q in the same order */
-            size_t gap = (slice + full - t % full) % full;
-            size_t stop = end - t > gap ? t + gap : end;
+            size_t stop = slice_stop(t, end, full, slice);
             /* two copies, so the loop without the boundary test keeps its
              * locals in registers */
-            t = lag ? quiet_clean(m, true, t, stop, &lo, &sum, &nq, &notch)
-                    : quiet_clean(m, false, t, stop, &lo, &sum, &nq, &notch);
-            if (t == end || notch) {
+            t = lag ? quiet_clean(m, true, t, stop, &lo, &sum, &nq)
+                    : quiet_clean(m, false, t, stop, &lo, &sum, &nq);
+            if (t == end) {
                 break;
             }
         }
-        /* slot t: of the slice, changed, or any in a whole cycle: run_sweep's
-         * full visit, when it would find nothing */
+        /* slot t: of the slice, changed, any in a whole cycle, or (while
+         * the mesh lags) with a boundary edge: run_sweep's full visit, when
+         * it would find nothing; a boundary triangle then is run_sweep's */
         tc = &tri[3u * t];
         if (tc[0] != RMK_NONE) {
             rmk_real l2[3];
@@ -2368,8 +2357,7 @@ static void run_boundary_mark(move_call *c, int *how)
         while (v < end) {
             /* the slots up to the next one of the slice (v mod full ==
              * slice), then that one */
-            size_t gap = (slice + full - v % full) % full;
-            size_t stop = end - v > gap ? v + gap : end;
+            size_t stop = slice_stop(v, end, full, slice);
             for (; v < stop; v++) { /* bound: stop - v slots */
                 if ((vflag[v] & (RMK_VF_BOUNDARY | RMK_VF_DELETED | RMK_VF_CORNER |
                                  RMK_VF_FIXED)) == RMK_VF_BOUNDARY &&
