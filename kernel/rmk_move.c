@@ -2504,12 +2504,12 @@ static void quality_done(move_call *c)
  * qc_from on, up to sweep_cursor or, when it wrapped, up to qc_wrap and
  * then from 0 up to sweep_cursor (it visits at most the nt slots there
  * were at its start, so it wraps at most once and ends before qc_from). */
-static bool sweep_visited(const rmk_mover *m, size_t t)
+static inline bool sweep_visited(size_t from, size_t wrap, size_t cursor, size_t t)
 {
-    if (m->qc_wrap == 0u) {
-        return t >= m->qc_from && t < m->sweep_cursor;
+    if (wrap == 0u) {
+        return t >= from && t < cursor;
     }
-    return (t >= m->qc_from && t < m->qc_wrap) || t < m->sweep_cursor;
+    return (t >= from && t < wrap) || t < cursor;
 }
 
 /* min q and mean q of the mesh at the end of the cycle (nothing moves
@@ -2532,22 +2532,26 @@ static void run_quality(move_call *c, int *how)
     size_t end;
     /* bound: nt slots from the cursor, at least one per pass */
     while (next_slots(c, (size_t)mesh->nt, &slot, &end, how)) {
-        /* the sums in locals over the run (the same operations in the
-         * same order) */
+        /* the sums, the arrays and the sweep's extent in locals over the
+         * run (a byte store to qt may alias any of them in memory): the
+         * same operations in the same order as one slot at a time */
+        const rmk_index *tri = mesh->tri;
         const rmk_real *qc = m->qc;
         uint8_t *qt = m->qt;
-        bool whole = m->qc_whole;
+        bool all = cached && m->qc_whole; /* every slot's qc the sweep's */
+        size_t from = m->qc_from;
+        size_t wrap = m->qc_wrap;
+        size_t cursor = m->sweep_cursor;
         rmk_real lo = m->min_q;
         rmk_real sum = m->sum_q;
         size_t nq = m->nq;
         for (; slot < end; slot++) { /* bound: the run's end - slot slots */
-            const rmk_index *tc = &mesh->tri[3u * slot];
             rmk_real q;
-            if (tc[0] == RMK_NONE) {
+            if (tri[3u * slot] == RMK_NONE) {
                 continue;
             }
-            if (cached && qt[slot] == 0u && (whole || sweep_visited(m, slot))) {
-                q = qc[slot];
+            if (qt[slot] == 0u && (all || (cached && sweep_visited(from, wrap, cursor, slot)))) {
+                q = qc[slot]; /* the sweep measured it and it stayed */
             } else {
                 q = rmk_mesh2_triangle_quality(mesh, (rmk_index)slot);
                 qt[slot] = 0u;
