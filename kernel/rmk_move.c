@@ -323,7 +323,7 @@ static bool move_clear(rmk_mover *m, rmk_index v, const rmk_real c[2])
     if (m->grid_stale || !rmk_bgrid_filed_ends(&m->grid, mesh, v, &a, &b)) {
         return false;
     }
-    if (m->lag_cycles > 0u && move_folds(m, v, a, b, c)) {
+    if (m->notch_cycles > 0u && move_folds(m, v, a, b, c)) {
         return false;
     }
     return rmk_bgrid_move(&m->grid, mesh, v, a, b, c);
@@ -666,6 +666,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->cycle_period = 0u;
     m->span = 1u;
     m->lag_cycles = 0u;
+    m->notch_cycles = 0u;
     m->cycles = 0u;
     m->full = true;
     m->error = RMK_OK;
@@ -1414,8 +1415,8 @@ static int try_fill(move_call *c, rmk_index e, bool *done)
 }
 
 /* The notch test (try_fill) at the origin of each boundary edge of t;
- * *changed when one was filled. Only while the mesh lags (the caller
- * tests lag_cycles): a separate function, so that the sweep's common path
+ * *changed when one was filled. Only while the mesh lags far (the caller
+ * tests notch_cycles): a separate function, so that the sweep's common path
  * stays as it was. bound: 3 edges. */
 static int sweep_notches(move_call *c, rmk_index t, bool *changed)
 {
@@ -1723,8 +1724,8 @@ static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, 
  * operations in the same order as run_sweep's, and the cursors, the units
  * and the sums go on: the same bits as run_sweep's own visits, in a loop
  * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
- * visit). Only with vertex sizes; while the mesh lags a triangle with a
- * boundary edge is left to run_sweep (its notch test: sweep_notches does
+ * visit). Only with vertex sizes; while the mesh lags far (notch_cycles)
+ * a triangle with a boundary edge is left to run_sweep (its notch test: sweep_notches does
  * nothing on the others); with qc_use false every q is measured. */
 static size_t sweep_quiet_run(move_call *c, size_t most)
 {
@@ -1740,7 +1741,7 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     size_t slice = m->slice;
     size_t t0 = m->sweep_cursor;
     size_t end = (size_t)mesh->nt - t0 < most ? (size_t)mesh->nt : t0 + most;
-    bool lag = m->lag_cycles > 0u; /* a boundary edge then wants its notch test */
+    bool lag = m->notch_cycles > 0u; /* a boundary edge then wants its notch test */
     rmk_real lo = m->min_q;
     rmk_real sum = m->sum_q;
     size_t nq = m->nq;
@@ -1763,7 +1764,7 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
             }
         }
         /* slot t: of the slice, changed, any in a whole cycle, or (while
-         * the mesh lags) with a boundary edge: run_sweep's full visit, when
+         * the mesh lags far) with a boundary edge: run_sweep's full visit, when
          * it would find nothing; a boundary triangle then is run_sweep's */
         tc = &tri[3u * t];
         if (tc[0] != RMK_NONE) {
@@ -1915,13 +1916,13 @@ static int run_sweep(move_call *c, int *how)
             unsigned a = (unsigned)m->act[tc[0]] | m->act[tc[1]] | m->act[tc[2]];
             if ((a & ACT_SWEEP) == 0u) {
                 /* nothing of t changed since the last sweep looked at it:
-                 * only its quality is counted (and while the mesh lags,
-                 * the notch test of its boundary edges). When no corner
+                 * only its quality is counted (and while the mesh lags
+                 * far, the notch test of its boundary edges). When no corner
                  * moved at all that is the q the last sweep measured
                  * (qc; every change of a place or of a triangle marks the
                  * vertices, ACT_STALE and ACT_MARK): the same bits. */
                 rmk_real q0 = clean_q(m, (size_t)t, a, m->qc_use);
-                if (m->lag_cycles > 0u) {
+                if (m->notch_cycles > 0u) {
                     st = sweep_notches(c, t, &changed);
                     if (st != RMK_OK) {
                         return st;
@@ -1939,7 +1940,7 @@ static int run_sweep(move_call *c, int *how)
         sweep_lengths(mesh, t, l2);
         if (c->ops < m->prm.max_ops) {
             c->op_short = false;
-            st = m->lag_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
+            st = m->notch_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
             if (st == RMK_OK && !changed && c->ops < m->prm.max_ops) {
                 st = sweep_density(c, t, l2, &changed);
             }
@@ -2618,6 +2619,13 @@ static int run_cycle(move_call *c, int *how)
                 m->lag_cycles--;
             } else {
                 /* the mesh has followed for RMK_MOVE_LAG_CYCLES cycles */
+            }
+            if (m->span > RMK_MOVE_NOTCH_SPAN) {
+                m->notch_cycles = RMK_MOVE_LAG_CYCLES;
+            } else if (m->notch_cycles > 0u) {
+                m->notch_cycles--;
+            } else {
+                /* no cycle beyond RMK_MOVE_NOTCH_SPAN periods lately */
             }
             /* with an active set only the first cycle is a whole one; then
              * each cycle takes the slot slice cycles mod active_full of the

@@ -140,8 +140,9 @@
  * that rebuild every boundary change is refused). Without a budget the
  * demos' meshes are the same bits as without the guard (it refuses
  * nothing there).
- * While the mesh lags (cycles spread over several periods, and
- * RMK_MOVE_LAG_CYCLES cycles after) two more repairs run, for a boundary
+ * While the mesh lags far (after a cycle spread over more than
+ * RMK_MOVE_NOTCH_SPAN periods, and RMK_MOVE_LAG_CYCLES cycles after) two
+ * more repairs run, for a boundary
  * that the lagging geometry folded: the guard also refuses a boundary
  * vertex's move that makes the angle between two boundary edges at it or
  * at a neighbour smaller than acos RMK_MOVE_FOLD_COS (5 degrees) and
@@ -281,13 +282,24 @@
 #if RMK_MOVE_MEND_MAX < 1 || RMK_MOVE_MEND_MAX > 64
 #error "RMK_MOVE_MEND_MAX must be 1 .. 64 (the mover's list of noted triangles)"
 #endif
-/* The fold test of the crossing guard and the notch fill run while the
- * cycles are spread over several periods (a budget below one cycle) and
- * for this many cycles after: a mesh whose cycles keep up with the
- * periods was not seen to fold its boundary (docs/move.md, round 7), and
- * the tests cost about 10% of a period on cortex-m4f. */
+/* The mend runs while the cycles are spread over several periods (a
+ * budget or a deadline below one cycle) and for this many cycles after;
+ * the fold test of the crossing guard and the notch fill the same, but
+ * only after a cycle spread over more than RMK_MOVE_NOTCH_SPAN periods: a
+ * mesh whose cycles keep up with the periods was not seen to fold its
+ * boundary (docs/move.md, round 7), and the tests cost about 10% of a
+ * period on cortex-m4f. */
 #ifndef RMK_MOVE_LAG_CYCLES
 #define RMK_MOVE_LAG_CYCLES 8u
+#endif
+/* A cycle over two periods (a deadline a little below one cycle, the
+ * demos' state under 1 ms on cortex-m4f) moves the boundary by twice
+ * max_step; the fold test and the notch fill are left off there: without
+ * them such a period does 12% (ellipse) to 23% (piston) more units, and
+ * over 74 deadline runs per demo the quality was as good or better
+ * (docs/move.md, round 15). */
+#ifndef RMK_MOVE_NOTCH_SPAN
+#define RMK_MOVE_NOTCH_SPAN 2u
 #endif
 #ifndef RMK_MOVE_SPAN_MAX
 #define RMK_MOVE_SPAN_MAX 8u
@@ -453,7 +465,10 @@ typedef struct rmk_mover {
     size_t cycle_period;       /* the period in which the current cycle started */
     unsigned span;             /* periods since the cycle before started (1 .. RMK_MOVE_SPAN_MAX) */
     unsigned lag_cycles;       /* > 0: the mesh lagged within the last RMK_MOVE_LAG_CYCLES
-                                  cycles (fold test and notch fill on) */
+                                  cycles (the mend on) */
+    unsigned notch_cycles;     /* > 0: a cycle spread over more than RMK_MOVE_NOTCH_SPAN
+                                  periods within the last RMK_MOVE_LAG_CYCLES cycles
+                                  (fold test and notch fill on) */
     int error;                 /* a failed call's status; the mover refuses to go on */
     rmk_bgrid grid;            /* crossing guard: the boundary edges (rmk_bgrid.h) */
     bool grid_stale;           /* the caller changed the mesh: the guard refuses every

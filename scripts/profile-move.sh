@@ -9,7 +9,9 @@
 # chain. The log goes through a pipe (a few hundred MB, never on disk).
 # Needs qemu-system-arm, arm-none-eabi-gcc / -addr2line, python3. One run
 # at a time (one build directory, build-profile). PROFILE_EXTRA adds
-# flags to the bench: PROFILE_EXTRA=-DBENCH_MV_MOTION_STEPS=1000000u
+# flags to the bench: PROFILE_EXTRA=-DBENCH_MV_PROFILE_DEADLINE=168000u runs
+# under that deadline (instructions a period; SUBSTEPS 0 the defaults);
+# PROFILE_EXTRA=-DBENCH_MV_MOTION_STEPS=1000000u
 # spreads the motion over 10^6 steps, so the periods are (nearly) at rest.
 # PROFILE_WINDOW=FROM:TO counts periods FROM+1 .. TO instead (e.g. 511:512,
 # the bench's instr_max_step 512 alone); PROFILE_CALLS=1 adds the calls

@@ -1931,6 +1931,9 @@ static void test_deadline_call_goes_on_with_the_next_cycle(rmk_test *t)
  * lowest. */
 typedef struct tm_budget_run {
     size_t bad, cut, crossed, over, refused, notches;
+    size_t span2;    /* periods whose last cycle began two periods before */
+    size_t lag_on;   /* periods that end with the mend on (lag_cycles) */
+    size_t notch_on; /* periods that end with the notch repairs on (notch_cycles) */
     rmk_real final_q, min_q;
 } tm_budget_run;
 
@@ -1951,6 +1954,9 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
     out->over = 0u;
     out->refused = 0u;
     out->notches = 0u;
+    out->span2 = 0u;
+    out->lag_on = 0u;
+    out->notch_on = 0u;
     out->final_q = RMK_R(0.0);
     out->min_q = RMK_R(1.0);
     RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
@@ -1991,6 +1997,9 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
         }
         out->refused += r.crossings_refused;
         out->notches += r.notches;
+        out->span2 += tm_demo.mover.span == 2u ? 1u : 0u;
+        out->lag_on += tm_demo.mover.lag_cycles > 0u ? 1u : 0u;
+        out->notch_on += tm_demo.mover.notch_cycles > 0u ? 1u : 0u;
     }
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
@@ -2031,6 +2040,7 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)run.bad, 0);
     RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
     RMK_CHECK(t, run.cut > 200u);
+    RMK_CHECK(t, run.notch_on > 900u); /* cycles over 4 or 5 periods: the repairs on */
     RMK_CHECK(t, run.min_q > RMK_R(0.3));
     RMK_CHECK(t, run.final_q > RMK_R(0.6));
     tm_piston_budget_run(t, 50u, t->quick ? 10u : 1u, &run);
@@ -2215,6 +2225,34 @@ static void test_geometry_left_out_ellipse_changes_no_bit(rmk_test *t)
     }
     RMK_CHECK(t, n == 24u * per);
     RMK_CHECK_INT(t, (int64_t)bad, 0);
+}
+
+/* A budget a little below one cycle, so that most cycles take two
+ * periods, as a 1 ms deadline gives the full-size demos on cortex-m4f:
+ * the mend is on (the cycles lag), the fold test and the notch fill are
+ * not (RMK_MOVE_NOTCH_SPAN); the mesh stays valid, its boundary never
+ * crosses itself (tested every period: the fold test is off), min q stays
+ * above 0.3 and it recovers. At 300 units (cycles over 4 or 5 periods) the
+ * repairs are on. */
+static void test_two_period_cycles_leave_the_notch_repairs_off(rmk_test *t)
+{
+    tm_budget_run run;
+    tm_piston_budget_run(t, 700u, t->quick ? 10u : 1u, &run);
+    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
+    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    RMK_CHECK(t, run.span2 > 900u);  /* most cycles took two periods */
+    RMK_CHECK(t, run.lag_on > 900u); /* the mend was on */
+    /* the repairs only after the odd cycle over three periods (a wait for
+     * an operation); with them tied to the mend: as often as it */
+    RMK_CHECK(t, 10u * run.notch_on < run.lag_on);
+    RMK_CHECK(t, run.min_q > RMK_R(0.3));
+    RMK_CHECK(t, run.final_q > RMK_R(0.6));
+    rmk_test_write("    piston at 700 units (cycles over two periods): periods with the notch repairs on ");
+    rmk_test_putu(run.notch_on);
+    rmk_test_write(", with the mend on ");
+    rmk_test_putu(run.lag_on);
+    rmk_test_write("\n");
 }
 
 /* The full-size piston (scale 1, ~500 vertices) under 600 units per call
@@ -2526,6 +2564,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_fans_at_the_degree_cap_keep_the_mover_valid);
     RMK_TEST_RUN(t, test_spring_chunks_give_the_same_mesh);
     RMK_TEST_RUN(t, test_piston_under_a_small_budget_never_folds_a_fan);
+    RMK_TEST_RUN(t, test_two_period_cycles_leave_the_notch_repairs_off);
     RMK_TEST_RUN(t, test_every_budget_leaves_a_valid_mesh);
     RMK_TEST_RUN(t, test_geometry_left_out_ellipse_changes_no_bit);
     RMK_TEST_RUN(t, test_full_size_piston_under_a_small_budget);

@@ -385,7 +385,11 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
 void bench_move(void)
 {
 #if defined(BENCH_MV_PROFILE)
-    bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, 0u, 0u, RMK_R(0.0));
+#if !defined(BENCH_MV_PROFILE_DEADLINE)
+#define BENCH_MV_PROFILE_DEADLINE 0u /* instructions a period; 0: none */
+#endif
+    bench_mv_case(BENCH_MV_PROFILE_CASE, BENCH_MV_PROFILE_SUBSTEPS, BENCH_MV_PROFILE_DEADLINE, 0u,
+                  RMK_R(0.0));
 #elif defined(BENCH_MV_DEADLINE_SCAN)
     uint32_t dl;
     /* bound: (TO - FROM) / STEP + 1 deadlines */
