@@ -207,6 +207,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     uint32_t ratio = 0u;
     uint32_t port_deadline = 0u;
     uint32_t cut = 0u;
+    uint32_t cycles = 0u; /* periods whose call ended a cycle (its q measured) */
     uint32_t recovery = BENCH_MV_NEVER;
     uint32_t over = 0u;
     uint32_t over_max = 0u;
@@ -304,6 +305,9 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         } else if (rc != RMK_OK) {
             errors++;
         }
+        if (rep.q_measured) {
+            cycles++;
+        }
         work_sum += rep.work;
         if ((uint32_t)rep.work > work_max) {
             work_max = (uint32_t)rep.work;
@@ -367,6 +371,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     bench_json_u32("instr_goal", BENCH_MV_GOAL);
     bench_json_bool("meets_goal", max <= BENCH_MV_GOAL);
     bench_json_u32("work_max", work_max);
+    bench_json_u32("cycles_done", cycles);
     bench_json_ratio("work_mean", work_sum, BENCH_MV_STEPS);
     bench_json_ratio("instr_per_unit", sum, work_sum);
     bench_json_u32("min_q_x10000", bench_mv_q(min_q));
