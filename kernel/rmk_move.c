@@ -876,7 +876,6 @@ static int run_mends(move_call *c, bool whole);
 static int run_springs(move_call *c, int *how)
 {
     rmk_mover *m = c->m;
-    rmk_smooth_report sr;
     size_t k;
     /* bound: each pass spends at least one unit or completes the iteration,
      * and one iteration is at most 2 nv + 7 nt units (3 nv + nt with an
@@ -907,7 +906,9 @@ static int run_springs(move_call *c, int *how)
                 room -= MEND_RESERVE;
             }
         }
-        st = rmk_smooth_step(&m->smooth, room, &sr);
+        /* no report copy a stretch: the iteration's report is read at
+         * its end, or at an error, from m->smooth.report */
+        st = rmk_smooth_step(&m->smooth, room, NULL);
         c->used += m->smooth.report.units - before;
         /* the visits of what this stretch noted (none after an error) */
         mst = m->nmend > 0u && (st == RMK_OK || st == RMK_E_BUDGET) ? run_mends(c, st == RMK_OK)
@@ -917,14 +918,14 @@ static int run_springs(move_call *c, int *how)
         }
         if (st == RMK_OK) {
             c->r.spring_iterations++;
-            c->r.held = sr.held;
-            c->r.max_boundary = sr.max_boundary;
-            m->max_boundary = sr.max_boundary;
+            c->r.held = m->smooth.report.held;
+            c->r.max_boundary = m->smooth.report.max_boundary;
+            m->max_boundary = m->smooth.report.max_boundary;
             *how = RUN_DONE;
             return RMK_OK;
         }
         if (st != RMK_E_BUDGET) {
-            c->r.index = sr.index;
+            c->r.index = m->smooth.report.index;
             return st;
         }
     }
