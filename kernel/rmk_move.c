@@ -660,6 +660,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->unit_cycles = 0u;
     for (v = 0u; v < RMK_MOVE_STAGES; v++) { /* bound: RMK_MOVE_STAGES stages */
         m->stage_cycles[v] = 0u;
+        m->stage_burst[v] = 0u;
     }
     m->op_cycles = 0u;
     m->periods = 0u;
@@ -755,11 +756,19 @@ static uint32_t deadline_read(move_call *c)
     } else if (c->used > c->last_used) {
         size_t units = c->used - c->last_used;
         size_t per = (size_t)took / units + ((size_t)took % units != 0u ? 1u : 0u);
+        int s = c->rate_stage;
         if (per > (size_t)m->unit_cycles) {
             m->unit_cycles = (uint32_t)per; /* per <= took */
         }
-        if (per > (size_t)m->stage_cycles[c->rate_stage]) {
-            m->stage_cycles[c->rate_stage] = (uint32_t)per;
+        if (units >= RMK_MOVE_RATE_UNITS && per > (size_t)m->stage_cycles[s]) {
+            m->stage_cycles[s] = (uint32_t)per;
+        }
+        if (m->stage_cycles[s] > 0u) {
+            /* took <= burst + rate units from now on: the rate only grows */
+            size_t rate = sat_mul((size_t)m->stage_cycles[s], units);
+            if (rate < (size_t)took && (size_t)took - rate > (size_t)m->stage_burst[s]) {
+                m->stage_burst[s] = (uint32_t)((size_t)took - rate);
+            }
         }
     } else {
         /* nothing done since the last read */
@@ -770,29 +779,33 @@ static uint32_t deadline_read(move_call *c)
 }
 
 /* Deadline: the units that fit the cycles left, planned at
- * RMK_MOVE_RATE_MARGIN times the most cycles per unit measured (at least
- * 1), so that their cycles end strictly before the deadline. */
+ * RMK_MOVE_RATE_MARGIN times the measured costs, so that their cycles end
+ * strictly before the deadline: once the stage has a rate (stage_cycles),
+ * n - 1 units at that rate, its burst (stage_burst) and one unit at the
+ * most any unit has cost (unit_cycles, at least 1); before, every unit at
+ * that most. */
 static size_t deadline_fit(const move_call *c, uint32_t spent)
 {
     const rmk_mover *m = c->m;
-    uint32_t all = m->unit_cycles > 0u ? m->unit_cycles : 1u;
-    uint32_t own = m->stage_cycles[c->rate_stage];
-    uint32_t left;
-    uint32_t fit;
-    all = all <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? all * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
-    own = own <= UINT32_MAX / RMK_MOVE_RATE_MARGIN ? own * RMK_MOVE_RATE_MARGIN : UINT32_MAX;
+    size_t all = m->unit_cycles > 0u ? (size_t)m->unit_cycles : 1u;
+    size_t own = (size_t)m->stage_cycles[c->rate_stage];
+    size_t burst = (size_t)m->stage_burst[c->rate_stage];
+    size_t left;
+    size_t fit;
     if (spent >= m->prm.deadline) {
         return 0u;
     }
-    left = m->prm.deadline - spent - 1u;
-    if (own > 0u && own < all && left > all) {
-        /* the stage's own cost for all units but one, which may cost the
-         * most any unit has: (n - 1) own + all <= left */
-        fit = (left - all) / own + 1u; /* < left: no wrap */
+    left = (size_t)(m->prm.deadline - spent - 1u);
+    all = sat_mul(all, RMK_MOVE_RATE_MARGIN);
+    own = sat_mul(own, RMK_MOVE_RATE_MARGIN);
+    burst = sat_add(sat_mul(burst, RMK_MOVE_RATE_MARGIN), all);
+    if (own > 0u && own < all && left > burst) {
+        /* (n - 1) own + margin burst + all <= left */
+        fit = (left - burst) / own + 1u;
     } else {
         fit = left / all;
     }
-    return (size_t)fit;
+    return fit;
 }
 
 /* May the call start the next unit? Past `until`: at the budget, no; with

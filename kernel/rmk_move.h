@@ -188,19 +188,24 @@
  * units as fit the cycles left at RMK_MOVE_RATE_MARGIN times the most
  * cycles per unit this mover has measured between two reads
  * (m->unit_cycles, at least 1), at most RMK_MOVE_CHUNK. A stretch stays
- * within one stage of the cycle, and once a stage has been measured
- * (m->stage_cycles) its stretch is planned at its own most for all units
- * but one, which may cost m->unit_cycles: a sweep slot costs a fraction
- * of a boundary vertex's spring move, and planning every unit at the
- * dearest read the clock ~380 times a period (docs/move.md, round 14).
+ * within one stage of the cycle, and once a stage has a rate (the most
+ * cycles per unit of its stretches of RMK_MOVE_RATE_UNITS units or more,
+ * m->stage_cycles) its stretch is planned at that rate for all units but
+ * one, plus the stage's burst (the most cycles any of its stretches took
+ * beyond its rate, m->stage_burst), plus the one unit at m->unit_cycles:
+ * a sweep slot costs a fraction of a boundary vertex's spring move, and
+ * planning every unit at the dearest read the clock ~380 times a period
+ * (docs/move.md, rounds 14 and 15).
  * An operation of
  * the sweep (RMK_MOVE_OP_UNITS units) reads the clock before it and is
  * timed alone: it starts only if the cycles left exceed the most one has
  * taken (m->op_cycles; before the first, its units at the planned rate).
  * A unit or an operation that does not fit is not started
  * (report.deadline_out; an operation waits for the next call, as under a
- * budget). So a call passes the deadline only when it meets a stretch or
- * an operation costlier than any this mover measured before; the first
+ * budget). So a call passes the deadline only when it meets a stretch
+ * that takes more than RMK_MOVE_RATE_MARGIN times what its stage's rate
+ * and burst and the dearest unit measured so far say, or an operation
+ * costlier than any this mover measured before; the first
  * stretch of its first call, before any measurement, is RMK_MOVE_CHUNK
  * units. The two costs only grow; a caller may preset them (from an
  * earlier run, or from a warm-up under a deadline of UINT32_MAX, which
@@ -317,6 +322,10 @@
  * unit measured so far (a stretch's rate is its mean: one costlier unit
  * in it is not seen alone). */
 #define RMK_MOVE_RATE_MARGIN 2u
+/* Deadline: a stage's rate (stage_cycles) is measured over its stretches
+ * of at least this many units; a shorter one (a run of boundary vertices,
+ * the end of a period) adds to its burst (stage_burst) instead. */
+#define RMK_MOVE_RATE_UNITS 16u
 /* The stages of a cycle (the table above), for the deadline's costs per
  * stage. */
 #define RMK_MOVE_STAGES 12u
@@ -457,9 +466,12 @@ typedef struct rmk_mover {
     bool smooth_started;       /* rmk_smooth_begin has run */
     uint32_t unit_cycles;      /* deadline: the most cycles per unit measured between two
                                   clock reads (rounded up) */
-    uint32_t stage_cycles[RMK_MOVE_STAGES]; /* deadline: the same, per stage of the cycle
-                                  (0: none measured yet; a stretch then plans with
-                                  unit_cycles) */
+    uint32_t stage_cycles[RMK_MOVE_STAGES]; /* deadline: per stage of the cycle, the most
+                                  cycles per unit of its stretches of at least
+                                  RMK_MOVE_RATE_UNITS units (0: none measured yet; a
+                                  stretch then plans with unit_cycles) */
+    uint32_t stage_burst[RMK_MOVE_STAGES]; /* deadline: per stage, the most cycles any of
+                                  its stretches took beyond stage_cycles per unit */
     uint32_t op_cycles;        /* deadline: the most cycles one operation has taken */
     size_t periods;
     size_t cycle_period;       /* the period in which the current cycle started */

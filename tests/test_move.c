@@ -1625,9 +1625,11 @@ static void test_set_deadline(rmk_test *t)
  *   same run without the preset does operations (so the test can fail);
  *   the calls that waited for an operation make cycles span periods, so
  *   there are fewer spring iterations than periods, but some;
- * - the costs measured are kept and only grow; each stage's own most
- *   (stage_cycles, which plans that stage's stretches) is at most
- *   unit_cycles, and at least three stages have one. */
+ * - the costs measured are kept and only grow; each stage's rate
+ *   (stage_cycles, the most per unit of its stretches of
+ *   RMK_MOVE_RATE_UNITS units or more, which plans that stage's
+ *   stretches with its burst) is at most unit_cycles, and at least three
+ *   stages have one. */
 static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
 {
     rmk_mover_params prm;
@@ -1671,7 +1673,7 @@ static void test_deadline_plans_with_the_measured_costs(rmk_test *t)
             RMK_CHECK(t, tm_mover.unit_cycles >= unit0);
             unit0 = tm_mover.unit_cycles;
             for (i = 0u; i < RMK_MOVE_STAGES; i++) { /* bound: RMK_MOVE_STAGES stages */
-                /* a stage's most is one of the stretches unit_cycles saw */
+                /* a stage's rate is one of the stretches unit_cycles saw */
                 RMK_CHECK(t, tm_mover.stage_cycles[i] <= tm_mover.unit_cycles);
                 if (k == 39u && tm_mover.stage_cycles[i] > 0u) {
                     staged++;
