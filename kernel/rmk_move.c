@@ -1739,8 +1739,9 @@ static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, 
  * and the sums go on: the same bits as run_sweep's own visits, in a loop
  * of locals. Returns the slots taken (0: sweep_cursor needs run_sweep's
  * visit). Only with vertex sizes; while the mesh lags far (notch_cycles)
- * a triangle with a boundary edge is left to run_sweep (its notch test: sweep_notches does
- * nothing on the others); with qc_use false every q is measured. */
+ * a triangle with a boundary edge is left to run_sweep (its notch test:
+ * sweep_notches does nothing on the others); with qc_use false every q is
+ * measured. */
 static size_t sweep_quiet_run(move_call *c, size_t most)
 {
     rmk_mover *m = c->m;

@@ -301,8 +301,8 @@
  * demos' state under 1 ms on cortex-m4f) moves the boundary by twice
  * max_step; the fold test and the notch fill are left off there: without
  * them such a period does 12% (ellipse) to 23% (piston) more units, and
- * over 74 deadline runs per demo the quality was as good or better
- * (docs/move.md, round 15). */
+ * the deadline scans found the quality no worse (docs/move.md, round
+ * 15). */
 #ifndef RMK_MOVE_NOTCH_SPAN
 #define RMK_MOVE_NOTCH_SPAN 2u
 #endif

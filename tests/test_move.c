@@ -2006,6 +2006,15 @@ static void tm_piston_budget_run_at(rmk_test *t, rmk_real scale, size_t budget, 
     RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
 }
 
+/* A budget run that stayed sound: no mesh rmk_mesh2_check refused, no
+ * boundary crossing where tested, no call past its work bound. */
+static void tm_budget_run_sound(rmk_test *t, const tm_budget_run *run)
+{
+    RMK_CHECK_INT(t, (int64_t)run->bad, 0);
+    RMK_CHECK_INT(t, (int64_t)run->crossed, 0);
+    RMK_CHECK_INT(t, (int64_t)run->over, 0);
+}
+
 static void tm_piston_budget_run(rmk_test *t, size_t budget, size_t every, tm_budget_run *out)
 {
     tm_piston_budget_run_at(t, RMK_R(2.0), budget, every, true, out);
@@ -2033,9 +2042,7 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
 {
     tm_budget_run run;
     tm_piston_budget_run(t, 100u, t->quick ? 10u : 1u, &run);
-    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
-    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
-    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    tm_budget_run_sound(t, &run);
     RMK_CHECK(t, run.cut > 500u); /* the budget did cut most calls */
     RMK_CHECK(t, run.final_q > RMK_R(0.6)); /* recovered */
     tm_piston_budget_run(t, 300u, t->quick ? 10u : 1u, &run);
@@ -2046,9 +2053,7 @@ static void test_piston_under_a_small_budget_never_folds_a_fan(rmk_test *t)
     RMK_CHECK(t, run.min_q > RMK_R(0.3));
     RMK_CHECK(t, run.final_q > RMK_R(0.6));
     tm_piston_budget_run(t, 50u, t->quick ? 10u : 1u, &run);
-    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
-    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
-    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    tm_budget_run_sound(t, &run);
     RMK_CHECK(t, run.refused > 0u); /* the guard did act */
     RMK_CHECK(t, run.notches > 0u); /* slits were zipped */
     if (!t->quick) {
@@ -2240,9 +2245,7 @@ static void test_two_period_cycles_leave_the_notch_repairs_off(rmk_test *t)
 {
     tm_budget_run run;
     tm_piston_budget_run(t, 700u, t->quick ? 10u : 1u, &run);
-    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
-    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
-    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    tm_budget_run_sound(t, &run);
     RMK_CHECK(t, run.span2 > 900u);  /* most cycles took two periods */
     RMK_CHECK(t, run.lag_on > 900u); /* the mend was on */
     /* the repairs only after the odd cycle over three periods (a wait for
@@ -2274,9 +2277,7 @@ static void test_full_size_piston_under_a_small_budget(rmk_test *t)
         return;
     }
     tm_piston_budget_run_at(t, RMK_R(1.0), 600u, 1u, true, &run);
-    RMK_CHECK_INT(t, (int64_t)run.bad, 0);
-    RMK_CHECK_INT(t, (int64_t)run.crossed, 0);
-    RMK_CHECK_INT(t, (int64_t)run.over, 0);
+    tm_budget_run_sound(t, &run);
     RMK_CHECK(t, run.refused > 0u);
     RMK_CHECK(t, run.final_q > RMK_R(0.6)); /* recovered */
     tm_piston_budget_run_at(t, RMK_R(1.0), 600u, 1u, false, &run);
