@@ -789,7 +789,7 @@ static size_t deadline_fit(const move_call *c, uint32_t spent)
     const rmk_mover *m = c->m;
     size_t all = m->unit_cycles > 0u ? (size_t)m->unit_cycles : 1u;
     size_t own = (size_t)m->stage_cycles[c->rate_stage];
-    size_t burst = (size_t)m->stage_burst[c->rate_stage];
+    size_t hand; /* kept in hand: the burst and the dearest unit */
     size_t left;
     size_t fit;
     if (spent >= m->prm.deadline) {
@@ -798,10 +798,10 @@ static size_t deadline_fit(const move_call *c, uint32_t spent)
     left = (size_t)(m->prm.deadline - spent - 1u);
     all = sat_mul(all, RMK_MOVE_RATE_MARGIN);
     own = sat_mul(own, RMK_MOVE_RATE_MARGIN);
-    burst = sat_add(sat_mul(burst, RMK_MOVE_RATE_MARGIN), all);
-    if (own > 0u && own < all && left > burst) {
+    hand = sat_add(sat_mul((size_t)m->stage_burst[c->rate_stage], RMK_MOVE_RATE_MARGIN), all);
+    if (own > 0u && own < all && left > hand) {
         /* (n - 1) own + margin burst + all <= left */
-        fit = (left - burst) / own + 1u;
+        fit = (left - hand) / own + 1u;
     } else {
         fit = left / all;
     }
@@ -1695,9 +1695,9 @@ static inline bool has_boundary_edge(const rmk_index *ta)
  * ones passed, the q of each triangle no corner of which changed counted
  * into *lo, *sum, *nq as run_sweep's clean visit counts it (clean_q).
  * Returns the first slot not taken: stop, or one that wants the full
- * visit (a corner changed), or with `lag` one with a boundary edge (its
+ * visit (a corner changed), or with `notch` one with a boundary edge (its
  * notch test is run_sweep's). */
-static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, rmk_real *lo,
+static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop, rmk_real *lo,
                                  rmk_real *sum, size_t *nq)
 {
     const rmk_index *tri = m->mesh->tri;
@@ -1715,7 +1715,7 @@ static inline size_t quiet_clean(rmk_mover *m, bool lag, size_t t, size_t stop, 
         if ((a & ACT_SWEEP) != 0u) {
             break; /* changed: the full visit */
         }
-        if (lag && has_boundary_edge(&adj[3u * t])) {
+        if (notch && has_boundary_edge(&adj[3u * t])) {
             break;
         }
         q = clean_q(m, t, a, cached);
@@ -1756,7 +1756,7 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     size_t slice = m->slice;
     size_t t0 = m->sweep_cursor;
     size_t end = (size_t)mesh->nt - t0 < most ? (size_t)mesh->nt : t0 + most;
-    bool lag = m->notch_cycles > 0u; /* a boundary edge then wants its notch test */
+    bool notch = m->notch_cycles > 0u; /* a boundary edge then wants its notch test */
     rmk_real lo = m->min_q;
     rmk_real sum = m->sum_q;
     size_t nq = m->nq;
@@ -1772,8 +1772,8 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
             size_t stop = slice_stop(t, end, full, slice);
             /* two copies, so the loop without the boundary test keeps its
              * locals in registers */
-            t = lag ? quiet_clean(m, true, t, stop, &lo, &sum, &nq)
-                    : quiet_clean(m, false, t, stop, &lo, &sum, &nq);
+            t = notch ? quiet_clean(m, true, t, stop, &lo, &sum, &nq)
+                      : quiet_clean(m, false, t, stop, &lo, &sum, &nq);
             if (t == end) {
                 break;
             }
@@ -1785,7 +1785,7 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
         if (tc[0] != RMK_NONE) {
             rmk_real l2[3];
             rmk_real q;
-            if (lag && has_boundary_edge(&adj[3u * t])) {
+            if (notch && has_boundary_edge(&adj[3u * t])) {
                 break;
             }
             sweep_lengths(mesh, (rmk_index)t, l2);
@@ -2587,6 +2587,17 @@ static void run_quality(move_call *c, int *how)
     }
 }
 
+/* A lag counter at a cycle's start: RMK_MOVE_LAG_CYCLES when this cycle
+ * lags (the one before spanned too many periods), else one less, down to
+ * 0 (the mesh has followed for that many cycles). */
+static unsigned lag_countdown(unsigned n, bool lags)
+{
+    if (lags) {
+        return RMK_MOVE_LAG_CYCLES;
+    }
+    return n > 0u ? n - 1u : 0u;
+}
+
 /* Goes on with the cycle from the stage where the last call stopped, until
  * the cycle is complete (RUN_DONE) or the budget / deadline cuts it.
  * bound: each pass finishes a stage or returns; a cycle has at most
@@ -2628,20 +2639,8 @@ static int run_cycle(move_call *c, int *how)
              * max_step, so the mesh does not fall behind for good */
             m->span = SPAN_OF(m->periods - m->cycle_period);
             m->cycle_period = m->periods;
-            if (m->span > 1u) {
-                m->lag_cycles = RMK_MOVE_LAG_CYCLES;
-            } else if (m->lag_cycles > 0u) {
-                m->lag_cycles--;
-            } else {
-                /* the mesh has followed for RMK_MOVE_LAG_CYCLES cycles */
-            }
-            if (m->span > RMK_MOVE_NOTCH_SPAN) {
-                m->notch_cycles = RMK_MOVE_LAG_CYCLES;
-            } else if (m->notch_cycles > 0u) {
-                m->notch_cycles--;
-            } else {
-                /* no cycle beyond RMK_MOVE_NOTCH_SPAN periods lately */
-            }
+            m->lag_cycles = lag_countdown(m->lag_cycles, m->span > 1u);
+            m->notch_cycles = lag_countdown(m->notch_cycles, m->span > RMK_MOVE_NOTCH_SPAN);
             /* with an active set only the first cycle is a whole one; then
              * each cycle takes the slot slice cycles mod active_full of the
              * vertices and triangles in whole, so all are seen every
