@@ -24,9 +24,18 @@
 #define ST_BOUNDARY_MARK 9 /* active set: the boundary vertices into the next iteration */
 #define ST_SWEEP_PREP 10   /* active set: which vertices changed since the last sweep */
 #define ST_GRID 11         /* crossing guard: the grid rebuilt when wanted (cycle start) */
-#if ST_GRID >= RMK_MOVE_STAGES
+#define ST_QFIX 12         /* active set: the quality stage's short path (run_qfix) */
+#if ST_QFIX >= RMK_MOVE_STAGES
 #error "RMK_MOVE_STAGES must count the stages (stage_cycles)"
 #endif
+
+/* The sweep's qc of a slot it visited that is not in its sums: dead or
+ * changed by the visit's own operation (QC_NONE), or changed after it was
+ * counted and listed in qfix (QC_LISTED). Any q is >= 0. */
+#define QC_NONE RMK_R(-1.0)
+#define QC_LISTED RMK_R(-2.0)
+/* low_th and low_bound before a list is full: above any q. */
+#define QLOW_NONE RMK_R(2.0)
 
 /* The mover's bits in its active-set bytes, next to rmk_smooth's ACT_*: */
 #define ACT_MARK 16u  /* changed by the mover (corner, split, collapse, flip, polish) */
@@ -217,6 +226,7 @@ static void report_copy(rmk_mover_report *to, const rmk_mover_report *from)
     to->squeezes_held = from->squeezes_held;
     to->mends = from->mends;
     to->rests_passed = from->rests_passed;
+    to->q_refreshed = from->q_refreshed;
 }
 
 static bool params_ok(const rmk_mover_params *p)
@@ -557,6 +567,8 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     }
 }
 
+static void low_clear(rmk_mover *m);
+
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
 {
     rmk_smooth_params sp;
@@ -654,8 +666,11 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->caught_up = false;
     m->max_boundary = R0;
     m->min_q = R1;
+    low_clear(m);
     m->sum_q = R0;
     m->nq = 0u;
+    m->nqfix = 0u;
+    m->qfix_over = false;
     m->smooth_started = true;
     m->unit_cycles = 0u;
     for (v = 0u; v < RMK_MOVE_STAGES; v++) { /* bound: RMK_MOVE_STAGES stages */
@@ -945,6 +960,129 @@ static int run_springs(move_call *c, int *how)
     return RMK_E_INVALID; /* not reached: the iteration ends within its units */
 }
 
+/* Has the sweep under way visited slot t (sweep_visited, with the wrap as
+ * it stands)? */
+static inline bool sweep_passed(const rmk_mover *m, size_t t)
+{
+    size_t wrap = m->qc_wrap;
+    if (m->cursor == 0u) {
+        return false;
+    }
+    if (wrap == 0u) {
+        return t >= m->qc_from && t < m->sweep_cursor;
+    }
+    return (t >= m->qc_from && t < wrap) || t < m->sweep_cursor;
+}
+
+/* No q counted yet (a sweep's start). */
+static void low_clear(rmk_mover *m)
+{
+    m->nlow = 0u;
+    m->low_th = QLOW_NONE;
+    m->low_bound = QLOW_NONE;
+}
+
+/* A counted q below low_th (slot t) into the ascending list low_q: the
+ * largest entry leaves a full list. Returns the new low_th: the largest
+ * entry of a full list, which low_bound then follows (every q not taken
+ * from now on is at least that), else QLOW_NONE. */
+static rmk_real low_add(rmk_mover *m, rmk_real q, size_t t)
+{
+    unsigned n = m->nlow < RMK_MOVE_QLOW ? m->nlow : RMK_MOVE_QLOW - 1u;
+    /* bound: RMK_MOVE_QLOW entries moved up */
+    while (n > 0u && m->low_q[n - 1u] > q) {
+        m->low_q[n] = m->low_q[n - 1u];
+        m->low_t[n] = m->low_t[n - 1u];
+        n--;
+    }
+    m->low_q[n] = q;
+    m->low_t[n] = (rmk_index)t;
+    if (m->nlow < RMK_MOVE_QLOW) {
+        m->nlow++;
+    }
+    if (m->nlow < RMK_MOVE_QLOW) {
+        m->low_th = QLOW_NONE;
+    } else {
+        m->low_th = m->low_q[RMK_MOVE_QLOW - 1u];
+        m->low_bound = rmk_min(m->low_bound, m->low_th);
+    }
+    return m->low_th;
+}
+
+/* Counted slot t leaves the sums: out of low_q too, if it is there (the
+ * list is no longer full: the next counted q enter it; low_bound still
+ * bounds the others). */
+static void low_remove(rmk_mover *m, size_t t)
+{
+    unsigned i;
+    unsigned n = m->nlow;
+    for (i = 0u; i < n && (size_t)m->low_t[i] != t; i++) { /* bound: RMK_MOVE_QLOW entries */
+    }
+    if (i == n) {
+        return;
+    }
+    for (; i + 1u < n; i++) { /* bound: RMK_MOVE_QLOW entries moved down */
+        m->low_q[i] = m->low_q[i + 1u];
+        m->low_t[i] = m->low_t[i + 1u];
+    }
+    m->nlow = n - 1u;
+    m->low_th = QLOW_NONE;
+}
+
+/* The sweep changes triangle slot t (an operation made, changed or
+ * removed the triangle there). A slot it has not visited yet needs
+ * nothing: its corners carry ACT_MARK, so the visit measures it. One it
+ * visited and counted (qc >= 0) leaves the sums again, and is listed for
+ * the quality stage's short path (run_qfix) with any other visited one
+ * (QC_NONE: dead at the visit, or the visit's own operation changed it);
+ * one listed already stays as it is. Past RMK_MOVE_QFIX_MAX entries the
+ * quality stage walks every slot (qfix_over). The subtraction leaves
+ * sum_q a few ulps from the slot-order sum; a counted slot leaves low_q
+ * too (low_remove), so the lowest q of those left is known (qfix_ok). */
+static void qfix_slot(rmk_mover *m, size_t t)
+{
+    rmk_real q;
+    if (!sweep_passed(m, t)) {
+        return;
+    }
+    q = m->qc[t];
+    if (q == QC_LISTED) {
+        return;
+    }
+    if (q >= R0) {
+        m->sum_q -= q;
+        m->nq--;
+        if (m->nlow > 0u && !(q > m->low_q[m->nlow - 1u])) {
+            low_remove(m, t); /* (a q above the list's largest is not in it) */
+        }
+    }
+    if (m->nqfix < RMK_MOVE_QFIX_MAX) {
+        m->qfix[m->nqfix] = (rmk_index)t;
+        m->nqfix++;
+        m->qc[t] = QC_LISTED;
+    } else {
+        m->qfix_over = true;
+        m->qc[t] = QC_NONE;
+    }
+}
+
+/* qfix_slot for every triangle of v's fan (a walk of at most
+ * RMK_OPS_MAX_DEGREE triangles, as rmk_slots_mark_star_fan's). */
+static void qfix_fan(rmk_mover *m, rmk_index v)
+{
+    const rmk_mesh2 *mesh = m->mesh;
+    rmk_index e0 = mesh->vtri[v];
+    rmk_index e = e0;
+    unsigned k;
+    for (k = 0u; k < RMK_OPS_MAX_DEGREE && e != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE */
+        qfix_slot(m, (size_t)rmk_edge_tri(e));
+        e = rmk_edge_turn_ccw(mesh, e);
+        if (e == e0) {
+            return;
+        }
+    }
+}
+
 /* With an active set: v and its neighbours changed (the mover moved v or
  * changed its fan): into the next spring iteration and the next sweep,
  * and the triangles of v's fan into the quality stage's count (qt); one
@@ -957,6 +1095,9 @@ static void mark_star(rmk_mover *m, rmk_index v)
 {
     if (m->prm.active_tol <= R0) {
         return;
+    }
+    if (m->stage == ST_SWEEP) {
+        qfix_fan(m, v);
     }
     rmk_slots_mark_star_fan(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK, m->qt);
 }
@@ -1165,6 +1306,7 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
     rmk_mesh2 *mesh = c->m->mesh;
     bool guard = c->m->prm.crossing_guard;
     rmk_index x;
+    rmk_index gone[2];
     unsigned side;
     *done = false;
     for (side = 0u; side < 2u; side++) { /* bound: the two ends */
@@ -1201,8 +1343,17 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
                 continue;
             }
         }
+        gone[0] = rmk_edge_tri(e);
+        gone[1] = mesh->adj[e] == RMK_NONE ? RMK_NONE : rmk_edge_tri(mesh->adj[e]);
         st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
         if (st == RMK_OK) {
+            /* the two triangles of e are gone: in no fan mark_star walks */
+            if (c->m->stage == ST_SWEEP && c->m->prm.active_tol > R0) {
+                qfix_slot(c->m, (size_t)gone[0]);
+                if (gone[1] != RMK_NONE) {
+                    qfix_slot(c->m, (size_t)gone[1]);
+                }
+            }
             *done = true;
             c->r.collapses++;
             if (guard) {
@@ -1632,6 +1783,15 @@ static inline rmk_real clean_q(rmk_mover *m, size_t t, unsigned a, bool cached)
     return q;
 }
 
+/* A visit of t taken back (sweep_wait): its qc as it was before the visit,
+ * unless an operation of the visit listed t (qfix_slot). */
+static inline void qc_back(rmk_mover *m, rmk_index t, rmk_real qc_old)
+{
+    if (m->qc[t] == QC_NONE) {
+        m->qc[t] = qc_old;
+    }
+}
+
 /* Triangle t, just visited, wants an operation the call cannot pay: the
  * visit is taken back (t is the sweep's next slot again, its unit given
  * back) and the call ends, so the next call starts at t with its whole
@@ -1697,7 +1857,7 @@ static inline bool has_boundary_edge(const rmk_index *ta)
  * Returns the first slot not taken: stop, or one that wants the full
  * visit (a corner changed), or with `notch` one with a boundary edge (its
  * notch test is run_sweep's). */
-static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop, rmk_real *lo,
+static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop, rmk_real *th,
                                  rmk_real *sum, size_t *nq)
 {
     const rmk_index *tri = m->mesh->tri;
@@ -1709,6 +1869,7 @@ static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop
         unsigned a;
         rmk_real q;
         if (tc[0] == RMK_NONE) {
+            m->qc[t] = QC_NONE; /* visited, not counted (qfix_slot) */
             continue;
         }
         a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]];
@@ -1719,7 +1880,9 @@ static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop
             break;
         }
         q = clean_q(m, t, a, cached);
-        *lo = rmk_min(*lo, q);
+        if (q < *th) {
+            *th = low_add(m, q, t);
+        }
         *sum += q;
         (*nq)++;
     }
@@ -1757,7 +1920,7 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
     size_t t0 = m->sweep_cursor;
     size_t end = (size_t)mesh->nt - t0 < most ? (size_t)mesh->nt : t0 + most;
     bool notch = m->notch_cycles > 0u; /* a boundary edge then wants its notch test */
-    rmk_real lo = m->min_q;
+    rmk_real th = m->low_th;
     rmk_real sum = m->sum_q;
     size_t nq = m->nq;
     size_t t = t0;
@@ -1772,8 +1935,8 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
             size_t stop = slice_stop(t, end, full, slice);
             /* two copies, so the loop without the boundary test keeps its
              * locals in registers */
-            t = notch ? quiet_clean(m, true, t, stop, &lo, &sum, &nq)
-                      : quiet_clean(m, false, t, stop, &lo, &sum, &nq);
+            t = notch ? quiet_clean(m, true, t, stop, &th, &sum, &nq)
+                      : quiet_clean(m, false, t, stop, &th, &sum, &nq);
             if (t == end) {
                 break;
             }
@@ -1797,13 +1960,16 @@ static size_t sweep_quiet_run(move_call *c, size_t most)
                 break;
             }
             qc[t] = q;
-            lo = rmk_min(lo, q);
+            if (q < th) {
+                th = low_add(m, q, t);
+            }
             sum += q;
             nq++;
+        } else {
+            qc[t] = QC_NONE; /* visited, not counted (qfix_slot) */
         }
         t++;
     }
-    m->min_q = lo;
     m->sum_q = sum;
     m->nq = nq;
     m->sweep_cursor = t;
@@ -1892,6 +2058,7 @@ static int run_sweep(move_call *c, int *how)
         rmk_index t;
         bool began_here;
         bool changed = false;
+        rmk_real qc_old;
         int st;
         if (!may_start(c)) {
             *how = RUN_CUT;
@@ -1924,6 +2091,7 @@ static int run_sweep(move_call *c, int *how)
         m->cursor++;
         c->used++;
         if (!rmk_mesh2_triangle_live(mesh, t)) {
+            m->qc[t] = QC_NONE; /* visited, not counted (qfix_slot) */
             continue;
         }
         if (!m->full && (size_t)t % (size_t)m->prm.active_full != m->slice) {
@@ -1946,13 +2114,19 @@ static int run_sweep(move_call *c, int *how)
                         m->sweep_changed = true;
                     }
                 }
-                m->min_q = rmk_min(m->min_q, q0);
+                if (q0 < m->low_th) {
+                    (void)low_add(m, q0, (size_t)t);
+                }
                 m->sum_q += q0;
                 m->nq++;
                 continue;
             }
         }
         sweep_lengths(mesh, t, l2);
+        /* not counted while the visit's own operations run: one that
+         * changes t lists it (qfix_slot) without taking anything out */
+        qc_old = m->qc[t];
+        m->qc[t] = QC_NONE;
         if (c->ops < m->prm.max_ops) {
             c->op_short = false;
             st = m->notch_cycles > 0u ? sweep_notches(c, t, &changed) : RMK_OK;
@@ -1962,6 +2136,7 @@ static int run_sweep(move_call *c, int *how)
             if (st == RMK_OK && c->op_short && !began_here) {
                 /* t wants a fill, a split or a collapse that this call
                  * cannot pay */
+                qc_back(m, t, qc_old);
                 sweep_wait(c, t, how);
                 return RMK_OK;
             }
@@ -1983,15 +2158,20 @@ static int run_sweep(move_call *c, int *how)
                 !can_pay(c, RMK_MOVE_OP_UNITS) && !began_here) {
                 /* a poor triangle whose flip or polish the call cannot
                  * pay */
+                qc_back(m, t, qc_old);
                 sweep_wait(c, t, how);
                 return RMK_OK;
             }
-            if (q < m->min_q) {
-                m->min_q = q;
+            if (m->qc[t] != QC_LISTED) {
+                /* (listed: a mend of the visit changed t; its q is
+                 * measured at the end) */
+                if (q < m->low_th) {
+                    (void)low_add(m, q, (size_t)t);
+                }
+                m->sum_q += q;
+                m->nq++;
+                m->qc[t] = q;
             }
-            m->sum_q += q;
-            m->nq++;
-            m->qc[t] = q;
             st = sweep_flip(c, t, q, &moved);
             if (st != RMK_OK) {
                 return st;
@@ -2029,6 +2209,7 @@ static void report_clear(rmk_mover_report *r)
     r->squeezes_held = 0u;
     r->mends = 0u;
     r->rests_passed = 0u;
+    r->q_refreshed = 0u;
 }
 
 /* The positions at the start of the cycle (for the motion of the
@@ -2587,6 +2768,66 @@ static void run_quality(move_call *c, int *how)
     }
 }
 
+/* May the quality stage take the sweep's sums and measure only the slots
+ * it listed (run_qfix)? With an active set (qc), when the sweep visited
+ * every slot there is now (none was added past its reach, no sweep_slots
+ * cut, the caller changed nothing), listed them all, and the slot of its
+ * min q is still counted (else the next lowest is not known). */
+static bool qfix_ok(const rmk_mover *m)
+{
+    if (m->prm.active_tol <= R0 || !m->qc_whole || m->qfix_over ||
+        m->sweep_n != (size_t)m->mesh->nt || (size_t)m->nqfix > m->sweep_n) {
+        return false;
+    }
+    return m->nlow > 0u ? m->low_q[0] <= m->low_bound : m->nq == 0u;
+}
+
+/* The quality stage's short path: the sweep's sums hold every triangle it
+ * counted and left as it was (qfix_slot took the others out), so only the
+ * listed slots are measured and added: min q exactly the walk's
+ * (run_quality), mean q within a few ulps of it (the order of the sum
+ * differs). The units are the walk's (nt, one per slot, entry k taken
+ * with unit k; nqfix <= nt): a work budget sees the same stage, and the
+ * same cuts, as before the short path (docs/move.md, round 16). An entry
+ * counted since (revisited after sweep_wait, qc >= 0) or listed twice is
+ * passed, a dead one is QC_NONE again. */
+static void run_qfix(move_call *c, int *how)
+{
+    rmk_mover *m = c->m;
+    const rmk_mesh2 *mesh = m->mesh;
+    size_t k;
+    size_t end;
+    /* bound: nt units from the cursor, at least one per pass */
+    while (next_slots(c, (size_t)mesh->nt, &k, &end, how)) {
+        if (end > (size_t)m->nqfix) {
+            end = (size_t)m->nqfix;
+        }
+        for (; k < end; k++) { /* bound: the run's end - k entries */
+            size_t t = (size_t)m->qfix[k];
+            rmk_real q;
+            if (m->qc[t] != QC_LISTED) {
+                continue;
+            }
+            if (!rmk_mesh2_triangle_live(mesh, (rmk_index)t)) {
+                m->qc[t] = QC_NONE;
+                continue;
+            }
+            q = rmk_mesh2_triangle_quality(mesh, (rmk_index)t);
+            m->qc[t] = q;
+            m->qt[t] = 0u;
+            if (q < m->min_q) {
+                m->min_q = q;
+            }
+            m->sum_q += q;
+            m->nq++;
+            c->r.q_refreshed++;
+        }
+    }
+    if (*how == RUN_DONE) {
+        quality_done(c);
+    }
+}
+
 /* A lag counter at a cycle's start: RMK_MOVE_LAG_CYCLES when this cycle
  * lags (the one before spanned too many periods), else one less, down to
  * 0 (the mesh has followed for that many cycles). */
@@ -2734,8 +2975,11 @@ static int run_cycle(move_call *c, int *how)
                 m->qc_use = m->qc_whole; /* the last sweep measured every slot */
                 m->qc_whole = m->sweep_n == (size_t)m->mesh->nt;
                 m->min_q = R1;
+                low_clear(m);
                 m->sum_q = R0;
                 m->nq = 0u;
+                m->nqfix = 0u;
+                m->qfix_over = false;
             } else {
                 m->stage = ST_CORNERS;
                 m->lagging = 0u;
@@ -2756,15 +3000,26 @@ static int run_cycle(move_call *c, int *how)
             }
             m->cursor = 0u;
             m->nmend = 0u; /* the mend's notes left: the next sweep visits what changed */
+            m->min_q = m->nlow > 0u ? m->low_q[0] : R1; /* the lowest q it counted */
             if (!m->sweep_changed && m->sweep_n == (size_t)m->mesh->nt) {
                 quality_done(c); /* the sweep measured every triangle as it is */
                 m->stage = ST_MOTION;
+            } else if (qfix_ok(m)) {
+                m->stage = ST_QFIX; /* the sums less what changed: the rest */
             } else {
                 m->stage = ST_QUALITY;
                 m->min_q = R1;
                 m->sum_q = R0;
                 m->nq = 0u;
             }
+            break;
+        case ST_QFIX:
+            run_qfix(c, how);
+            if (*how == RUN_CUT) {
+                return RMK_OK;
+            }
+            m->stage = ST_MOTION;
+            m->cursor = 0u;
             break;
         case ST_QUALITY:
             run_quality(c, how);
@@ -2837,6 +3092,15 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
             m->qc_use = false;
             m->qc_whole = false;
             m->nmend = 0u; /* the noted slots may hold other triangles now */
+            if (m->stage == ST_QFIX) {
+                /* the sweep's sums are of the mesh as it was: the quality
+                 * stage walks every slot */
+                m->stage = ST_QUALITY;
+                m->cursor = 0u;
+                m->min_q = R1;
+                m->sum_q = R0;
+                m->nq = 0u;
+            }
             if (m->prm.crossing_guard) {
                 m->grid_stale = true;
                 if (m->stage == ST_GRID) {

@@ -328,7 +328,24 @@
 #define RMK_MOVE_RATE_UNITS 16u
 /* The stages of a cycle (the table above), for the deadline's costs per
  * stage. */
-#define RMK_MOVE_STAGES 12u
+#define RMK_MOVE_STAGES 13u
+/* The triangle slots a sweep may change after it counted their q and
+ * still leave to the quality stage's short path (ST_QFIX, rmk_move.c):
+ * more, and that stage walks every slot as before. A period's operations
+ * change a few fans (max_ops 8 each of splits, collapses, flips and
+ * polishes, each a fan of ~6 triangles, most of them not yet counted). */
+#ifndef RMK_MOVE_QFIX_MAX
+#define RMK_MOVE_QFIX_MAX 96u
+#endif
+/* The sweep keeps its lowest counted q (at least 1): when an operation
+ * takes the lowest out of the sums, the next lowest is known, and the
+ * quality stage's short path still gives the exact min q. */
+#ifndef RMK_MOVE_QLOW
+#define RMK_MOVE_QLOW 4u
+#endif
+#if RMK_MOVE_QLOW < 1
+#error "RMK_MOVE_QLOW must be at least 1"
+#endif
 /* Largest max_substeps and spring_iters. */
 #define RMK_MOVE_MAX_SUBSTEPS 64u
 #define RMK_MOVE_MAX_ITERS 64u
@@ -420,6 +437,10 @@ typedef struct rmk_mover_report {
     size_t mends;              /* triangles the mend visited in this call (prm.mend_q) */
     size_t rests_passed;       /* boundary rest tests passed in this call: the vertex
                                   rested, outside the moving box (rmk_mover_set_moving_box) */
+    size_t q_refreshed;        /* triangles the quality stage measured again in this call
+                                  on its short path: those the sweep changed after it had
+                                  counted them (0 when it walked every slot, or the sweep's
+                                  sums held) */
 } rmk_mover_report;
 
 /* The mover's state; fields private. */
@@ -448,6 +469,15 @@ typedef struct rmk_mover {
     rmk_real max_boundary;     /* of the last completed spring iteration */
     rmk_real min_q, sum_q;     /* the sweep's or the quality stage's sums so far */
     size_t nq;
+    rmk_real low_q[RMK_MOVE_QLOW]; /* the sweep: the lowest q it counted, ascending */
+    rmk_index low_t[RMK_MOVE_QLOW]; /* their slots */
+    unsigned nlow;             /* entries of low_q */
+    rmk_real low_th;           /* a q below this enters low_q (its largest when full) */
+    rmk_real low_bound;        /* every counted q not in low_q is at least this */
+    rmk_index qfix[RMK_MOVE_QFIX_MAX]; /* the sweep: slots it changed after counting
+                                  their q, taken out of the sums (rmk_move.c, qfix_slot) */
+    unsigned nqfix;            /* entries of qfix */
+    bool qfix_over;            /* the sweep changed more than RMK_MOVE_QFIX_MAX such slots */
     bool sweep_changed;        /* the current sweep changed the mesh */
     bool qc_use;               /* the current sweep may take qc of a triangle no corner of
                                   which moved (ACT_STALE, ACT_MARK): the last one measured

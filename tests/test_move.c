@@ -722,6 +722,10 @@ static rmk_real tm_xy_before[2u * FX_MAX_V];
  * quality stage's order) and *sweep_mean = the mean summed in the order
  * of the last sweep (its first slot on, wrapping to 0 where it did: the
  * report's order when the sweep changed nothing). */
+/* The largest |mean q - the slot-order mean| tm_q_differs saw after the
+ * quality stage's short path (printed by the active-set test). */
+static rmk_real tm_mean_dev;
+
 static void tm_q_recount(const rmk_mover *mv, rmk_real *lo, rmk_real *slot_mean,
                          rmk_real *sweep_mean)
 {
@@ -757,14 +761,32 @@ static void tm_q_recount(const rmk_mover *mv, rmk_real *lo, rmk_real *slot_mean,
 }
 
 /* Does report r's q differ from the demo mesh's (tm_q_recount)? Only for
- * a report with q_measured. */
+ * a report with q_measured. min q bit for bit always. mean q bit for bit
+ * when the quality stage walked the slots or took the sweep's sums; after
+ * its short path (q_refreshed > 0: the sweep's sum less the q of the
+ * triangles it changed, plus their new q) within the rounding of two
+ * orders of summation, 2 (nt + 2 RMK_MOVE_QFIX_MAX) eps of the mean. */
 static bool tm_q_differs(const rmk_mover_report *r)
 {
     rmk_real lo;
     rmk_real slot_mean;
     rmk_real sweep_mean;
+    rmk_real d;
+    rmk_real tol;
     tm_q_recount(&tm_demo.mover, &lo, &slot_mean, &sweep_mean);
-    return r->min_q != lo || (r->mean_q != slot_mean && r->mean_q != sweep_mean);
+    if (r->min_q != lo) {
+        return true;
+    }
+    if (r->q_refreshed == 0u) {
+        return r->mean_q != slot_mean && r->mean_q != sweep_mean;
+    }
+    d = r->mean_q - slot_mean;
+    d = d < RMK_R(0.0) ? -d : d;
+    tol = RMK_R(2.0) * (rmk_real)(tm_demo.mesh.nt + 2u * RMK_MOVE_QFIX_MAX) * RMK_REAL_EPSILON;
+    if (d > tm_mean_dev) {
+        tm_mean_dev = d;
+    }
+    return !(d <= tol);
 }
 
 /* The fixture's arena and the mover's defaults without a domain (the
@@ -776,7 +798,8 @@ static void tm_arena_defaults(rmk_test *t, rmk_arena *arena, rmk_mover_params *p
     RMK_CHECK_INT(t, rmk_mover_defaults(prm, &none), RMK_OK);
 }
 
-static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved_at)
+static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, size_t *moved_at,
+                          size_t *refreshed)
 {
     size_t at = t->quick ? 100u : 250u; /* the period compared (the geometry moving) */
     rmk_arena arena;
@@ -787,6 +810,7 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
     size_t low = 0u;
     size_t q_off = 0u;
     *moved_at = 0u;
+    *refreshed = 0u;
     tm_arena_defaults(t, &arena, &prm);
     prm.active_tol = tol;
     prm.active_full = 8u;
@@ -819,9 +843,12 @@ static void tm_active_run(rmk_test *t, rmk_demo_move_case kind, rmk_real tol, si
             low++;
         }
         if (r.q_measured && tm_q_differs(&r)) {
-            /* the report's q is the mesh's, bit for bit (the quality
-             * stage takes the sweep's q of the triangles it left) */
+            /* the report's q is the mesh's (the quality stage takes the
+             * sweep's q of the triangles it left) */
             q_off++;
+        }
+        if (r.q_refreshed > 0u) {
+            (*refreshed)++;
         }
         if (k == at) {
             for (v = 0u; v < (size_t)tm_demo.mesh.nv && 2u * v + 1u < 2u * FX_MAX_V; v++) {
@@ -844,20 +871,30 @@ static void test_active_set_moves_only_near_the_motion(rmk_test *t)
 {
     size_t all;
     size_t some;
+    size_t fixed_all;
+    size_t fixed;
     unsigned c;
     for (c = 0u; c < 2u; c++) {
         rmk_demo_move_case kind = c == 0u ? RMK_DEMO_MOVE_ROTATING_ELLIPSE : RMK_DEMO_MOVE_PISTON;
-        tm_active_run(t, kind, RMK_R(0.0), &all);
-        tm_active_run(t, kind, RMK_R(0.01), &some);
+        tm_active_run(t, kind, RMK_R(0.0), &all, &fixed_all);
+        tm_active_run(t, kind, RMK_R(0.01), &some, &fixed);
         RMK_CHECK(t, some > 0u);
         RMK_CHECK(t, 4u * some < 3u * all);
+        /* the quality stage's short path needs the active set's qc; with
+         * it, the periods whose sweep changed the mesh take it */
+        RMK_CHECK_INT(t, (int64_t)fixed_all, 0);
+        RMK_CHECK(t, fixed > 0u);
         if (!t->quick) {
             rmk_test_write("    active set, period 250: vertices moved ");
             /* (quick runs, the targets: period 100) */
             rmk_test_putu(some);
             rmk_test_write(" of ");
             rmk_test_putu(all);
-            rmk_test_write("\n");
+            rmk_test_write("; quality's short path in ");
+            rmk_test_putu(fixed);
+            rmk_test_write(" periods, mean q off by at most ");
+            rmk_test_putu((size_t)(tm_mean_dev / RMK_REAL_EPSILON));
+            rmk_test_write(" eps\n");
         }
     }
 }

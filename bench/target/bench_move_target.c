@@ -283,6 +283,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         bench_json_u32("polished", (uint32_t)rep.polished);
         bench_json_u32("notches", (uint32_t)rep.notches);
         bench_json_u32("held", (uint32_t)rep.held);
+        bench_json_u32("q_refreshed", (uint32_t)rep.q_refreshed);
         bench_json_u32("min_q_x10000", bench_mv_q(rep.min_q));
         bench_json_end();
 #endif
