@@ -614,8 +614,10 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->qc = (rmk_real *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles * sizeof(rmk_real),
                                         sizeof(rmk_real));
     m->qt = (uint8_t *)rmk_arena_alloc(arena, (size_t)mesh->max_triangles, 1u);
+    m->on_list = (rmk_index *)rmk_arena_alloc(arena, (size_t)mesh->max_vertices * sizeof(rmk_index),
+                                              sizeof(rmk_index));
     if (m->corners == NULL || m->corner_at == NULL || m->vel == NULL || m->prev == NULL || m->act == NULL ||
-        m->qc == NULL || m->qt == NULL) {
+        m->qc == NULL || m->qt == NULL || m->on_list == NULL) {
         (void)rmk_arena_rollback(arena, mark);
         return RMK_E_NOMEM;
     }
@@ -2932,6 +2934,9 @@ static int run_cycle(move_call *c, int *how)
             }
             if (st == RMK_OK && m->prm.active_tol > R0) {
                 st = rmk_smooth_set_active(&m->smooth, m->act, m->prm.active_tol, m->full);
+                if (st == RMK_OK && !m->full) {
+                    st = rmk_smooth_set_active_list(&m->smooth, m->on_list);
+                }
             }
             if (st != RMK_OK) {
                 return st;

@@ -225,8 +225,9 @@
  * corner list with each corner's last found place (counted for every
  * vertex slot, as any vertex may be a corner; taken for the corners
  * only), the motion of the last cycle, the positions at the cycle's
- * start and the active-set byte (f16: 6 reals, one index and one byte per
- * vertex slot, 27 bytes; d32: 53 bytes), one real and one byte per
+ * start, the active-set byte and the spring iteration's list of its ON
+ * slots (f16: 6 reals, two indices and one byte per vertex slot, 29
+ * bytes; d32: 57 bytes), one real and one byte per
  * triangle slot (the sweep's q of each triangle, which the next sweep
  * takes again where no corner moved and the quality stage where the sweep
  * changed nothing, and the byte that says the sweep changed it), and the
@@ -485,6 +486,8 @@ typedef struct rmk_mover {
     bool qc_whole;             /* the sweep under way visits every slot (no sweep_slots cut)
                                   and the caller changed nothing during it */
     uint8_t *act;              /* [max_vertices] active-set bytes (rmk_smooth_set_active) */
+    rmk_index *on_list;        /* [max_vertices] the spring iteration's ON slots
+                                  (rmk_smooth_set_active_list) */
     rmk_real *qc;              /* [max_triangles] active set: each slot's q as the sweep measured it */
     uint8_t *qt;               /* [max_triangles] active set: 1 = the slot's triangle may have
                                   changed since its q was measured (a fan mark_star walked) */
@@ -531,7 +534,7 @@ typedef struct rmk_mover {
 /* Bytes rmk_mover_init takes for a mesh of max_v vertex and max_t
  * triangle slots. */
 #define RMK_MOVE_BYTES(max_v, max_t) \
-    (RMK_SMOOTH_BYTES(max_v) + RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
+    (RMK_SMOOTH_BYTES(max_v) + 2u * RMK_ARENA_ARRAY_BYTES((max_v), sizeof(rmk_index)) + \
      3u * RMK_ARENA_ARRAY_BYTES(2u * (size_t)(max_v), sizeof(rmk_real)) + \
      RMK_ARENA_ARRAY_BYTES((max_v), 1u) + RMK_ARENA_ARRAY_BYTES((max_t), sizeof(rmk_real)) + \
      RMK_ARENA_ARRAY_BYTES((max_t), 1u) + \

@@ -151,6 +151,51 @@ int rmk_smooth_set_active(rmk_smooth *s, uint8_t *act, rmk_real tol, bool all)
     return RMK_OK;
 }
 
+int rmk_smooth_set_active_list(rmk_smooth *s, rmk_index *list)
+{
+    if (s == NULL || s->mesh == NULL || s->force == NULL || list == NULL || s->act == NULL ||
+        s->phase != PH_CLEAR || s->cursor != 0u) {
+        return RMK_E_ARG;
+    }
+    s->on_list = list;
+    s->n_on = 0u;
+    s->on_at = 0u;
+    return RMK_OK;
+}
+
+/* The next ON slot at or after v and before `to` of a part iteration
+ * (act not all): from the list (on_list, its cursor *at past the entry
+ * returned, n entries), or by testing each slot's byte; `to` when there
+ * is none. A listed slot whose ON bit was cleared since is passed. */
+static inline size_t next_on(const uint8_t *act, const rmk_index *list, size_t n, size_t *at,
+                             size_t v, size_t to)
+{
+    if (list != NULL) {
+        size_t k = *at;
+        /* bound: n entries in all over the sweep (k only grows) */
+        while (k < n) {
+            size_t w = (size_t)list[k];
+            if (w >= to) {
+                break;
+            }
+            k++;
+            if (w >= v && (act[w] & RMK_SMOOTH_ACT_ON) != 0u) {
+                *at = k;
+                return w;
+            }
+        }
+        *at = k;
+        return to;
+    }
+    {
+        size_t u = v;
+        while (u < to && (act[u] & RMK_SMOOTH_ACT_ON) == 0u) { /* bound: to - v slots */
+            u++;
+        }
+        return u;
+    }
+}
+
 /* Marks v and its neighbours NEXT (an active-set move above tol); at most
  * RMK_OPS_MAX_DEGREE + 1 vertices. */
 static void act_mark_star(const rmk_mesh2 *m, uint8_t *act, size_t v)
@@ -199,6 +244,9 @@ int rmk_smooth_restart(rmk_smooth *s)
     s->act = NULL;
     s->act_tol = R0;
     s->act_all = true;
+    s->on_list = NULL;
+    s->n_on = 0u;
+    s->on_at = 0u;
     s->phase = PH_CLEAR;
     s->cursor = 0u;
     s->sum_l2 = R0;
@@ -470,6 +518,9 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     const rmk_real *drift = s->drift;
     uint8_t *act = s->act;
     bool part = act != NULL && !s->act_all; /* only the ON vertices move */
+    const rmk_index *list = s->on_list;
+    size_t n_on = s->n_on;
+    size_t at = s->on_at;
     rmk_smooth_report *r = &s->report;
     size_t moved = r->moved;
     size_t shortened = r->shortened;
@@ -493,12 +544,12 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real limit;
         bool rescue;
         unsigned k;
-        /* the slots out of the set, in a tight loop */
-        while (part && u < to && (act[u] & RMK_SMOOTH_ACT_ON) == 0u) { /* bound: to - u slots */
-            u++;
-        }
-        if (u == to) {
-            break;
+        /* the slots out of the set: from the list, or in a tight loop */
+        if (part) {
+            u = next_on(act, list, n_on, &at, u, to);
+            if (u == to) {
+                break;
+            }
         }
         v = u++; /* ON, or every slot (not part): the loop above passed the others */
         fl = m->vflag[v];
@@ -627,6 +678,7 @@ static int sweep_move(rmk_smooth *s, size_t from, size_t to, size_t *next)
     r->rescued = rescued;
     r->max_move = max_move;
     r->max_moved = max_moved;
+    s->on_at = at;
     *next = u;
     return st;
 }
@@ -927,6 +979,9 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
     rmk_real scale = s->report.scale;
     size_t edges = s->report.edges;
     size_t pushing = s->report.pushing;
+    const rmk_index *list = s->on_list;
+    size_t n_on = s->n_on;
+    size_t at = s->on_at;
     size_t v = from;
     int st = RMK_OK;
     while (v < to && st == RMK_OK) { /* bound: to - from vertex slots, one per pass */
@@ -935,10 +990,8 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
         rmk_real fy = R0;
         rmk_real ha;
         bool fast;
-        /* the slots out of the set, in a tight loop */
-        while (v < to && (act[v] & RMK_SMOOTH_ACT_ON) == 0u) { /* bound: to - v slots */
-            v++;
-        }
+        /* the slots out of the set: from the list, or in a tight loop */
+        v = next_on(act, list, n_on, &at, v, to);
         if (v == to) {
             break;
         }
@@ -1002,6 +1055,7 @@ static int sweep_gather(rmk_smooth *s, size_t from, size_t to, size_t *next)
     }
     s->report.edges = edges;
     s->report.pushing = pushing;
+    s->on_at = at;
     *next = v;
     return st;
 }
@@ -1068,14 +1122,21 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
                 }
                 if (s->act != NULL) { /* (an active-set force sweep writes, not adds) */
                     uint8_t *act = s->act;
+                    rmk_index *list = all ? NULL : s->on_list;
+                    size_t n_on = s->n_on;
                     for (v = from; v < lim; v++) { /* bound: lim - from slots */
                         unsigned a = act[v];
                         unsigned b = a & ~(RMK_SMOOTH_ACT_ON | RMK_SMOOTH_ACT_NEXT);
                         if (all || (a & RMK_SMOOTH_ACT_NEXT) != 0u) {
                             b |= RMK_SMOOTH_ACT_ON;
+                            if (list != NULL) {
+                                list[n_on] = (rmk_index)v; /* n_on <= v < max_vertices */
+                                n_on++;
+                            }
                         }
                         act[v] = (uint8_t)b;
                     }
+                    s->n_on = n_on;
                 }
                 s->cursor = lim;
                 break;
@@ -1127,6 +1188,7 @@ int rmk_smooth_step(rmk_smooth *s, size_t budget, rmk_smooth_report *report)
                 s->next_scale = s->sum_h2 > R0 ? s->prm.fscale * rmk_sqrt(s->sum_l2 / s->sum_h2)
                                                : R0;
             }
+            s->on_at = 0u; /* the move sweep walks the list again */
             s->phase = PH_MOVE;
             break;
         case PH_MOVE:

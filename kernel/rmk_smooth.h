@@ -224,6 +224,10 @@ typedef struct rmk_smooth {
     bool act_all;            /* with act: this iteration moves every vertex (and marks) */
     const rmk_real *drift;   /* [2 max_vertices] added to interior candidates, or NULL */
     uint8_t *act;            /* [max_vertices] active-set bytes (rmk_smooth_set_active), or NULL */
+    rmk_index *on_list;      /* [max_vertices] the ON slots, ascending (rmk_smooth_set_active_list),
+                                or NULL */
+    size_t n_on;             /* entries of on_list (the clear sweep's so far) */
+    size_t on_at;            /* the force or move sweep's next entry */
     rmk_real act_tol;        /* a move above act_tol h(v) marks the vertex */
     rmk_real sum_q;
     rmk_smooth_report report;
@@ -300,6 +304,17 @@ int rmk_smooth_set_drift(rmk_smooth *s, const rmk_real *drift);
  * Errors: RMK_E_ARG (NULL, no iteration, set after the iteration began,
  * tol not finite or < 0). */
 int rmk_smooth_set_active(rmk_smooth *s, uint8_t *act, rmk_real tol, bool all);
+
+/* With an active set that is not an all one (after rmk_smooth_set_active,
+ * before the iteration's first unit): the clear sweep also lists the ON
+ * slots in `list` (room for mesh->max_vertices indices, the caller's), and
+ * the force and move sweeps walk that list instead of testing every
+ * slot's byte. The same vertices in the same order, the same units and
+ * the same bits; a slot whose ON bit the caller cleared meanwhile is
+ * passed as before. rmk_smooth_restart forgets the list. Errors:
+ * RMK_E_ARG (NULL, no iteration, no active set, set after the iteration
+ * began). */
+int rmk_smooth_set_active_list(rmk_smooth *s, rmk_index *list);
 
 /* Goes on for at most `budget` units (see above; budget 0 does no unit
  * but may finish an iteration whose slots are all done). Returns RMK_OK when the

@@ -1063,6 +1063,111 @@ static void test_active_set_moves_only_the_on_vertices(rmk_test *t)
     RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
 }
 
+/* One part iteration of ts_mesh (after an all one, for the scale) with
+ * the ON set `on` (every third vertex slot from 1), in calls of `slice`
+ * units; before the force sweep the ON bit of `drop` is cleared, as the
+ * mover's mend does; with `list` the ON slots are listed
+ * (rmk_smooth_set_active_list). The positions go to out, the report to
+ * *rep, the places before the part iteration to ts_xy0. */
+static rmk_index ts_on_list[FX_MAX_V];
+static rmk_real ts_xy_list[2u * FX_MAX_V];
+static void ts_part_run(rmk_test *t, bool list, size_t slice, size_t drop, rmk_real *out,
+                        rmk_smooth_report *rep)
+{
+    unsigned n = 8u;
+    rmk_real side;
+    rmk_real tol = RMK_R(1e-3);
+    rmk_sdf sdf;
+    rmk_smooth_params prm;
+    rmk_smooth s;
+    size_t v;
+    size_t k;
+    int st = RMK_E_BUDGET;
+    ts_square_params(n, &side, &sdf, &prm);
+    if (!RMK_CHECK_INT(t, ts_setup(n, 33u, 0.14), RMK_OK) ||
+        !RMK_CHECK_INT(t, rmk_smooth_begin(&s, &ts_mesh, &ts_arena, &prm), RMK_OK)) {
+        return;
+    }
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        ts_act[v] = 0u;
+    }
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, tol, true), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_step(&s, RMK_SMOOTH_NO_BUDGET, NULL), RMK_OK);
+    ts_save(); /* the places before the part iteration */
+    for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+        ts_act[v] = (uint8_t)(v % 3u == 1u ? RMK_SMOOTH_ACT_NEXT : 0u);
+    }
+    RMK_CHECK_INT(t, rmk_smooth_restart(&s), RMK_OK);
+    /* the list wants an active set first */
+    RMK_CHECK_INT(t, rmk_smooth_set_active_list(&s, ts_on_list), RMK_E_ARG);
+    RMK_CHECK_INT(t, rmk_smooth_set_active(&s, ts_act, tol, false), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_set_active_list(&s, NULL), RMK_E_ARG);
+    if (list) {
+        RMK_CHECK_INT(t, rmk_smooth_set_active_list(&s, ts_on_list), RMK_OK);
+    }
+    /* bound: the iteration's units, at least one per call */
+    for (k = 0u; k < 100000u && st == RMK_E_BUDGET; k++) {
+        if (drop < (size_t)ts_mesh.nv && s.phase == 2 && (ts_act[drop] & RMK_SMOOTH_ACT_ON) != 0u) {
+            ts_act[drop] = (uint8_t)(ts_act[drop] & ~RMK_SMOOTH_ACT_ON);
+        }
+        st = rmk_smooth_step(&s, slice, rep);
+        if (k == 0u) {
+            /* begun: too late for a list */
+            RMK_CHECK_INT(t, rmk_smooth_set_active_list(&s, ts_on_list), RMK_E_ARG);
+        }
+    }
+    RMK_CHECK_INT(t, st, RMK_OK);
+    for (v = 0u; v < 2u * (size_t)ts_mesh.nv; v++) {
+        out[v] = ts_mesh.xy[v];
+    }
+    RMK_CHECK_INT(t, rmk_mesh2_check(&ts_mesh, NULL), RMK_OK);
+    RMK_CHECK_INT(t, rmk_smooth_end(&s, &ts_arena), RMK_OK);
+}
+
+/* rmk_smooth_set_active_list: the part iteration that walks the list of
+ * the ON slots moves the same vertices to the same places (the same
+ * bits), with the same report and units, as the one that tests every
+ * slot's byte, in one call and in calls of a few units; a vertex whose ON
+ * bit is cleared after the clear sweep stays where it was in both. */
+static void test_active_list_gives_the_same_iteration(rmk_test *t)
+{
+    static const size_t slices[3] = {RMK_SMOOTH_NO_BUDGET, 7u, 1u};
+    unsigned i;
+    for (i = 0u; i < 3u; i++) { /* bound: 3 slicings */
+        /* ON (40 mod 3 == 1), interior in the 9 x 9 grid; dropped between
+         * calls, so not in the one-call run */
+        size_t drop = i == 0u ? (size_t)RMK_NONE : 40u;
+        rmk_smooth_report a;
+        rmk_smooth_report b;
+        size_t v;
+        size_t moved = 0u;
+        bool same = true;
+        bool rest = true;
+        ts_part_run(t, false, slices[i], drop, ts_xy1, &a);
+        ts_part_run(t, true, slices[i], drop, ts_xy_list, &b);
+        for (v = 0u; v < 2u * (size_t)ts_mesh.nv; v++) {
+            same = same && ts_xy1[v] == ts_xy_list[v];
+        }
+        RMK_CHECK(t, same);
+        RMK_CHECK_INT(t, (int64_t)a.units, (int64_t)b.units);
+        RMK_CHECK_INT(t, (int64_t)a.moved, (int64_t)b.moved);
+        RMK_CHECK_INT(t, (int64_t)a.edges, (int64_t)b.edges);
+        RMK_CHECK(t, a.max_move == b.max_move && a.min_q == b.min_q && a.mean_q == b.mean_q);
+        /* ON vertices moved; the others and the dropped one stayed */
+        for (v = 0u; v < (size_t)ts_mesh.nv; v++) {
+            bool still = ts_xy_list[2u * v] == ts_xy0[2u * v] &&
+                         ts_xy_list[2u * v + 1u] == ts_xy0[2u * v + 1u];
+            if (v % 3u != 1u || v == drop) {
+                rest = rest && still;
+            } else if (!still) {
+                moved++;
+            }
+        }
+        RMK_CHECK(t, rest);
+        RMK_CHECK(t, moved > 0u && moved == b.moved);
+    }
+}
+
 /* Do all neighbours of v (its fan's other ends) have a bit of mask in
  * their byte (act or vflag)? none? */
 static void ts_fan_bits(const uint8_t *bytes, unsigned mask, rmk_index v, bool *all, bool *none)
@@ -1308,6 +1413,7 @@ void suite_smooth(rmk_test *t)
     RMK_TEST_RUN(t, test_budget_slices_give_the_same_bits_as_one_call);
     RMK_TEST_RUN(t, test_lagged_restart_skips_the_sums_sweep);
     RMK_TEST_RUN(t, test_active_set_moves_only_the_on_vertices);
+    RMK_TEST_RUN(t, test_active_list_gives_the_same_iteration);
     RMK_TEST_RUN(t, test_wake_by_reach_spares_the_neighbours_of_a_short_move);
     RMK_TEST_RUN(t, test_bad_input_is_refused_and_changes_nothing);
     RMK_TEST_RUN(t, test_forces_take_the_documented_bytes);
