@@ -428,7 +428,10 @@ typedef struct rmk_mover_report {
     bool budget_out;           /* stopped by the work budget */
     bool deadline_out;         /* stopped by the deadline */
     bool q_measured;           /* min_q / mean_q are of the mesh as it is now */
-    rmk_real min_q, mean_q;    /* of the last completed spring iteration's result */
+    rmk_real min_q, mean_q;    /* with q_measured, of the mesh as the call leaves it: min q
+                                  exactly; mean q the slot-order mean, or within a few eps
+                                  of it after the quality stage's short path
+                                  (q_refreshed > 0) */
     rmk_real max_boundary;     /* largest boundary move of the last iteration, in h */
     size_t index;              /* a bad size: where (rmk_smooth / sweep) */
     size_t crossings_refused;  /* boundary moves (each try), splits and collapses the
