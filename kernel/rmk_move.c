@@ -2581,10 +2581,22 @@ static void run_boundary_mark(move_call *c, int *how)
 /* Active set, before the sweep: ACT_SWEEP = the vertex moved by more than
  * active_tol h in a spring iteration (RMK_SMOOTH_ACT_MOVED) or was changed
  * by the mover (ACT_MARK) since the last sweep; ACT_STALE = that, or it
- * moved at all (RMK_SMOOTH_ACT_PLACED); all three cleared. One unit per
- * vertex slot. */
+ * moved at all (RMK_SMOOTH_ACT_PLACED); all three cleared. PREP(a) is
+ * that rule for the byte a, and prep_byte the rule for every byte (one
+ * load instead of the tests: ~4 instructions a slot less on cortex-m4f).
+ * One unit per vertex slot. */
+#define PREP_CLEAR (RMK_SMOOTH_ACT_MOVED | RMK_SMOOTH_ACT_PLACED | ACT_MARK | ACT_SWEEP | ACT_STALE)
+#define PREP(a) \
+    ((uint8_t)(((a) & ~PREP_CLEAR & 255u) | \
+               (((a) & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u   ? (ACT_SWEEP | ACT_STALE) \
+                : ((a) & RMK_SMOOTH_ACT_PLACED) != 0u ? ACT_STALE \
+                                                      : 0u)))
+#define PREP4(a) PREP(a), PREP((a) + 1u), PREP((a) + 2u), PREP((a) + 3u)
+#define PREP16(a) PREP4(a), PREP4((a) + 4u), PREP4((a) + 8u), PREP4((a) + 12u)
+#define PREP64(a) PREP16(a), PREP16((a) + 16u), PREP16((a) + 32u), PREP16((a) + 48u)
 static void run_sweep_prep(move_call *c, int *how)
 {
+    static const uint8_t prep_byte[256] = {PREP64(0u), PREP64(64u), PREP64(128u), PREP64(192u)};
     rmk_mover *m = c->m;
     const rmk_mesh2 *mesh = m->mesh;
     size_t v;
@@ -2593,17 +2605,7 @@ static void run_sweep_prep(move_call *c, int *how)
     while (next_slots(c, (size_t)mesh->nv, &v, &end, how)) {
         uint8_t *act = m->act; /* out of the loop: a byte store may alias it */
         for (; v < end; v++) { /* bound: the run's end - v slots */
-            unsigned a = act[v];
-            unsigned keep = a & ~(RMK_SMOOTH_ACT_MOVED | RMK_SMOOTH_ACT_PLACED | ACT_MARK |
-                                  ACT_SWEEP | ACT_STALE);
-            if ((a & (RMK_SMOOTH_ACT_MOVED | ACT_MARK)) != 0u) {
-                keep |= ACT_SWEEP | ACT_STALE;
-            } else if ((a & RMK_SMOOTH_ACT_PLACED) != 0u) {
-                keep |= ACT_STALE;
-            } else {
-                /* unchanged since the last sweep */
-            }
-            act[v] = (uint8_t)keep;
+            act[v] = prep_byte[act[v]];
         }
     }
 }
