@@ -567,7 +567,20 @@ static void smooth_params(const rmk_mover_params *p, rmk_smooth_params *sp, rmk_
     }
 }
 
-static void low_clear(rmk_mover *m);
+/* The sweep's and the quality stage's sums, empty: min q, the sum and the
+ * count, the sweep's lowest q and its list of what it changed after
+ * counting (a sweep's start, a walk's start). */
+static void sums_clear(rmk_mover *m)
+{
+    m->min_q = R1;
+    m->sum_q = R0;
+    m->nq = 0u;
+    m->nlow = 0u;
+    m->low_th = QLOW_NONE;
+    m->low_bound = QLOW_NONE;
+    m->nqfix = 0u;
+    m->qfix_over = false;
+}
 
 int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mover_params *prm)
 {
@@ -667,12 +680,7 @@ int rmk_mover_init(rmk_mover *m, rmk_mesh2 *mesh, rmk_arena *arena, const rmk_mo
     m->lagging = 0u;
     m->caught_up = false;
     m->max_boundary = R0;
-    m->min_q = R1;
-    low_clear(m);
-    m->sum_q = R0;
-    m->nq = 0u;
-    m->nqfix = 0u;
-    m->qfix_over = false;
+    sums_clear(m);
     m->smooth_started = true;
     m->unit_cycles = 0u;
     for (v = 0u; v < RMK_MOVE_STAGES; v++) { /* bound: RMK_MOVE_STAGES stages */
@@ -962,26 +970,17 @@ static int run_springs(move_call *c, int *how)
     return RMK_E_INVALID; /* not reached: the iteration ends within its units */
 }
 
-/* Has the sweep under way visited slot t (sweep_visited, with the wrap as
- * it stands)? */
-static inline bool sweep_passed(const rmk_mover *m, size_t t)
+/* Did the sweep visit slot t? It visited the slots from qc_from on, up
+ * to sweep_cursor or, when it wrapped, up to qc_wrap and then from 0 up
+ * to sweep_cursor (it visits at most the nt slots there were at its
+ * start, so it wraps at most once and ends before qc_from). The same for
+ * the sweep under way, with the wrap as it stands. */
+static inline bool sweep_visited(size_t from, size_t wrap, size_t cursor, size_t t)
 {
-    size_t wrap = m->qc_wrap;
-    if (m->cursor == 0u) {
-        return false;
-    }
     if (wrap == 0u) {
-        return t >= m->qc_from && t < m->sweep_cursor;
+        return t >= from && t < cursor;
     }
-    return (t >= m->qc_from && t < wrap) || t < m->sweep_cursor;
-}
-
-/* No q counted yet (a sweep's start). */
-static void low_clear(rmk_mover *m)
-{
-    m->nlow = 0u;
-    m->low_th = QLOW_NONE;
-    m->low_bound = QLOW_NONE;
+    return (t >= from && t < wrap) || t < cursor;
 }
 
 /* A counted q below low_th (slot t) into the ascending list low_q: the
@@ -1032,7 +1031,8 @@ static void low_remove(rmk_mover *m, size_t t)
 }
 
 /* The sweep changes triangle slot t (an operation made, changed or
- * removed the triangle there). A slot it has not visited yet needs
+ * removed the triangle there; outside the sweep, or without an active
+ * set, nothing is done). A slot it has not visited yet needs
  * nothing: its corners carry ACT_MARK, so the visit measures it. One it
  * visited and counted (qc >= 0) leaves the sums again, and is listed for
  * the quality stage's short path (run_qfix) with any other visited one
@@ -1044,7 +1044,9 @@ static void low_remove(rmk_mover *m, size_t t)
 static void qfix_slot(rmk_mover *m, size_t t)
 {
     rmk_real q;
-    if (!sweep_passed(m, t)) {
+    /* (before its first visit, cursor 0, the sweep has visited nothing) */
+    if (m->prm.active_tol <= R0 || m->stage != ST_SWEEP || m->cursor == 0u ||
+        !sweep_visited(m->qc_from, m->qc_wrap, m->sweep_cursor, t)) {
         return;
     }
     q = m->qc[t];
@@ -1068,40 +1070,32 @@ static void qfix_slot(rmk_mover *m, size_t t)
     }
 }
 
-/* qfix_slot for every triangle of v's fan (a walk of at most
- * RMK_OPS_MAX_DEGREE triangles, as rmk_slots_mark_star_fan's). */
-static void qfix_fan(rmk_mover *m, rmk_index v)
-{
-    const rmk_mesh2 *mesh = m->mesh;
-    rmk_index e0 = mesh->vtri[v];
-    rmk_index e = e0;
-    unsigned k;
-    for (k = 0u; k < RMK_OPS_MAX_DEGREE && e != RMK_NONE; k++) { /* bound: RMK_OPS_MAX_DEGREE */
-        qfix_slot(m, (size_t)rmk_edge_tri(e));
-        e = rmk_edge_turn_ccw(mesh, e);
-        if (e == e0) {
-            return;
-        }
-    }
-}
-
 /* With an active set: v and its neighbours changed (the mover moved v or
  * changed its fan): into the next spring iteration and the next sweep,
- * and the triangles of v's fan into the quality stage's count (qt); one
- * fan walk, rmk_slots_mark_star_fan. Every triangle an
+ * and the triangles of v's fan into the quality stage's count (qt) and,
+ * during the sweep, out of its sums (qfix_slot); one fan walk,
+ * rmk_slots_mark_star_fan, which lists the fan's slots. Every triangle an
  * operation makes or changes is in the fan of the vertex it marks (the
  * new vertex of a split and its flips, the kept one of a collapse, the
  * moved one of a polish, both of a flip's new triangles at its diagonal's
  * ends, the vertex a notch fill takes in). */
 static void mark_star(rmk_mover *m, rmk_index v)
 {
+    rmk_index fan[RMK_OPS_MAX_DEGREE];
+    uint8_t *qt = m->qt;
+    bool sweep = m->stage == ST_SWEEP;
+    size_t n;
+    size_t i;
     if (m->prm.active_tol <= R0) {
         return;
     }
-    if (m->stage == ST_SWEEP) {
-        qfix_fan(m, v);
+    n = rmk_slots_mark_star_fan(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK, fan);
+    for (i = 0u; i < n; i++) { /* bound: RMK_OPS_MAX_DEGREE triangles */
+        qt[fan[i]] = 1u;
+        if (sweep) {
+            qfix_slot(m, (size_t)fan[i]);
+        }
     }
-    rmk_slots_mark_star_fan(m->mesh, v, m->act, RMK_SMOOTH_ACT_NEXT | ACT_MARK, m->qt);
 }
 
 /* The periods a cycle spans, clamped to 1 .. RMK_MOVE_SPAN_MAX. */
@@ -1350,11 +1344,9 @@ static int try_collapse(move_call *c, rmk_index e, bool *done)
         st = rmk_mesh2_collapse(mesh, e, dir, NULL, NULL);
         if (st == RMK_OK) {
             /* the two triangles of e are gone: in no fan mark_star walks */
-            if (c->m->stage == ST_SWEEP && c->m->prm.active_tol > R0) {
-                qfix_slot(c->m, (size_t)gone[0]);
-                if (gone[1] != RMK_NONE) {
-                    qfix_slot(c->m, (size_t)gone[1]);
-                }
+            qfix_slot(c->m, (size_t)gone[0]);
+            if (gone[1] != RMK_NONE) {
+                qfix_slot(c->m, (size_t)gone[1]);
             }
             *done = true;
             c->r.collapses++;
@@ -2701,18 +2693,6 @@ static void quality_done(move_call *c)
     c->r.q_measured = true;
 }
 
-/* Did the sweep that just ended visit slot t? It visited the slots from
- * qc_from on, up to sweep_cursor or, when it wrapped, up to qc_wrap and
- * then from 0 up to sweep_cursor (it visits at most the nt slots there
- * were at its start, so it wraps at most once and ends before qc_from). */
-static inline bool sweep_visited(size_t from, size_t wrap, size_t cursor, size_t t)
-{
-    if (wrap == 0u) {
-        return t >= from && t < cursor;
-    }
-    return (t >= from && t < wrap) || t < cursor;
-}
-
 /* min q and mean q of the mesh at the end of the cycle (nothing moves
  * after this stage); one unit per triangle slot. Skipped when the sweep
  * measured them (run_sweep). With an active set a triangle the sweep
@@ -2981,12 +2961,7 @@ static int run_cycle(move_call *c, int *how)
                 m->sweep_changed = false;
                 m->qc_use = m->qc_whole; /* the last sweep measured every slot */
                 m->qc_whole = m->sweep_n == (size_t)m->mesh->nt;
-                m->min_q = R1;
-                low_clear(m);
-                m->sum_q = R0;
-                m->nq = 0u;
-                m->nqfix = 0u;
-                m->qfix_over = false;
+                sums_clear(m);
             } else {
                 m->stage = ST_CORNERS;
                 m->lagging = 0u;
@@ -3015,9 +2990,7 @@ static int run_cycle(move_call *c, int *how)
                 m->stage = ST_QFIX; /* the sums less what changed: the rest */
             } else {
                 m->stage = ST_QUALITY;
-                m->min_q = R1;
-                m->sum_q = R0;
-                m->nq = 0u;
+                sums_clear(m);
             }
             break;
         case ST_QFIX:
@@ -3104,9 +3077,7 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
                  * stage walks every slot */
                 m->stage = ST_QUALITY;
                 m->cursor = 0u;
-                m->min_q = R1;
-                m->sum_q = R0;
-                m->nq = 0u;
+                sums_clear(m);
             }
             if (m->prm.crossing_guard) {
                 m->grid_stale = true;

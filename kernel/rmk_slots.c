@@ -223,11 +223,11 @@ bool rmk_slots_move_ok(const rmk_mesh2 *m, rmk_index v, const rmk_real q[2])
 
 void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits)
 {
-    rmk_slots_mark_star_fan(m, v, bytes, bits, NULL);
+    (void)rmk_slots_mark_star_fan(m, v, bytes, bits, NULL);
 }
 
-void rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
-                             uint8_t *tri_bytes)
+size_t rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
+                               rmk_index *tris)
 {
     rmk_index e0 = m->vtri[v];
     rmk_index e = e0;
@@ -237,17 +237,18 @@ void rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, un
         rmk_index next = rmk_edge_turn_ccw(m, e);
         rmk_index d = rmk_edge_dest(m, e);
         bytes[d] = (uint8_t)(bytes[d] | bits);
-        if (tri_bytes != NULL) {
-            tri_bytes[rmk_edge_tri(e)] = 1u;
+        if (tris != NULL) {
+            tris[k] = rmk_edge_tri(e);
         }
         if (next == RMK_NONE) {
             rmk_index last = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
             bytes[last] = (uint8_t)(bytes[last] | bits);
-            return;
+            return tris != NULL ? (size_t)k + 1u : 0u;
         }
         if (next == e0) {
-            return;
+            return tris != NULL ? (size_t)k + 1u : 0u;
         }
         e = next;
     }
+    return tris != NULL ? (size_t)RMK_OPS_MAX_DEGREE : 0u;
 }

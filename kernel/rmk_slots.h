@@ -163,10 +163,11 @@ unsigned rmk_slots_fan_wraps(const rmk_mesh2 *m, rmk_index w);
  * of v's fan, at most RMK_OPS_MAX_DEGREE triangles; v must be live. */
 void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits);
 
-/* rmk_slots_mark_star, and in the same walk tri_bytes[t] = 1 for every
- * triangle t of v's fan (tri_bytes: [max_triangles], or NULL). */
-void rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
-                             uint8_t *tri_bytes);
+/* rmk_slots_mark_star, and in the same walk the slot of every triangle
+ * of v's fan into tris (room for RMK_OPS_MAX_DEGREE, or NULL). Returns
+ * the triangles listed (0 with NULL). */
+size_t rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
+                               rmk_index *tris);
 /* Is e a half-edge of a live triangle? */
 bool rmk_slots_edge_live(const rmk_mesh2 *m, rmk_index e);
 
