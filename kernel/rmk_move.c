@@ -3123,6 +3123,14 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
     if (c.op_open) {
         (void)deadline_read(&c); /* the call's last operation measured too */
     }
+    if (st == RMK_OK && how == RUN_CUT) {
+        /* A cut cycle lags, whatever its span turns out to be: a cycle
+         * begun late in a call (after the one before completed there)
+         * spans one period, yet the cut leaves the mesh between its
+         * springs and its sweep. So the mend is on for the rest of it and
+         * for RMK_MOVE_LAG_CYCLES cycles after (docs/move.md, round 17). */
+        m->lag_cycles = RMK_MOVE_LAG_CYCLES;
+    }
     c.r.work = c.used;
     c.r.crossings_refused = m->refused;
     c.r.squeezes_held = m->squeezed;

@@ -101,15 +101,17 @@
  *   budget every cycle is one period and neither rule acts.
  *   6. motion: the motion of each boundary vertex over the cycle, for the
  *      next cycle's carry.
- *   Mend (mend_q > 0, the default 0.3): while the mesh lags, a boundary
- *   vertex's spring move that leaves a triangle of its fan below mend_q
- *   and lower than before (the tip of a turning part running into an
- *   interior vertex), and a projected boundary split whose new vertex's
- *   fan has a triangle below mend_q (the projection landing next to the
- *   vertex across), note that triangle (at most RMK_MOVE_MEND_MAX at a
- *   time). The call visits the noted triangles as the sweep visits a
- *   poor one, without waiting for the sweep, which may be periods away
- *   when the cycles are spread: after each stretch of the springs (and
+ *   Mend (mend_q > 0, the default 0.3): while the mesh lags (a cycle
+ *   spread over periods, or a call cut, within RMK_MOVE_LAG_CYCLES
+ *   cycles), a boundary vertex's spring move that leaves a triangle of
+ *   its fan below mend_q and lower than before (the tip of a turning
+ *   part running into an interior vertex), and a projected boundary
+ *   split whose new vertex's fan has a triangle below mend_q (the
+ *   projection landing next to the vertex across), note that triangle
+ *   (at most RMK_MOVE_MEND_MAX at a time). The call visits the noted
+ *   triangles as the sweep visits a poor one, without waiting for the
+ *   sweep, which may be periods away when the cycles are spread or the
+ *   call was cut: after each stretch of the springs (and
  *   at the start of the next call if it could not pay them) the flip and
  *   polish, between spring iterations and in the sweep the density
  *   control too. A polished vertex moves no more in the spring iteration
@@ -289,7 +291,8 @@
 #error "RMK_MOVE_MEND_MAX must be 1 .. 64 (the mover's list of noted triangles)"
 #endif
 /* The mend runs while the cycles are spread over several periods (a
- * budget or a deadline below one cycle) and for this many cycles after;
+ * budget or a deadline below one cycle), from any call the budget or the
+ * deadline cut, and for this many cycles after;
  * the fold test of the crossing guard and the notch fill the same, but
  * only after a cycle spread over more than RMK_MOVE_NOTCH_SPAN periods: a
  * mesh whose cycles keep up with the periods was not seen to fold its
@@ -513,7 +516,8 @@ typedef struct rmk_mover {
     size_t cycle_period;       /* the period in which the current cycle started */
     unsigned span;             /* periods since the cycle before started (1 .. RMK_MOVE_SPAN_MAX) */
     unsigned lag_cycles;       /* > 0: the mesh lagged within the last RMK_MOVE_LAG_CYCLES
-                                  cycles (the mend on) */
+                                  cycles: a cycle spanned periods or a call was cut
+                                  (the mend on) */
     unsigned notch_cycles;     /* > 0: a cycle spread over more than RMK_MOVE_NOTCH_SPAN
                                   periods within the last RMK_MOVE_LAG_CYCLES cycles
                                   (fold test and notch fill on) */

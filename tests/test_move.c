@@ -1908,6 +1908,65 @@ static void test_mend_keeps_a_lagging_ellipse_above_0_3(rmk_test *t)
     RMK_CHECK_INT(t, (int64_t)run.hash, (int64_t)hash_off);
 }
 
+/* A call the budget or the deadline cuts turns the mend on
+ * (lag_cycles), whatever the span of its cycle: a cut leaves the mesh
+ * between its springs and its sweep, also in a cycle begun late in a call
+ * (docs/move.md, round 17). The ellipse at scale 2 after its warm-up for
+ * 120 periods, first without a budget (every cycle in its own period, so
+ * the mend stays off: the mesh of mend_q 0), then with a budget one unit
+ * below that run's dearest period: the two runs are the same bits up to
+ * the first cut, which therefore comes while the mend is off; every cut
+ * call ends with lag_cycles = RMK_MOVE_LAG_CYCLES, and every call is
+ * valid and within its budget. Fails without the rule (the first cut
+ * leaves lag_cycles 0). */
+static void test_a_cut_call_turns_the_mend_on(rmk_test *t)
+{
+    size_t most = 0u;
+    size_t lagged = 0u;
+    size_t cuts = 0u;
+    size_t cuts_off = 0u; /* cuts while the mend was off before the call */
+    unsigned pass;
+    for (pass = 0u; pass < 2u; pass++) {
+        rmk_arena arena;
+        rmk_mover_params prm;
+        rmk_mover_report r;
+        size_t k;
+        size_t budget = pass == 0u ? RMK_MOVE_NO_BUDGET : most - 1u;
+        size_t bytes = rmk_demo_move_bytes(RMK_DEMO_MOVE_ROTATING_ELLIPSE, RMK_R(2.0));
+        RMK_CHECK(t, bytes > 0u && bytes <= FX_ARENA_BYTES);
+        if (bytes == 0u || bytes > FX_ARENA_BYTES || (pass == 1u && most < 2u)) {
+            return;
+        }
+        RMK_CHECK_INT(t, rmk_arena_init(&arena, fx_arena_buffer(), FX_ARENA_BYTES), RMK_OK);
+        RMK_CHECK_INT(t, rmk_mover_defaults(&prm, NULL), RMK_OK);
+        RMK_CHECK_INT(t, rmk_demo_move_setup(&tm_demo, RMK_DEMO_MOVE_ROTATING_ELLIPSE, RMK_R(2.0),
+                                             1000u, &prm, &arena),
+                      RMK_OK);
+        RMK_CHECK_INT(t, rmk_demo_move_warm_up(&tm_demo, &r), RMK_OK);
+        for (k = 0u; k < 120u; k++) { /* bound: 120 periods */
+            bool off = tm_demo.mover.lag_cycles == 0u;
+            int st = rmk_demo_move_step(&tm_demo, budget, &r);
+            RMK_CHECK(t, st == RMK_OK || (pass == 1u && st == RMK_E_BUDGET));
+            RMK_CHECK_INT(t, rmk_mesh2_check(&tm_demo.mesh, NULL), RMK_OK);
+            RMK_CHECK(t, r.work <= budget);
+            if (pass == 0u) {
+                most = r.work > most ? r.work : most;
+                lagged += tm_demo.mover.lag_cycles > 0u ? 1u : 0u;
+            } else if (st == RMK_E_BUDGET) {
+                cuts++;
+                cuts_off += off ? 1u : 0u;
+                RMK_CHECK_INT(t, (int64_t)tm_demo.mover.lag_cycles, (int64_t)RMK_MOVE_LAG_CYCLES);
+            } else {
+                /* a call that completed its cycle */
+            }
+        }
+        RMK_CHECK_INT(t, rmk_demo_move_end(&tm_demo), RMK_OK);
+    }
+    RMK_CHECK_INT(t, (int64_t)lagged, 0);
+    RMK_CHECK(t, cuts > 0u);
+    RMK_CHECK(t, cuts_off > 0u);
+}
+
 /* Under a deadline, a call that completes a cycle begun in an earlier call
  * starts the next one instead of leaving the rest of its period idle;
  * without a deadline it returns at the cycle's end. The channel at rest,
@@ -2597,6 +2656,7 @@ void suite_move(rmk_test *t)
     RMK_TEST_RUN(t, test_deadline_call_goes_on_with_the_next_cycle);
     RMK_TEST_RUN(t, test_squeeze_hold_acts_only_while_the_mesh_lags);
     RMK_TEST_RUN(t, test_mend_keeps_a_lagging_ellipse_above_0_3);
+    RMK_TEST_RUN(t, test_a_cut_call_turns_the_mend_on);
     RMK_TEST_RUN(t, test_moving_box_passes_rest_tests_and_changes_nothing);
     RMK_TEST_RUN(t, test_demos_run_the_same_on_every_target);
     RMK_TEST_RUN(t, test_corner_that_cannot_move_waits_at_its_halving_cap);
