@@ -60,9 +60,14 @@
  * bench_mv_prof_on / bench_mv_prof_off around each period after the
  * first BENCH_MV_PROF_FROM (20): the script counts the instructions QEMU
  * executes between them. BENCH_MV_TRACE (any build) prints a "trace"
- * line per period: its instructions, work and operations (the lines
- * without a deadline keep their hashes; under a deadline the writes
- * between periods move the port timer's phase, so the cuts differ). */
+ * line per period: its instructions, work and operations, and after the
+ * call the mesh's own min q (mesh_q_x10000: also when the call was cut
+ * and the report has none), the stage the mover stands in (rmk_move.c's
+ * ST_ numbers), whether the deadline cut the call and lag_cycles (the
+ * mend on): where a cut leaves the mesh (docs/move.md, round 17). The
+ * lines without a deadline keep their hashes; under a deadline the
+ * writes between periods may move the port timer's phase, so the cuts
+ * may differ. */
 #ifdef BENCH_MV_PROFILE
 #ifndef BENCH_MV_STEPS
 #define BENCH_MV_STEPS 120u
@@ -272,21 +277,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         n = bench_stop();
         BENCH_MV_PROF(k, bench_mv_prof_off);
         bench_mv_instr[k] = n;
-#ifdef BENCH_MV_TRACE
-        bench_json_begin("trace");
-        bench_json_u32("k", (uint32_t)k);
-        bench_json_u32("n", n);
-        bench_json_u32("work", (uint32_t)rep.work);
-        bench_json_u32("splits", (uint32_t)rep.splits);
-        bench_json_u32("collapses", (uint32_t)rep.collapses);
-        bench_json_u32("flips", (uint32_t)rep.flips);
-        bench_json_u32("polished", (uint32_t)rep.polished);
-        bench_json_u32("notches", (uint32_t)rep.notches);
-        bench_json_u32("held", (uint32_t)rep.held);
-        bench_json_u32("q_refreshed", (uint32_t)rep.q_refreshed);
-        bench_json_u32("min_q_x10000", bench_mv_q(rep.min_q));
-        bench_json_end();
-#endif
+
         sum += n;
         if (deadline != 0u && n > deadline) {
             over++;
@@ -329,6 +320,25 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
                 vmax = (uint32_t)st.vertices;
             }
         }
+#ifdef BENCH_MV_TRACE
+        bench_json_begin("trace");
+        bench_json_u32("k", (uint32_t)k);
+        bench_json_u32("n", n);
+        bench_json_u32("work", (uint32_t)rep.work);
+        bench_json_u32("splits", (uint32_t)rep.splits);
+        bench_json_u32("collapses", (uint32_t)rep.collapses);
+        bench_json_u32("flips", (uint32_t)rep.flips);
+        bench_json_u32("polished", (uint32_t)rep.polished);
+        bench_json_u32("notches", (uint32_t)rep.notches);
+        bench_json_u32("held", (uint32_t)rep.held);
+        bench_json_u32("q_refreshed", (uint32_t)rep.q_refreshed);
+        bench_json_u32("min_q_x10000", bench_mv_q(rep.min_q));
+        bench_json_u32("mesh_q_x10000", bench_mv_q(st.min_q));
+        bench_json_u32("stage", (uint32_t)d->mover.stage);
+        bench_json_u32("deadline_out", rep.deadline_out ? 1u : 0u);
+        bench_json_u32("lag_cycles", (uint32_t)d->mover.lag_cycles);
+        bench_json_end();
+#endif
     }
     for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS counts */
         bench_mv_sorted[k] = bench_mv_instr[k];
