@@ -3128,7 +3128,8 @@ int rmk_mover_period(rmk_mover *m, size_t budget, rmk_mover_report *report)
          * begun late in a call (after the one before completed there)
          * spans one period, yet the cut leaves the mesh between its
          * springs and its sweep. So the mend is on for the rest of it and
-         * for RMK_MOVE_LAG_CYCLES cycles after (docs/move.md, round 17). */
+         * for the cycles after it, until the count runs down at their
+         * starts (lag_countdown; docs/move.md, round 17). */
         m->lag_cycles = RMK_MOVE_LAG_CYCLES;
     }
     c.r.work = c.used;

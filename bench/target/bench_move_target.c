@@ -277,7 +277,6 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
         n = bench_stop();
         BENCH_MV_PROF(k, bench_mv_prof_off);
         bench_mv_instr[k] = n;
-
         sum += n;
         if (deadline != 0u && n > deadline) {
             over++;
