@@ -12,6 +12,17 @@
 #include <stdbool.h>
 #include "rmk_config.h"
 
+/* A static inline function whose inlining a measured hot loop relies on.
+ * GCC and clang otherwise decide by the caller's size, so that an edit
+ * elsewhere in a large caller can move such a loop out of line at a cost
+ * of thousands of instructions a call (docs/move.md, round 17). Other
+ * compilers: plain inline. */
+#if defined(__GNUC__)
+#define RMK_INLINE_ALWAYS __attribute__((always_inline)) inline
+#else
+#define RMK_INLINE_ALWAYS inline
+#endif
+
 /* Correctly rounded square roots in software. Exact for every input:
  * sqrt(-0) = -0, sqrt(+inf) = +inf, sqrt(x < 0) = sqrt(NaN) = NaN.
  * Time: 24 (float) / 53 (double) iterations of shifts and adds. */

@@ -1851,29 +1851,35 @@ static inline bool has_boundary_edge(const rmk_index *ta)
  * Returns the first slot not taken: stop, or one that wants the full
  * visit (a corner changed), or with `notch` one with a boundary edge (its
  * notch test is run_sweep's). */
-static inline size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop, rmk_real *th,
-                                 rmk_real *sum, size_t *nq)
+static RMK_INLINE_ALWAYS size_t quiet_clean(rmk_mover *m, bool notch, size_t t, size_t stop,
+                                            rmk_real *th, rmk_real *sum, size_t *nq)
 {
     const rmk_index *tri = m->mesh->tri;
     const rmk_index *adj = m->mesh->adj;
     const uint8_t *act = m->act;
-    bool cached = m->qc_use;
+    rmk_real *qc = m->qc;
+    /* without the cache every q is measured, as if a corner had moved */
+    unsigned stale = m->qc_use ? 0u : ACT_STALE;
     for (; t < stop; t++) { /* bound: stop - t slots */
         const rmk_index *tc = &tri[3u * t];
         unsigned a;
         rmk_real q;
         if (tc[0] == RMK_NONE) {
-            m->qc[t] = QC_NONE; /* visited, not counted (qfix_slot) */
+            qc[t] = QC_NONE; /* visited, not counted (qfix_slot) */
             continue;
         }
-        a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]];
-        if ((a & ACT_SWEEP) != 0u) {
-            break; /* changed: the full visit */
+        a = (unsigned)act[tc[0]] | act[tc[1]] | act[tc[2]] | stale;
+        if ((a & (ACT_SWEEP | ACT_STALE | ACT_MARK)) == 0u && !notch) {
+            q = qc[t]; /* clean_q's cached case: one test for the common slot */
+        } else {
+            if ((a & ACT_SWEEP) != 0u) {
+                break; /* changed: the full visit */
+            }
+            if (notch && has_boundary_edge(&adj[3u * t])) {
+                break;
+            }
+            q = clean_q(m, t, a, true);
         }
-        if (notch && has_boundary_edge(&adj[3u * t])) {
-            break;
-        }
-        q = clean_q(m, t, a, cached);
         if (q < *th) {
             *th = low_add(m, q, t);
         }
