@@ -243,12 +243,12 @@ size_t rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, 
         if (next == RMK_NONE) {
             rmk_index last = m->tri[rmk_edge_prev(e)]; /* a boundary fan's last neighbour */
             bytes[last] = (uint8_t)(bytes[last] | bits);
-            return tris != NULL ? (size_t)k + 1u : 0u;
+            return (size_t)k + 1u;
         }
         if (next == e0) {
-            return tris != NULL ? (size_t)k + 1u : 0u;
+            return (size_t)k + 1u;
         }
         e = next;
     }
-    return tris != NULL ? (size_t)RMK_OPS_MAX_DEGREE : 0u;
+    return (size_t)RMK_OPS_MAX_DEGREE;
 }

@@ -165,7 +165,7 @@ void rmk_slots_mark_star(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsign
 
 /* rmk_slots_mark_star, and in the same walk the slot of every triangle
  * of v's fan into tris (room for RMK_OPS_MAX_DEGREE, or NULL). Returns
- * the triangles listed (0 with NULL). */
+ * the triangles of the fan walked (those listed). */
 size_t rmk_slots_mark_star_fan(const rmk_mesh2 *m, rmk_index v, uint8_t *bytes, unsigned bits,
                                rmk_index *tris);
 /* Is e a half-edge of a live triangle? */
