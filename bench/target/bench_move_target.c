@@ -18,7 +18,9 @@
  * One JSON line per demo ("move"): instr_max, instr_p99, instr_p50,
  * instr_mean (x100 rounded, as a ratio) over the periods, the step of the
  * maximum, instr_goal (168000: 1 ms at 168 MHz) and whether the maximum
- * meets it, work units max / mean and instructions per work unit (the
+ * meets it, the periods above it (periods_over_goal), the mean of the
+ * periods of the motion and of those at rest after it and the latter's
+ * maximum (instr_mean_motion, instr_mean_rest, instr_max_rest), work units max / mean and instructions per work unit (the
  * sums' ratio: what a work budget costs), vertices at the start and at most,
  * min q over the run (x10000), the invalid meshes, and the final mesh
  * hash (rmk_demo_move_hash, FNV-1a 32): the same real type gives the same
@@ -216,6 +218,12 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     uint32_t recovery = BENCH_MV_NEVER;
     uint32_t over = 0u;
     uint32_t over_max = 0u;
+    uint32_t over_goal = 0u; /* periods above BENCH_MV_GOAL */
+    uint64_t sum_motion = 0u;
+    uint64_t sum_rest = 0u;
+    uint32_t n_motion = 0u;
+    uint32_t n_rest = 0u;
+    uint32_t max_rest = 0u;
     rmk_real final_q;
     rmk_real min_q;
     char hex[11];
@@ -340,7 +348,23 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
 #endif
     }
     for (k = 0u; k < BENCH_MV_STEPS; k++) { /* bound: BENCH_MV_STEPS counts */
-        bench_mv_sorted[k] = bench_mv_instr[k];
+        uint32_t n = bench_mv_instr[k];
+        bench_mv_sorted[k] = n;
+        if (n > BENCH_MV_GOAL) {
+            over_goal++;
+        }
+        /* period k moves the geometry to step k + 1: the motion's when
+         * that step is at most motion_steps, else the rest's */
+        if (k + 1u <= d->motion_steps) {
+            sum_motion += n;
+            n_motion++;
+        } else {
+            sum_rest += n;
+            n_rest++;
+            if (n > max_rest) {
+                max_rest = n;
+            }
+        }
     }
     bench_mv_sort(bench_mv_sorted, BENCH_MV_STEPS);
     bench_mv_hex(rmk_demo_move_hash(&d->mesh), hex);
@@ -380,6 +404,12 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     bench_json_ratio("instr_mean", sum, BENCH_MV_STEPS);
     bench_json_u32("instr_goal", BENCH_MV_GOAL);
     bench_json_bool("meets_goal", max <= BENCH_MV_GOAL);
+    bench_json_u32("periods_over_goal", over_goal);
+    /* the periods of the motion and those at rest after it apart: the
+     * motion's mean is what a flat period would have to cost */
+    bench_json_ratio("instr_mean_motion", sum_motion, n_motion > 0u ? n_motion : 1u);
+    bench_json_ratio("instr_mean_rest", sum_rest, n_rest > 0u ? n_rest : 1u);
+    bench_json_u32("instr_max_rest", max_rest);
     bench_json_u32("work_max", work_max);
     bench_json_u32("cycles_done", cycles);
     bench_json_ratio("work_mean", work_sum, BENCH_MV_STEPS);
