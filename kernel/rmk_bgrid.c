@@ -484,16 +484,19 @@ static bool list_clear(rmk_bgrid *g, const rmk_mesh2 *m, rmk_index first, size_t
             rmk_index t = succ[s];
             const rmk_real *ps = &xy[2u * (size_t)s];
             const rmk_real *pt = &xy[2u * (size_t)t];
-            rmk_real elo[2];
-            rmk_real ehi[2];
             n++;
-            elo[0] = rmk_min(ps[0], pt[0]);
-            elo[1] = rmk_min(ps[1], pt[1]);
-            ehi[0] = rmk_max(ps[0], pt[0]);
-            ehi[1] = rmk_max(ps[1], pt[1]);
             /* an edge outside the region can neither meet the query's
-             * boxes nor have a zone that reaches them */
-            if (box_gap(rlo, rhi, elo, ehi) <= R0) {
+             * boxes nor have a zone that reaches them: both ends beyond
+             * one side of it (the comparisons box_gap's sign makes, without
+             * the edge's box: most edges read are outside) */
+            if (!((ps[0] < rlo[0] && pt[0] < rlo[0]) || (ps[0] > rhi[0] && pt[0] > rhi[0]) ||
+                  (ps[1] < rlo[1] && pt[1] < rlo[1]) || (ps[1] > rhi[1] && pt[1] > rhi[1]))) {
+                rmk_real elo[2];
+                rmk_real ehi[2];
+                elo[0] = rmk_min(ps[0], pt[0]);
+                elo[1] = rmk_min(ps[1], pt[1]);
+                ehi[0] = rmk_max(ps[0], pt[0]);
+                ehi[1] = rmk_max(ps[1], pt[1]);
                 ok = edge_clear(g, c, ps, pt, s, t, elo, ehi);
             }
             s = next[s];

@@ -16,7 +16,8 @@
 # PROFILE_WINDOW=FROM:TO counts periods FROM+1 .. TO instead (e.g. 511:512,
 # the bench's instr_max_step 512 alone); PROFILE_CALLS=1 adds the calls
 # made per period by call site (e.g. who calls phi how often);
-# PROFILE_LINES=FN the instructions by source line of FN.
+# PROFILE_LINES=FN the instructions by source line of FN; PROFILE_STAGE=FN
+# the inline chains within the stage-level function FN.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-ellipse}" in

@@ -8,7 +8,9 @@ instructions per period (the count divided by PERIODS) by stage-level
 function and by the innermost three frames. With PROFILE_CALLS set, also
 the bl / blx instructions executed per period by call site (frames and
 target; a blx through a register is a function pointer, e.g. sdf->phi);
-with PROFILE_LINES=FN the instructions by source line of FN."""
+with PROFILE_LINES=FN the instructions by source line of FN; with
+PROFILE_STAGE=FN the inline chains of the instructions counted to the
+stage-level function FN (what was inlined into it, and where)."""
 import collections
 import os
 import re
@@ -76,6 +78,16 @@ def main():
     print('\nby stage-level function:')
     for f, n in by_stage.most_common(30):
         print('%9.0f %5.1f%%  %s' % (n / periods, 100.0 * n / total, f))
+    stage_only = os.environ.get('PROFILE_STAGE')
+    if stage_only:
+        within = collections.Counter()
+        for a in addrs:
+            fr = frames.get(a, ['?', '?'])[0::2]
+            if next((f for f in fr if f in STAGES), fr[-1]) == stage_only:
+                within[' < '.join(fr[:4])] += count[a]
+        print('\ninline chains within %s:' % stage_only)
+        for f, n in within.most_common(40):
+            print('%9.0f  %s' % (n / periods, f))
     print('\nby inline chain (innermost first):')
     for f, n in by_chain.most_common(30):
         print('%9.0f %5.1f%%  %s' % (n / periods, 100.0 * n / total, f))
