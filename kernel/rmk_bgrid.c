@@ -486,9 +486,11 @@ static bool list_clear(rmk_bgrid *g, const rmk_mesh2 *m, rmk_index first, size_t
             const rmk_real *pt = &xy[2u * (size_t)t];
             n++;
             /* an edge outside the region can neither meet the query's
-             * boxes nor have a zone that reaches them: both ends beyond
-             * one side of it (the comparisons box_gap's sign makes, without
-             * the edge's box: most edges read are outside) */
+             * boxes nor have a zone that reaches them. Outside: both ends
+             * beyond one side of it, the test box_gap(region, edge's box)
+             * > 0 makes (each of its differences is positive exactly when
+             * its comparison holds), without building the box first: most
+             * edges read are outside */
             if (!((ps[0] < rlo[0] && pt[0] < rlo[0]) || (ps[0] > rhi[0] && pt[0] > rhi[0]) ||
                   (ps[1] < rlo[1] && pt[1] < rlo[1]) || (ps[1] > rhi[1] && pt[1] > rhi[1]))) {
                 rmk_real elo[2];

@@ -68,10 +68,11 @@ def main():
             frames[a].append(line)
     by_stage = collections.Counter()
     by_chain = collections.Counter()
+    stage_of = {}
     for a in addrs:
         fr = frames.get(a, ['?', '?'])[0::2]
-        stage = next((f for f in fr if f in STAGES), fr[-1])
-        by_stage[stage] += count[a]
+        stage_of[a] = next((f for f in fr if f in STAGES), fr[-1])
+        by_stage[stage_of[a]] += count[a]
         by_chain[' < '.join(fr[:3])] += count[a]
     total = sum(count.values())
     print('instructions per period: %.0f (%d periods)' % (total / periods, periods))
@@ -82,9 +83,8 @@ def main():
     if stage_only:
         within = collections.Counter()
         for a in addrs:
-            fr = frames.get(a, ['?', '?'])[0::2]
-            if next((f for f in fr if f in STAGES), fr[-1]) == stage_only:
-                within[' < '.join(fr[:4])] += count[a]
+            if stage_of[a] == stage_only:
+                within[' < '.join(frames.get(a, ['?', '?'])[0::2][:4])] += count[a]
         print('\ninline chains within %s:' % stage_only)
         for f, n in within.most_common(40):
             print('%9.0f  %s' % (n / periods, f))

@@ -20,7 +20,8 @@
  * maximum, instr_goal (168000: 1 ms at 168 MHz) and whether the maximum
  * meets it, the periods above it (periods_over_goal), the mean of the
  * periods of the motion and of those at rest after it and the latter's
- * maximum (instr_mean_motion, instr_mean_rest, instr_max_rest), work units max / mean and instructions per work unit (the
+ * maximum (instr_mean_motion, instr_mean_rest, instr_max_rest), work
+ * units max / mean and instructions per work unit (the
  * sums' ratio: what a work budget costs), vertices at the start and at most,
  * min q over the run (x10000), the invalid meshes, and the final mesh
  * hash (rmk_demo_move_hash, FNV-1a 32): the same real type gives the same
