@@ -376,6 +376,17 @@ static inline rmk_real box_gap(const rmk_real alo[2], const rmk_real ahi[2], con
     return rmk_max(d, rmk_max(blo[1] - ahi[1], alo[1] - bhi[1]));
 }
 
+/* Does the segment a b lie outside the box [lo, hi]: both ends beyond one
+ * side of it? The same answer as box_gap(lo, hi, the segment's box) > 0
+ * (each of its differences is positive exactly when its comparison
+ * holds), without building the segment's box. */
+static inline bool segment_outside(const rmk_real lo[2], const rmk_real hi[2], const rmk_real *a,
+                                   const rmk_real *b)
+{
+    return (a[0] < lo[0] && b[0] < lo[0]) || (a[0] > hi[0] && b[0] > hi[0]) ||
+           (a[1] < lo[1] && b[1] < lo[1]) || (a[1] > hi[1] && b[1] > hi[1]);
+}
+
 /* What a query tests: the path p0 p1 (p2) with its vertex names, or the
  * quadrilateral q; the boxes of its parts; the gaps to the zones. */
 typedef struct {
@@ -486,13 +497,9 @@ static bool list_clear(rmk_bgrid *g, const rmk_mesh2 *m, rmk_index first, size_t
             const rmk_real *pt = &xy[2u * (size_t)t];
             n++;
             /* an edge outside the region can neither meet the query's
-             * boxes nor have a zone that reaches them. Outside: both ends
-             * beyond one side of it, the test box_gap(region, edge's box)
-             * > 0 makes (each of its differences is positive exactly when
-             * its comparison holds), without building the box first: most
-             * edges read are outside */
-            if (!((ps[0] < rlo[0] && pt[0] < rlo[0]) || (ps[0] > rhi[0] && pt[0] > rhi[0]) ||
-                  (ps[1] < rlo[1] && pt[1] < rlo[1]) || (ps[1] > rhi[1] && pt[1] > rhi[1]))) {
+             * boxes nor have a zone that reaches them (most edges read
+             * are: the box only for the others) */
+            if (!segment_outside(rlo, rhi, ps, pt)) {
                 rmk_real elo[2];
                 rmk_real ehi[2];
                 elo[0] = rmk_min(ps[0], pt[0]);
