@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""move-trace-cuts.py FILE: where the mover's calls leave the mesh.
+"""move-trace-cuts.py [--ops [--motion N]] FILE: where the mover's calls
+leave the mesh, or (--ops) which periods cost what.
 
 FILE is the output of the cortex-m4f bench built with BENCH_MV_TRACE (one
 "trace" line per period, then the run's "move" line), e.g. a deadline
@@ -16,6 +17,14 @@ or the stage the cut left the mover in (rmk_move.c's ST_ numbers), and
 prints per group the periods, the lowest mesh min q after the call and
 the periods below 0.3 (docs/move.md, round 17). Then the runs whose
 minimum fell below 0.3, with the period and the stage of that minimum.
+
+With --ops (runs without a deadline, e.g. `make bench-cortex-m4f` built
+with BENCH_EXTRA=-DBENCH_MV_TRACE) it splits the first N periods of each
+run (--motion N, default 800: the motion of the 1000-step demos) by
+whether the period, or it and the one before, made any split, collapse,
+flip or polish, and prints per group the periods, the mean and the most
+instructions and the periods over the 168,000 goal (docs/move.md,
+round 19).
 """
 import json
 import sys
@@ -23,6 +32,7 @@ import sys
 MOTION = 800
 SKIP = 5
 LOW = 3000  # min q 0.3, x10000
+GOAL = 168000  # instructions a period (issue 6)
 
 
 def runs(path):
@@ -39,14 +49,57 @@ def runs(path):
     return out
 
 
+def operates(d):
+    """Did the period make any operation?"""
+    return d["splits"] + d["collapses"] + d["flips"] + d["polished"] > 0
+
+
+def ops_report(all_runs, motion):
+    """The instructions of the first `motion` periods of each run without
+    a deadline, by the operations of the period and the one before."""
+    for s, trace in all_runs:
+        if s["deadline_instr"] != 0:
+            continue
+        part = trace[:motion]
+        groups = [("no operation in the period", []),
+                  ("none in it nor the one before", []),
+                  ("the others", [])]
+        for i, d in enumerate(part):
+            now = operates(d)
+            before = i > 0 and operates(part[i - 1])
+            if not now:
+                groups[0][1].append(d["n"])
+            if not now and not before:
+                groups[1][1].append(d["n"])
+            else:
+                groups[2][1].append(d["n"])
+        print("%s, max_substeps %d, %d periods" % (s["case"], s["max_substeps"], len(part)))
+        for name, n in groups:
+            if n:
+                print("  %-30s periods %4d  mean %7d  max %7d  over %d"
+                      % (name, len(n), sum(n) // len(n), max(n), sum(x > GOAL for x in n)))
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.stderr.write("usage: move-trace-cuts.py FILE\n")
+    args = sys.argv[1:]
+    ops = False
+    motion = MOTION
+    if args[:1] == ["--ops"]:
+        ops = True
+        args = args[1:]
+        if args[:1] == ["--motion"] and len(args) >= 2 and args[1].isdigit():
+            motion = int(args[1])
+            args = args[2:]
+    if len(args) != 1 or args[0].startswith("--"):
+        sys.stderr.write("usage: move-trace-cuts.py [--ops [--motion N]] FILE\n")
         return 2
-    all_runs = runs(sys.argv[1])
+    all_runs = runs(args[0])
     if not all_runs or "mesh_q_x10000" not in (all_runs[0][1] or [{}])[0]:
         sys.stderr.write("move-trace-cuts.py: no trace lines with mesh_q_x10000\n")
         return 1
+    if ops:
+        ops_report(all_runs, motion)
+        return 0
     cases = sorted({s["case"] for s, _ in all_runs})
     for case in cases:
         groups = {}
