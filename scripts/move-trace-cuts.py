@@ -56,10 +56,13 @@ def operates(d):
 
 def ops_report(all_runs, motion):
     """The instructions of the first `motion` periods of each run without
-    a deadline, by the operations of the period and the one before."""
+    a deadline, by the operations of the period and the one before.
+    Returns the runs reported."""
+    reported = 0
     for s, trace in all_runs:
         if s["deadline_instr"] != 0:
             continue
+        reported += 1
         part = trace[:motion]
         groups = [("no operation in the period", []),
                   ("none in it nor the one before", []),
@@ -78,6 +81,7 @@ def ops_report(all_runs, motion):
             if n:
                 print("  %-30s periods %4d  mean %7d  max %7d  over %d"
                       % (name, len(n), sum(n) // len(n), max(n), sum(x > GOAL for x in n)))
+    return reported
 
 
 def main():
@@ -98,7 +102,9 @@ def main():
         sys.stderr.write("move-trace-cuts.py: no trace lines with mesh_q_x10000\n")
         return 1
     if ops:
-        ops_report(all_runs, motion)
+        if ops_report(all_runs, motion) == 0:
+            sys.stderr.write("move-trace-cuts.py: --ops: no run without a deadline\n")
+            return 1
         return 0
     cases = sorted({s["case"] for s, _ in all_runs})
     for case in cases:

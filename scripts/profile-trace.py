@@ -69,8 +69,9 @@ def main():
     by_stage = collections.Counter()
     by_chain = collections.Counter()
     stage_of = {}
+    names = {}  # each address's frames, innermost first (function names)
     for a in addrs:
-        fr = frames.get(a, ['?', '?'])[0::2]
+        fr = names[a] = frames.get(a, ['?', '?'])[0::2]
         stage_of[a] = next((f for f in fr if f in STAGES), fr[-1])
         by_stage[stage_of[a]] += count[a]
         by_chain[' < '.join(fr[:3])] += count[a]
@@ -84,7 +85,7 @@ def main():
         within = collections.Counter()
         for a in addrs:
             if stage_of[a] == stage_only:
-                within[' < '.join(frames.get(a, ['?', '?'])[0::2][:4])] += count[a]
+                within[' < '.join(names[a][:4])] += count[a]
         print('\ninline chains within %s:' % stage_only)
         for f, n in within.most_common(40):
             print('%9.0f  %s' % (n / periods, f))
