@@ -108,6 +108,12 @@
 #endif
 #define BENCH_MV_ARENA_BYTES (512u * 1024u)
 #define BENCH_MV_GOAL 168000u
+/* BENCH_MV_SCALE (e.g. -DBENCH_MV_SCALE=1.6f): the demos' scale, h = the
+ * case's h x scale (about 500 vertices at 1, 220 at 1.6; docs/move.md,
+ * round 20). Key scale_x100. */
+#ifndef BENCH_MV_SCALE
+#define BENCH_MV_SCALE RMK_R(1.0)
+#endif
 #define BENCH_MV_NEVER 0xFFFFFFFFu
 #define BENCH_MV_RECOVER_Q RMK_R(0.6)
 
@@ -198,7 +204,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     rmk_demo_move *d = &bench_mv_demo;
     rmk_mesh2_stats st;
     rmk_mover_report rep;
-    size_t bytes = rmk_demo_move_bytes(kind, RMK_R(1.0));
+    size_t bytes = rmk_demo_move_bytes(kind, BENCH_MV_SCALE);
     size_t k;
     uint64_t sum = 0u;
     uint64_t work_sum = 0u;
@@ -242,7 +248,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
             prm.max_substeps = substeps;
         }
         prm.squeeze_q = squeeze_q;
-        rc = rmk_demo_move_setup(d, kind, RMK_R(1.0), BENCH_MV_MOTION_STEPS, &prm,
+        rc = rmk_demo_move_setup(d, kind, BENCH_MV_SCALE, BENCH_MV_MOTION_STEPS, &prm,
                                  &bench_mv_arena);
     }
     if (rc == RMK_OK && deadline != 0u) {
@@ -373,6 +379,7 @@ static void bench_mv_case(rmk_demo_move_case kind, unsigned substeps, uint32_t d
     bench_json_begin("move");
     bench_json_str("case", rmk_demo_move_name(kind));
     bench_json_u32("steps", BENCH_MV_STEPS);
+    bench_json_u32("scale_x100", (uint32_t)(BENCH_MV_SCALE * RMK_R(100.0) + RMK_R(0.5)));
     bench_json_u32("max_substeps", prm.max_substeps);
     bench_json_u32("deadline_instr", deadline);
     bench_json_u32("squeeze_q_x100", (uint32_t)(squeeze_q * RMK_R(100.0) + RMK_R(0.5)));
