@@ -217,6 +217,15 @@ bool rmk_bgrid_wants_rebuild(const rmk_bgrid *g)
 
 /* The cell column of x and the cell row of y (rmk_cell_index: a monotone
  * floor of (x - x0) / c, clamped). */
+/* The box [lo, hi] of the segment a b. */
+static inline void seg_box(const rmk_real *a, const rmk_real *b, rmk_real lo[2], rmk_real hi[2])
+{
+    lo[0] = rmk_min(a[0], b[0]);
+    lo[1] = rmk_min(a[1], b[1]);
+    hi[0] = rmk_max(a[0], b[0]);
+    hi[1] = rmk_max(a[1], b[1]);
+}
+
 static size_t cell_x(const rmk_bgrid *g, rmk_real x)
 {
     return rmk_cell_index(x, g->x0, g->inv, g->nx);
@@ -262,17 +271,16 @@ void rmk_bgrid_unfile(rmk_bgrid *g, rmk_index v)
 void rmk_bgrid_file(rmk_bgrid *g, rmk_index v, rmk_index w, const rmk_real pv[2],
                     const rmk_real pw[2])
 {
-    rmk_real lx = rmk_min(pv[0], pw[0]);
-    rmk_real ly = rmk_min(pv[1], pw[1]);
-    rmk_real hx = rmk_max(pv[0], pw[0]);
-    rmk_real hy = rmk_max(pv[1], pw[1]);
+    rmk_real lo[2];
+    rmk_real hi[2];
     rmk_index c = g->long_id;
     rmk_index *hd;
+    seg_box(pv, pw, lo, hi);
     /* in a cell: both box sides at most c / 2 and the low corner in the
      * grid's box (else the long list, which every query reads) */
-    if (g->nx > 0u && hx - lx <= g->half && hy - ly <= g->half && lx >= g->x0 && lx <= g->x1 &&
-        ly >= g->y0 && ly <= g->y1) {
-        c = (rmk_index)(cell_y(g, ly) * g->nx + cell_x(g, lx));
+    if (g->nx > 0u && hi[0] - lo[0] <= g->half && hi[1] - lo[1] <= g->half && lo[0] >= g->x0 &&
+        lo[0] <= g->x1 && lo[1] >= g->y0 && lo[1] <= g->y1) {
+        c = (rmk_index)(cell_y(g, lo[1]) * g->nx + cell_x(g, lo[0]));
     }
     g->succ[v] = w;
     g->pred[w] = v;
@@ -502,10 +510,7 @@ static bool list_clear(rmk_bgrid *g, const rmk_mesh2 *m, rmk_index first, size_t
             if (!segment_outside(rlo, rhi, ps, pt)) {
                 rmk_real elo[2];
                 rmk_real ehi[2];
-                elo[0] = rmk_min(ps[0], pt[0]);
-                elo[1] = rmk_min(ps[1], pt[1]);
-                ehi[0] = rmk_max(ps[0], pt[0]);
-                ehi[1] = rmk_max(ps[1], pt[1]);
+                seg_box(ps, pt, elo, ehi);
                 ok = edge_clear(g, c, ps, pt, s, t, elo, ehi);
             }
             s = next[s];
@@ -566,14 +571,6 @@ static bool query(rmk_bgrid *g, const rmk_mesh2 *m, query_what *c)
     g->visits += seen;
     g->queries++;
     return ok;
-}
-
-static void seg_box(const rmk_real *a, const rmk_real *b, rmk_real lo[2], rmk_real hi[2])
-{
-    lo[0] = rmk_min(a[0], b[0]);
-    lo[1] = rmk_min(a[1], b[1]);
-    hi[0] = rmk_max(a[0], b[0]);
-    hi[1] = rmk_max(a[1], b[1]);
 }
 
 /* Every field of a query set (a path without its second segment). */
